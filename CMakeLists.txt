@@ -1,0 +1,81 @@
+cmake_minimum_required(VERSION 3.18)
+project(seaload VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SEALOAD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SEALOAD_BUILD_TESTS "Build the test suite" ON)
+option(SEALOAD_BUILD_BENCH "Build the benchmark programs" ON)
+
+find_package(PkgConfig REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 QUIET)
+pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++ plplot)
+pkg_check_modules(CRYPTO REQUIRED IMPORTED_TARGET libcrypto)
+
+# Warnings apply to our code only.
+set(SEALOAD_WARNINGS -Wall -Wextra -Wpedantic)
+if(SEALOAD_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Version and git commit, regenerated at every build so reports name the commit they came from.
+add_custom_target(seaload_version_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUTPUT=${CMAKE_BINARY_DIR}/generated/version_info.cpp
+          -DVERSION=${PROJECT_VERSION} -P ${CMAKE_SOURCE_DIR}/cmake/version_info.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/version_info.cpp)
+
+# One library per module (DESIGN.md); dependencies point down the module table only.
+function(seaload_module name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(seaload_${name} STATIC ${ARG_SOURCES})
+  target_include_directories(seaload_${name} PUBLIC ${CMAKE_SOURCE_DIR}/include PRIVATE ${CMAKE_SOURCE_DIR}/src)
+  target_compile_options(seaload_${name} PRIVATE ${SEALOAD_WARNINGS})
+  target_link_libraries(seaload_${name} PUBLIC ${ARG_DEPS})
+endfunction()
+
+seaload_module(core
+  SOURCES src/core/errors.cpp src/core/files.cpp src/core/progress.cpp src/core/parse.cpp
+          ${CMAKE_BINARY_DIR}/generated/version_info.cpp
+  DEPS Eigen3::Eigen fmt::fmt spdlog::spdlog PkgConfig::CRYPTO)
+add_dependencies(seaload_core seaload_version_info)
+seaload_module(mesh
+  SOURCES src/mesh/mesh.cpp src/mesh/operations.cpp src/mesh/io_gdf.cpp src/mesh/io_nemoh.cpp
+          src/mesh/io_stl.cpp src/mesh/io_vtk.cpp src/mesh/io.cpp src/mesh/revolution.cpp
+          src/mesh/generators.cpp src/mesh/swath.cpp
+  DEPS seaload_core)
+seaload_module(hydrostatics
+  SOURCES src/hydrostatics/hydrostatics.cpp src/hydrostatics/mass.cpp
+  DEPS seaload_mesh)
+seaload_module(report
+  SOURCES src/report/plot.cpp src/report/report_dir.cpp
+  DEPS seaload_core PkgConfig::PLPLOT)
+seaload_module(study
+  SOURCES src/study/study.cpp src/study/schema.cpp src/study/runner.cpp
+  DEPS seaload_hydrostatics seaload_mesh seaload_report PkgConfig::TOMLPP nlohmann_json::nlohmann_json)
+
+add_executable(seaload src/cli/main.cpp src/cli/mesh_commands.cpp src/cli/hydrostatics_command.cpp src/cli/run_command.cpp)
+target_include_directories(seaload PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_compile_options(seaload PRIVATE ${SEALOAD_WARNINGS})
+target_link_libraries(seaload PRIVATE seaload_study nlohmann_json::nlohmann_json)
+if(TARGET CLI11::CLI11)
+  target_link_libraries(seaload PRIVATE CLI11::CLI11)
+endif()
+
+if(SEALOAD_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SEALOAD_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

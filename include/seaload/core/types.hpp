@@ -1,0 +1,21 @@
+// Numeric vocabulary used everywhere in seaload (SI units inside).
+#pragma once
+#include <Eigen/Dense>
+#include <complex>
+
+namespace seaload {
+
+using Real = double;
+using Complex = std::complex<double>;
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+
+constexpr Real pi = 3.14159265358979323846;
+
+// Defaults for sea water and gravity; every stage takes them as settings.
+constexpr Real default_water_density = 1025.0;  // kg/m^3
+constexpr Real default_gravity = 9.81;          // m/s^2
+
+}  // namespace seaload

@@ -1,0 +1,29 @@
+// Runs a study's stages (today: mesh and hydrostatics) and writes its report folder atomically.
+#pragma once
+#include <filesystem>
+#include <optional>
+
+#include "seaload/study/study.hpp"
+
+namespace seaload {
+
+struct RunOptions {
+  std::filesystem::path output_dir;  // empty: reports/<study name> under the current folder
+};
+
+struct RunSummary {
+  std::filesystem::path report_dir;
+  Hydrostatics hydrostatics;
+  std::optional<Stability> stability;
+  int panels = 0;
+};
+
+// The vessel's wetted-surface mesh, read from its file or generated.
+Mesh build_vessel_mesh(const VesselDefinition& vessel);
+
+// Mass properties from the study's mass model; a missing mass is rho times the displaced volume.
+MassProperties resolve_mass(const MassModel& model, const Hydrostatics& hydrostatics);
+
+RunSummary run_study(const Study& study, const RunOptions& options);
+
+}  // namespace seaload

@@ -1,0 +1,10 @@
+// The `seaload` subcommands; each registers itself on the app and runs from its callback.
+#pragma once
+#include <CLI/CLI.hpp>
+
+namespace seaload::cli {
+
+void add_mesh_commands(CLI::App& app);
+void add_hydrostatics_command(CLI::App& app);
+void add_run_command(CLI::App& app);
+}  // namespace seaload::cli

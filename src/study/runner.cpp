@@ -1,0 +1,232 @@
+#include "seaload/study/runner.hpp"
+
+#include <chrono>
+#include <ctime>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include "seaload/core/errors.hpp"
+#include "seaload/core/files.hpp"
+#include "seaload/core/progress.hpp"
+#include "seaload/core/version.hpp"
+#include "seaload/mesh/io.hpp"
+#include "seaload/report/plot.hpp"
+#include "seaload/report/report_dir.hpp"
+#include "seaload/study/results_json.hpp"
+
+namespace fs = std::filesystem;
+
+namespace seaload {
+
+nlohmann::json to_json(const Mat6& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int i = 0; i < 6; ++i) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int j = 0; j < 6; ++j) row.push_back(m(i, j));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+nlohmann::json to_json(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+nlohmann::json hydrostatics_json(const Hydrostatics& h) {
+  return {{"volume", h.volume},
+          {"volume_estimates", to_json(h.volume_estimates)},
+          {"centre_of_buoyancy", to_json(h.centre_of_buoyancy)},
+          {"wetted_area", h.wetted_area},
+          {"waterplane_area", h.waterplane_area},
+          {"waterplane_centroid", {h.waterplane_centroid.x(), h.waterplane_centroid.y()}},
+          {"waterplane_inertia_transverse", h.waterplane_inertia_transverse},
+          {"waterplane_inertia_longitudinal", h.waterplane_inertia_longitudinal},
+          {"waterplane_product", h.waterplane_product},
+          {"bm_transverse", h.bm_transverse},
+          {"bm_longitudinal", h.bm_longitudinal},
+          {"rho", h.water_density},
+          {"g", h.gravity},
+          {"reference_point", to_json(h.reference_point)},
+          {"restoring_matrix", to_json(h.buoyancy_restoring)}};
+}
+
+nlohmann::json mesh_quality_json(const MeshQuality& q) {
+  return {{"panels", q.panels},         {"triangles", q.triangles},
+          {"quads", q.quads},           {"lid_panels", q.lid_panels},
+          {"components", q.components}, {"panel_area", {{"min", q.min_area}, {"median", q.median_area}, {"max", q.max_area}}},
+          {"aspect_ratio", {{"min", q.min_aspect_ratio}, {"max", q.max_aspect_ratio}}},
+          {"max_warp", q.max_warp}};
+}
+
+nlohmann::json stability_json(const Stability& s, const MassProperties& m) {
+  return {{"mass", m.mass},
+          {"cog", to_json(m.centre_of_gravity)},
+          {"gm_transverse", s.gm_transverse},
+          {"gm_longitudinal", s.gm_longitudinal},
+          {"mass_imbalance", s.mass_imbalance},
+          {"cog_cob_offset", {s.cog_cob_offset.x(), s.cog_cob_offset.y()}},
+          {"restoring_matrix", to_json(s.restoring)},
+          {"mass_matrix", to_json(s.mass_matrix)}};
+}
+
+Mesh build_vessel_mesh(const VesselDefinition& v) {
+  if (!v.mesh_file.empty()) return read_mesh_file(v.mesh_file);
+  if (v.generator == "sphere") return generate_sphere(v.sphere, v.density);
+  if (v.generator == "cylinder") return generate_cylinder(v.cylinder, v.density);
+  if (v.generator == "box") return generate_box(v.box, v.density);
+  if (v.generator == "swath") return generate_swath(v.swath, v.density).mesh;
+  throw InputError("the vessel has neither a mesh file nor a generator");
+}
+
+MassProperties resolve_mass(const MassModel& model, const Hydrostatics& h) {
+  MassProperties m;
+  m.mass = model.mass.value_or(h.water_density * h.volume);
+  m.centre_of_gravity = model.centre_of_gravity;
+  m.inertia_about_cog = model.radii_of_gyration ? inertia_from_radii_of_gyration(m.mass, *model.radii_of_gyration)
+                                                : model.inertia_about_cog;
+  return m;
+}
+
+namespace {
+
+std::string utc_now() {
+  const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  std::ostringstream s;
+  s << std::put_time(&tm, "%Y-%m-%dT%H:%M:%SZ");
+  return s.str();
+}
+
+std::vector<Polygon3> polygons(const Mesh& m, const std::vector<Face>& faces) {
+  std::vector<Polygon3> out;
+  for (const Face& f : faces) {
+    Polygon3 p;
+    for (int k = 0; k < corner_count(f); ++k) p.push_back(m.vertices[f[k]]);
+    out.push_back(p);
+  }
+  return out;
+}
+
+struct Row {
+  std::string quantity;
+  Real value;
+  std::string unit;
+};
+
+std::vector<Row> hydrostatics_rows(const Hydrostatics& h, const std::optional<Stability>& s,
+                                   const std::optional<MassProperties>& m) {
+  std::vector<Row> rows = {
+      {"volume", h.volume, "m^3"},
+      {"volume_from_x_nx", h.volume_estimates.x(), "m^3"},
+      {"volume_from_y_ny", h.volume_estimates.y(), "m^3"},
+      {"volume_from_z_nz", h.volume_estimates.z(), "m^3"},
+      {"displacement_mass", h.water_density * h.volume, "kg"},
+      {"centre_of_buoyancy_x", h.centre_of_buoyancy.x(), "m"},
+      {"centre_of_buoyancy_y", h.centre_of_buoyancy.y(), "m"},
+      {"centre_of_buoyancy_z", h.centre_of_buoyancy.z(), "m"},
+      {"wetted_area", h.wetted_area, "m^2"},
+      {"waterplane_area", h.waterplane_area, "m^2"},
+      {"waterplane_centroid_x", h.waterplane_centroid.x(), "m"},
+      {"waterplane_centroid_y", h.waterplane_centroid.y(), "m"},
+      {"waterplane_inertia_transverse", h.waterplane_inertia_transverse, "m^4"},
+      {"waterplane_inertia_longitudinal", h.waterplane_inertia_longitudinal, "m^4"},
+      {"bm_transverse", h.bm_transverse, "m"},
+      {"bm_longitudinal", h.bm_longitudinal, "m"},
+  };
+  if (s && m) {
+    rows.push_back({"mass", m->mass, "kg"});
+    rows.push_back({"cog_x", m->centre_of_gravity.x(), "m"});
+    rows.push_back({"cog_y", m->centre_of_gravity.y(), "m"});
+    rows.push_back({"cog_z", m->centre_of_gravity.z(), "m"});
+    rows.push_back({"gm_transverse", s->gm_transverse, "m"});
+    rows.push_back({"gm_longitudinal", s->gm_longitudinal, "m"});
+    rows.push_back({"mass_imbalance", s->mass_imbalance, "-"});
+  }
+  const Mat6& C = s ? s->restoring : h.buoyancy_restoring;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) {
+      if (C(i, j) == 0) continue;
+      const bool rot_i = i >= 3, rot_j = j >= 3;
+      const std::string unit = rot_i && rot_j ? "N m/rad" : (rot_i || rot_j) ? "N/rad" : "N/m";
+      rows.push_back({"C" + std::to_string(i + 1) + std::to_string(j + 1), C(i, j), unit});
+    }
+  return rows;
+}
+
+std::string fmt_number(Real v) {
+  std::ostringstream s;
+  s << std::setprecision(6) << v;
+  return s.str();
+}
+
+void write_index_html(const fs::path& file, const Study& st, const std::vector<Row>& rows, const MeshQuality& q,
+                      const std::string& date) {
+  write_file_atomically(file, [&](std::ostream& out) {
+    out << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>seaload: " << html_escape(st.name)
+        << "</title>\n<style>body{font-family:DejaVu Sans,sans-serif;max-width:1100px;margin:2em auto;}"
+           "table{border-collapse:collapse}td,th{border:1px solid #bbb;padding:3px 8px;text-align:right}"
+           "td:first-child{text-align:left}img{max-width:100%}</style></head><body>\n";
+    out << "<h1>" << html_escape(st.vessel.name) << " &mdash; " << html_escape(st.name) << "</h1>\n";
+    if (!st.description.empty()) out << "<p>" << html_escape(st.description) << "</p>\n";
+    out << "<p>seaload " << version() << " (commit " << git_commit() << "), " << date << ". Study file: <code>"
+        << html_escape(st.file.filename().string()) << "</code>.</p>\n";
+    out << "<h2>Panel mesh</h2>\n<p>" << q.panels << " panels (" << q.quads << " quadrilaterals, " << q.triangles
+        << " triangles), " << q.components << " connected part(s); panel area " << fmt_number(q.min_area) << " to "
+        << fmt_number(q.max_area) << " m&sup2;, aspect ratio up to " << fmt_number(q.max_aspect_ratio)
+        << ". Open <a href=\"mesh.vtk\">mesh.vtk</a> in ParaView.</p>\n<img src=\"mesh.png\" alt=\"three views of the panel mesh\">\n";
+    out << "<h2>Hydrostatics</h2>\n<p>SI units; restoring coefficients about the reference point "
+        << html_escape(st.settings["hydrostatics"]["reference_point"].dump()) << " m. Also as <a href=\"hydrostatics.csv\">hydrostatics.csv</a>; all settings and input hashes in <a href=\"summary.json\">summary.json</a>.</p>\n";
+    out << "<table><tr><th>quantity</th><th>value</th><th>unit</th></tr>\n";
+    for (const Row& r : rows)
+      out << "<tr><td>" << html_escape(r.quantity) << "</td><td>" << fmt_number(r.value) << "</td><td>"
+          << html_escape(r.unit) << "</td></tr>\n";
+    out << "</table>\n</body></html>\n";
+  });
+}
+
+}  // namespace
+
+RunSummary run_study(const Study& st, const RunOptions& options) {
+  RunSummary summary;
+  Progress progress("study stages done", 3);
+  const Mesh mesh = build_vessel_mesh(st.vessel);
+  const MeshQuality quality = mesh_quality(mesh);
+  summary.panels = quality.panels;
+  progress.step();
+  summary.hydrostatics = compute_hydrostatics(mesh, st.hydrostatics);
+  std::optional<MassProperties> mass;
+  if (st.vessel.mass) {
+    mass = resolve_mass(*st.vessel.mass, summary.hydrostatics);
+    summary.stability = compute_stability(summary.hydrostatics, *mass);
+  }
+  progress.step();
+
+  summary.report_dir = options.output_dir.empty() ? fs::path("reports") / st.name : options.output_dir;
+  ReportDirectory report(summary.report_dir);
+  const std::string date = utc_now();
+  nlohmann::json inputs = nlohmann::json::array();
+  inputs.push_back({{"path", st.file.string()}, {"sha256", sha256_of_file(st.file)}, {"role", "study"}});
+  if (!st.vessel.mesh_file.empty())
+    inputs.push_back({{"path", st.vessel.mesh_file.string()}, {"sha256", sha256_of_file(st.vessel.mesh_file)}, {"role", "mesh"}});
+  nlohmann::json results = {{"mesh", mesh_quality_json(quality)}, {"hydrostatics", hydrostatics_json(summary.hydrostatics)}};
+  results["mesh"]["symmetry"] = {{"about_x0", detect_symmetry(mesh).about_x0}, {"about_y0", detect_symmetry(mesh).about_y0}};
+  if (summary.stability) results["stability"] = stability_json(*summary.stability, *mass);
+  const nlohmann::json doc = {{"seaload_version", version()}, {"git_commit", git_commit()}, {"date", date},
+                              {"inputs", inputs},           {"settings", st.settings},   {"results", results}};
+  write_file_atomically(report.file("summary.json"), [&](std::ostream& out) { out << doc.dump(2) << "\n"; });
+
+  const auto rows = hydrostatics_rows(summary.hydrostatics, summary.stability, mass);
+  write_file_atomically(report.file("hydrostatics.csv"), [&](std::ostream& out) {
+    out << "quantity,value,unit\n" << std::setprecision(12);
+    for (const Row& r : rows) out << r.quantity << "," << r.value << "," << r.unit << "\n";
+  });
+  write_mesh_file(mesh, report.file("mesh.vtk"));
+  plot_mesh_views(polygons(mesh, mesh.faces), polygons(mesh, mesh.lid_faces),
+                  st.vessel.name + ": " + std::to_string(quality.panels) + " panels", report.file("mesh.png"));
+  write_index_html(report.file("index.html"), st, rows, quality, date);
+  report.commit();
+  progress.step();
+  return summary;
+}
+
+}  // namespace seaload

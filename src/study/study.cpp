@@ -1,0 +1,203 @@
+#include "seaload/study/study.hpp"
+
+#include "seaload/core/errors.hpp"
+#include "study/schema.hpp"
+
+namespace fs = std::filesystem;
+
+namespace seaload {
+
+namespace {
+
+using detail::Range;
+using detail::Section;
+
+// Stages that later versions add; a study naming them is rejected rather than half-run.
+const std::vector<std::string> future_sections = {"hydrodynamics", "environment", "statistics", "responses",
+                                                  "design", "operability"};
+
+nlohmann::json vec_json(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+MassItem read_mass_item(Section& s) {
+  MassItem it;
+  it.name = s.string_or("name", s.name());
+  it.mass = s.number("mass", Range::positive());
+  it.position = s.optional_vec3("position").value_or(Vec3::Zero());
+  if (!s.has("position")) throw InputError("missing required key 'position' in [" + s.name() + "]", s.where());
+  const auto radii = s.optional_vec3("radii_of_gyration");
+  const auto inertia = s.optional_mat3("inertia");
+  if (radii && inertia) s.fail("inertia", "and 'radii_of_gyration' cannot both be given");
+  if (radii) it.inertia_about_own_cog = inertia_from_radii_of_gyration(it.mass, *radii);
+  if (inertia) it.inertia_about_own_cog = *inertia;
+  s.finish();
+  return it;
+}
+
+MassModel read_mass(Section& s, nlohmann::json& out) {
+  MassModel m;
+  auto items = s.array_of_tables("items");
+  const auto mass = s.optional_number("mass", Range::positive());
+  const auto cog = s.optional_vec3("cog");
+  const auto radii = s.optional_vec3("radii_of_gyration");
+  const auto inertia = s.optional_mat3("inertia");
+  if (!items.empty()) {
+    for (const char* key : {"mass", "cog", "radii_of_gyration", "inertia"})
+      if (s.has(key)) s.fail(key, "cannot be given together with [[" + s.name() + ".items]]: the totals come from the items");
+    for (Section& item : items) m.items.push_back(read_mass_item(item));
+    const MassProperties total = combine_mass_items(m.items);
+    m.mass = total.mass;
+    m.centre_of_gravity = total.centre_of_gravity;
+    m.inertia_about_cog = total.inertia_about_cog;
+    out["items"] = nlohmann::json::array();
+    for (const MassItem& it : m.items) out["items"].push_back({{"name", it.name}, {"mass", it.mass}, {"position", vec_json(it.position)}});
+  } else {
+    if (!cog) throw InputError("missing required key 'cog' in [" + s.name() + "] (centre of gravity [x, y, z] in m)", s.where());
+    if (radii && inertia) s.fail("inertia", "and 'radii_of_gyration' cannot both be given");
+    for (int i = 0; radii && i < 3; ++i)
+      if (!((*radii)[i] > 0)) s.fail("radii_of_gyration", "must be three positive lengths");
+    m.mass = mass;
+    m.centre_of_gravity = *cog;
+    m.radii_of_gyration = radii;
+    if (inertia) m.inertia_about_cog = *inertia;
+    if (radii) out["radii_of_gyration"] = vec_json(*radii);
+    if (inertia) out["inertia"] = {{(*inertia)(0, 0), (*inertia)(0, 1), (*inertia)(0, 2)},
+                                   {(*inertia)(1, 0), (*inertia)(1, 1), (*inertia)(1, 2)},
+                                   {(*inertia)(2, 0), (*inertia)(2, 1), (*inertia)(2, 2)}};
+  }
+  out["mass"] = m.mass ? nlohmann::json(*m.mass) : nlohmann::json("rho * displaced volume");
+  out["cog"] = vec_json(m.centre_of_gravity);
+  s.finish();
+  return m;
+}
+
+void read_generator(Section& g, VesselDefinition& v, nlohmann::json& out) {
+  const std::string shape = g.string_or("shape", "", {"sphere", "cylinder", "box", "swath"});
+  if (shape.empty()) throw InputError("missing required key 'shape' in [" + g.name() + "] (sphere, cylinder, box or swath)", g.where());
+  v.generator = shape;
+  out["shape"] = shape;
+  const auto panels = g.optional_integer("panels", Range::between(4, 200000));
+  const auto size = g.optional_number("panel_size", Range::positive());
+  if (panels && size) g.fail("panel_size", "and 'panels' cannot both be given");
+  v.density.target_panels = panels.value_or(size ? 0 : 1000);
+  v.density.panel_size = size.value_or(0);
+  if (v.density.target_panels) out["panels"] = v.density.target_panels;
+  else out["panel_size"] = v.density.panel_size;
+  const Range pos = Range::positive();
+  // Each shape reads its own keys; the keys of the other shapes are unknown for it.
+  auto num = [&](const char* key, Real& field, Range range) {
+    field = g.number_or(key, field, range);
+    out[key] = field;
+  };
+  auto flag = [&](const char* key, bool& field) {
+    field = g.boolean_or(key, field);
+    out[key] = field;
+  };
+  if (shape == "sphere") {
+    num("radius", v.sphere.radius, pos);
+    num("centre_z", v.sphere.centre_z, Range::any());
+    flag("lid", v.sphere.lid);
+  } else if (shape == "cylinder") {
+    num("radius", v.cylinder.radius, pos);
+    num("draft", v.cylinder.draft, pos);
+    flag("lid", v.cylinder.lid);
+  } else if (shape == "box") {
+    num("length", v.box.length, pos);
+    num("beam", v.box.beam, pos);
+    num("draft", v.box.draft, pos);
+    flag("lid", v.box.lid);
+  } else {
+    SwathParameters& p = v.swath;
+    num("hull_length", p.hull_length, pos);
+    num("hull_diameter", p.hull_diameter, Range::non_negative());
+    num("target_displacement", p.target_displacement, Range::non_negative());
+    num("nose_length", p.nose_length, pos);
+    num("tail_length", p.tail_length, pos);
+    p.nose_shape = g.string_or("nose_shape", p.nose_shape, {"ellipsoidal", "parabolic", "conical"});
+    p.tail_shape = g.string_or("tail_shape", p.tail_shape, {"ellipsoidal", "parabolic", "conical"});
+    out["nose_shape"] = p.nose_shape;
+    out["tail_shape"] = p.tail_shape;
+    num("hull_spacing", p.hull_spacing, pos);
+    num("draft", p.draft, pos);
+    num("strut_length", p.strut_length, pos);
+    num("strut_thickness", p.strut_thickness, pos);
+    num("strut_end_length", p.strut_end_length, pos);
+    p.strut_end_shape = g.string_or("strut_end_shape", p.strut_end_shape, {"elliptic", "parabolic"});
+    out["strut_end_shape"] = p.strut_end_shape;
+    num("strut_x_offset", p.strut_x_offset, Range::any());
+    if (p.hull_diameter > 0 && g.has("target_displacement"))
+      g.fail("target_displacement", "and a non-zero 'hull_diameter' cannot both be given");
+    if (p.hull_diameter > 0) p.target_displacement = 0, out["target_displacement"] = 0;
+  }
+  g.finish();
+}
+
+}  // namespace
+
+Study load_study(const fs::path& file) {
+  const std::string source = file.string();
+  if (!fs::is_regular_file(file)) throw InputError("study file not found", {source});
+  toml::table root;
+  try {
+    root = toml::parse_file(source);
+  } catch (const toml::parse_error& e) {
+    const auto& b = e.source().begin;
+    throw InputError(std::string(e.description()), {source, static_cast<int>(b.line), static_cast<int>(b.column)});
+  }
+  Study st;
+  st.file = fs::absolute(file);
+  const fs::path base = st.file.parent_path();
+  Section top(root, "", source);
+  const auto version = top.optional_integer("seaload_study");
+  if (!version) throw InputError("missing 'seaload_study = " + std::to_string(study_schema_version) + "' (the schema version)", {source, 1, 1});
+  if (*version != study_schema_version)
+    top.fail("seaload_study", "is " + std::to_string(*version) + ", this seaload reads version " + std::to_string(study_schema_version));
+  const auto name = top.optional_string("name");
+  if (!name || name->empty()) throw InputError("missing required key 'name' (names the report folder)", {source, 1, 1});
+  if (name->find_first_of("/\\") != std::string::npos || *name == "." || *name == "..")
+    top.fail("name", "must be a plain folder name, found '" + *name + "'");
+  st.name = *name;
+  st.description = top.string_or("description", "");
+  for (const auto& s : future_sections)
+    if (top.has(s)) throw InputError("section [" + s + "] is not supported yet by seaload " + std::string("0.1"), top.where(s));
+  for (const auto& s : future_sections) top.accept(s);
+  nlohmann::json& settings = st.settings;
+  settings["seaload_study"] = *version;
+  settings["name"] = st.name;
+  settings["description"] = st.description;
+
+  auto vessel = top.optional_table("vessel");
+  if (!vessel) throw InputError("missing required section [vessel]", {source, 1, 1});
+  VesselDefinition& v = st.vessel;
+  v.name = vessel->string_or("name", st.name);
+  settings["vessel"]["name"] = v.name;
+  const auto mesh = vessel->optional_string("mesh");
+  auto generator = vessel->optional_table("generator");
+  if (mesh && generator) vessel->fail("generator", "and 'mesh' cannot both be given: the vessel is either read or generated");
+  if (!mesh && !generator) throw InputError("[vessel] needs 'mesh = \"FILE\"' or a [vessel.generator] section", vessel->where());
+  if (mesh) {
+    v.mesh_file = fs::absolute(base / *mesh).lexically_normal();
+    if (!fs::is_regular_file(v.mesh_file)) vessel->fail("mesh", "names '" + v.mesh_file.string() + "', which does not exist");
+    settings["vessel"]["mesh"] = *mesh;
+  }
+  if (generator) read_generator(*generator, v, settings["vessel"]["generator"]);
+  if (auto mass = vessel->optional_table("mass")) v.mass = read_mass(*mass, settings["vessel"]["mass"]);
+  vessel->finish();
+
+  HydrostaticsOptions& h = st.hydrostatics;
+  if (auto hs = top.optional_table("hydrostatics")) {
+    h.water_density = hs->number_or("rho", h.water_density, Range::positive());
+    h.gravity = hs->number_or("g", h.gravity, Range::positive());
+    if (auto ref = hs->optional_vec3("reference_point")) {
+      h.reference_point = *ref;
+      st.reference_point_given = true;
+    }
+    hs->finish();
+  }
+  if (!st.reference_point_given && v.mass) h.reference_point = v.mass->centre_of_gravity;
+  settings["hydrostatics"] = {{"rho", h.water_density}, {"g", h.gravity}, {"reference_point", vec_json(h.reference_point)},
+                              {"reference_point_is", st.reference_point_given ? "given" : (v.mass ? "cog" : "origin")}};
+  top.finish();
+  return st;
+}
+
+}  // namespace seaload

@@ -1,0 +1,26 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(SEALOAD_REFERENCE_DIR "${CMAKE_SOURCE_DIR}/tests/data")
+
+function(seaload_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/tests)
+  target_compile_options(${name} PRIVATE ${SEALOAD_WARNINGS})
+  target_compile_definitions(${name} PRIVATE SEALOAD_TEST_DATA="${SEALOAD_REFERENCE_DIR}"
+                                             SEALOAD_BINARY="$<TARGET_FILE:seaload>")
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+seaload_test(test_mesh SOURCES mesh/test_geometry.cpp mesh/test_io.cpp mesh/test_bad_input.cpp
+                               mesh/test_operations.cpp mesh/test_generators.cpp
+             DEPS seaload_mesh)
+seaload_test(test_hydrostatics SOURCES hydrostatics/test_hydrostatics.cpp hydrostatics/test_mass.cpp
+             DEPS seaload_hydrostatics)
+seaload_test(test_core SOURCES core/test_files.cpp DEPS seaload_core)
+seaload_test(test_study SOURCES study/test_study.cpp study/test_run.cpp DEPS seaload_study)
+add_dependencies(test_study seaload)
+seaload_test(test_cli SOURCES cli/test_cli.cpp DEPS seaload_core)
+add_dependencies(test_cli seaload)
