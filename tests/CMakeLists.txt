@@ -16,7 +16,7 @@ endfunction()
 
 seaload_test(test_mesh SOURCES mesh/test_geometry.cpp mesh/test_io.cpp mesh/test_bad_input.cpp
                                mesh/test_operations.cpp mesh/test_generators.cpp
-             DEPS seaload_mesh)
+             DEPS seaload_hydrostatics)
 seaload_test(test_hydrostatics SOURCES hydrostatics/test_hydrostatics.cpp hydrostatics/test_mass.cpp
              DEPS seaload_hydrostatics)
 seaload_test(test_core SOURCES core/test_files.cpp DEPS seaload_core)

@@ -11,10 +11,12 @@
 int main(int argc, char** argv) {
   CLI::App app{"seaload: hydrodynamic loads, motions and wave statistics for ship design"};
   app.set_version_flag("--version", std::string("seaload ") + seaload::version() + " (" + seaload::git_commit() + ")");
-  bool quiet = false;
-  app.add_flag("-q,--quiet", quiet, "No progress or information messages on stderr");
+  app.add_flag_function(
+         "-q,--quiet", [](std::int64_t) { seaload::Progress::set_quiet(true); },
+         "No progress or information messages on stderr")
+      ->trigger_on_parse();
+  app.fallthrough();  // global options may follow the subcommand
   app.require_subcommand(1);
-  app.parse_complete_callback([&] { seaload::Progress::set_quiet(quiet); });
   seaload::cli::add_mesh_commands(app);
   seaload::cli::add_hydrostatics_command(app);
   seaload::cli::add_run_command(app);

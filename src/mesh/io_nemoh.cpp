@@ -23,7 +23,8 @@ Mesh read_nemoh(std::istream& in, const std::string& source) {
   std::map<int, int> index_of_id;
   while (true) {
     const int id = r.integer("a node ID (or 0 to end the node list)");
-    const Vec3 v(r.number("node x"), r.number("node y"), r.number("node z"));
+    const Real x = r.number("node x"), y = r.number("node y"), z = r.number("node z");  // in this order
+    const Vec3 v(x, y, z);
     if (id == 0) break;
     if (!index_of_id.emplace(id, static_cast<int>(m.vertices.size())).second)
       throw InputError("node ID " + std::to_string(id) + " appears twice", r.where());

@@ -75,7 +75,8 @@ Mesh read_ascii_stl(const std::string& bytes, const std::string& source) {
     for (int k = 0; k < 3; ++k) {
       expect("vertex");
       const std::string what = "a vertex coordinate of facet " + std::to_string(facet_lines.size());
-      m.vertices.emplace_back(r.number(what), r.number(what), r.number(what));
+      const Real x = r.number(what), y = r.number(what), z = r.number(what);  // in this order
+      m.vertices.emplace_back(x, y, z);
     }
     expect("endloop");
     expect("endfacet");

@@ -316,17 +316,18 @@ Mesh keep_symmetric_part(const Mesh& mesh, Symmetry planes) {
   auto keep = [&](const std::vector<Face>& faces) {
     std::vector<Face> kept;
     for (const Face& f : faces) {
-      bool pos = true, neg = false;
-      for (int i = 0; i < corner_count(f); ++i) {
-        const Vec3& v = mesh.vertices[f[i]];
-        for (int axis : {0, 1}) {
-          if (!(axis == 0 ? planes.about_x0 : planes.about_y0)) continue;
-          if (v[axis] < -tol) pos = false;
-          if (v[axis] > tol) neg = true;
+      bool keep = true;
+      for (int axis : {0, 1}) {
+        if (!(axis == 0 ? planes.about_x0 : planes.about_y0)) continue;
+        bool below = false, above = false;
+        for (int i = 0; i < corner_count(f); ++i) {
+          below |= mesh.vertices[f[i]][axis] < -tol;
+          above |= mesh.vertices[f[i]][axis] > tol;
         }
+        if (below && above) throw InputError("a panel straddles a symmetry plane: cannot split the mesh there");
+        keep &= !below;
       }
-      if (!pos && neg) throw InputError("a panel straddles a symmetry plane: cannot split the mesh there");
-      if (pos) kept.push_back(f);
+      if (keep) kept.push_back(f);
     }
     return kept;
   };

@@ -34,7 +34,10 @@ std::vector<std::vector<int>> add_ring_surface(Mesh& m, const std::vector<Ring>&
       if (i < na && j < nb && std::abs(ua[i] - ub[j]) < 1e-9 && std::abs(ua[i + 1] - ub[j + 1]) < 1e-9) {
         faces.push_back({A[i], A[i + 1], B[j + 1], B[j]});
         ++i, ++j;
-      } else if (j >= nb || (i < na && ua[i + 1] < ub[j + 1])) {
+      } else if (j >= nb || (i < na && (ua[i + 1] < ub[j + 1] - 1e-9 ||
+                                        (std::abs(ua[i + 1] - ub[j + 1]) < 1e-9 && na >= nb)))) {
+        // At a tie the ring with more nodes advances first: a rule that does not depend on the
+        // sweep direction, so a mirror-symmetric body gets a mirror-symmetric triangulation.
         faces.push_back({A[i], A[i + 1], B[j], -1});
         ++i;
       } else {

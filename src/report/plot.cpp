@@ -34,9 +34,11 @@ std::string cairo_device_for(const fs::path& file) {
   const std::string ext = lowercase_extension(file);
   const std::string device = ext == "png" ? "pngcairo" : ext == "svg" ? "svgcairo" : "";
   if (device.empty()) throw InputError("plots are .png or .svg files, not '" + file.string() + "'");
-  const char** menu = nullptr;
-  const char** names = nullptr;
-  int n = 0;
+  // plgDevs fills caller-owned arrays; n is their size on input, the device count on output.
+  std::vector<const char*> menu_store(256), name_store(256);
+  const char** menu = menu_store.data();
+  const char** names = name_store.data();
+  int n = static_cast<int>(name_store.size());
   plgDevs(&menu, &names, &n);
   for (int i = 0; i < n; ++i)
     if (device == names[i]) return device;
@@ -98,24 +100,29 @@ void plot_mesh_views(const std::vector<Polygon3>& wetted, const std::vector<Poly
     pls->scol0(8, 230, 120, 20);     // lid panels: orange
     pls->init();
     pls->adv(0);
-    pls->schr(0, 1.1);
+    pls->schr(0, 0.75);
     pls->width(1.0);
-    draw_view(*pls, {0, 1, "Plan view (from above)", "x (m)", "y (m)"}, wetted, lid, lo, hi, 0.08, 0.95, 0.55, 0.90);
-    draw_view(*pls, {0, 2, "Profile (from port)", "x (m)", "z (m)"}, wetted, lid, lo, hi, 0.08, 0.60, 0.10, 0.45);
-    draw_view(*pls, {1, 2, "Body plan (from ahead)", "y (m)", "z (m)"}, wetted, lid, lo, hi, 0.68, 0.97, 0.10, 0.45);
-    // Title and legend.
+    draw_view(*pls, {0, 1, "Plan view (from above)", "x (m)", "y (m)"}, wetted, lid, lo, hi, 0.07, 0.97, 0.54, 0.88);
+    draw_view(*pls, {0, 2, "Profile (from port)", "x (m)", "z (m)"}, wetted, lid, lo, hi, 0.09, 0.62, 0.12, 0.44);
+    draw_view(*pls, {1, 2, "Body plan (from ahead)", "y (m)", "z (m)"}, wetted, lid, lo, hi, 0.72, 0.97, 0.12, 0.44);
+    // Title and legend, in page coordinates.
     pls->vpor(0.0, 1.0, 0.0, 1.0);
     pls->wind(0.0, 1.0, 0.0, 1.0);
     pls->col0(1);
-    pls->schr(0, 1.5);
-    pls->ptex(0.5, 0.965, 1.0, 0.0, 0.5, title.c_str());
-    pls->schr(0, 1.0);
-    pls->col0(9);
-    pls->ptex(0.60, 0.03, 1.0, 0.0, 1.0, "#(229) wetted panels");
-    if (!lid.empty()) {
-      pls->col0(8);
-      pls->ptex(0.64, 0.03, 1.0, 0.0, 0.0, "#(229) lid panels");
-    }
+    pls->schr(0, 1.1);
+    pls->ptex(0.5, 0.955, 1.0, 0.0, 0.5, title.c_str());
+    pls->schr(0, 0.75);
+    auto legend_entry = [&](PLFLT x, int colour, const char* text) {
+      const PLFLT lx[2] = {x, x + 0.04}, ly[2] = {0.035, 0.035};
+      pls->col0(colour);
+      pls->width(2.0);
+      pls->line(2, lx, ly);
+      pls->width(1.0);
+      pls->col0(1);
+      pls->ptex(x + 0.05, 0.035, 1.0, 0.0, 0.0, text);
+    };
+    legend_entry(0.30, 9, "wetted panels");
+    if (!lid.empty()) legend_entry(0.55, 8, "lid (interior free-surface) panels");
   }
   plsexit(nullptr);
 }

@@ -121,7 +121,9 @@ std::optional<Vec3> Section::optional_vec3(const std::string& key) {
   const toml::node* n = get(key);
   if (!n) return std::nullopt;
   const toml::array* a = n->as_array();
-  if (!a || a->size() != 3) fail(key, "must be an array of three numbers [x, y, z], found " + type_name(*n));
+  if (!a || a->size() != 3)
+    fail(key, "must be an array of three numbers [x, y, z], found " +
+                  (a ? "an array of " + std::to_string(a->size()) : type_name(*n)));
   Vec3 v;
   for (int i = 0; i < 3; ++i) {
     const toml::node& e = *a->get(i);
@@ -174,7 +176,9 @@ void Section::finish() const {
     if (known_.count(k)) continue;
     std::string valid;
     for (const auto& v : known_) valid += (valid.empty() ? "" : ", ") + v;
-    throw InputError("unknown key " + qualified(k) + "; valid keys: " + valid, location(node));
+    const auto& at = key.source().begin;
+    throw InputError("unknown key " + qualified(k) + "; valid keys: " + valid,
+                     at ? SourceLocation{file_, static_cast<int>(at.line), static_cast<int>(at.column)} : location(node));
   }
 }
 

@@ -1,0 +1,109 @@
+// The `seaload` command: exit status, --help on every subcommand, messages and outputs.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "seaload/core/files.hpp"
+#include "seaload/core/types.hpp"
+#include "test_util.hpp"
+
+namespace {
+
+struct Result {
+  int status;
+  std::string out;
+};
+
+// Runs seaload with `args`; stdout in out, stderr in err_file when given.
+Result run_seaload(const std::string& args, const std::string& err_file = "/dev/null") {
+  const std::string cmd = std::string(SEALOAD_BINARY) + " " + args + " 2>" + err_file + " </dev/null";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
+  const int status = pclose(p);
+  return {WEXITSTATUS(status), out};
+}
+
+}  // namespace
+
+using seaload::read_file;
+
+TEST(Cli, VersionAndHelpOnEverySubcommand) {
+  EXPECT_EQ(run_seaload("--version").status, 0);
+  EXPECT_NE(run_seaload("--version").out.find("seaload 0."), std::string::npos);
+  for (const char* sub : {"", "mesh", "mesh generate", "mesh generate sphere", "mesh generate cylinder",
+                          "mesh generate box", "mesh generate swath", "mesh info", "mesh convert", "hydrostatics", "run"}) {
+    const Result r = run_seaload(std::string(sub) + " --help");
+    EXPECT_EQ(r.status, 0) << sub;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub;
+  }
+  EXPECT_EQ(run_seaload("").status, 2);  // a subcommand is required
+  EXPECT_EQ(run_seaload("frobnicate").status, 2);
+}
+
+TEST(Cli, GenerateInfoHydrostaticsConvert) {
+  seaload::test::TempDir dir;
+  const std::string gdf = (dir / "hemi.gdf").string();
+  ASSERT_EQ(run_seaload("mesh generate sphere --radius 2 --panels 2000 --symmetry half -o " + gdf).status, 0);
+  const Result info = run_seaload("mesh info --json " + gdf);
+  ASSERT_EQ(info.status, 0);
+  const auto j = nlohmann::json::parse(info.out);
+  EXPECT_EQ(j["symmetry"]["stored_half"], true);
+  EXPECT_EQ(j["watertight"], true);
+  EXPECT_NEAR(j["volume"].get<double>() / (16 * seaload::pi / 3), 1.0, 5e-3);
+  EXPECT_EQ(j["restoring_matrix"].size(), 6u);
+  EXPECT_NEAR(j["waterplane_area"].get<double>() / (4 * seaload::pi), 1.0, 5e-3);
+  for (const char* key : {"panels", "centre_of_buoyancy", "waterplane_centroid", "bounding_box", "aspect_ratio", "panel_area"})
+    EXPECT_TRUE(j.contains(key)) << key;
+
+  const Result hs = run_seaload("hydrostatics --json --cog 0,0,-0.5 " + gdf);
+  ASSERT_EQ(hs.status, 0);
+  const auto h = nlohmann::json::parse(hs.out);
+  // GM = zB + BM - zG with zB = -3a/8, BM = (pi a^4/4)/(2 pi a^3/3) = 3a/8: GM = 0.5 m.
+  EXPECT_NEAR(h["gm_transverse"].get<double>(), 0.5, 0.01);
+  EXPECT_NEAR(h["mass"].get<double>(), 1025 * h["volume"].get<double>(), 1e-6);
+
+  const std::string full = (dir / "full.dat").string(), stl = (dir / "full.stl").string();
+  ASSERT_EQ(run_seaload("mesh convert --expand-symmetry " + gdf + " " + full).status, 0);
+  const auto j2 = nlohmann::json::parse(run_seaload("mesh info --json " + full).out);
+  EXPECT_EQ(j2["panels"].get<int>(), 2 * j["panels"].get<int>());
+  EXPECT_EQ(j2["symmetry"]["stored_half"], false);
+  EXPECT_EQ(j2["symmetry"]["about_y0"], true);  // found again on the full mesh
+  EXPECT_EQ(j2["symmetry"]["about_x0"], true);
+  ASSERT_EQ(run_seaload("mesh convert --binary " + full + " " + stl).status, 0);
+  const auto j3 = nlohmann::json::parse(run_seaload("mesh info --json " + stl).out);
+  EXPECT_NEAR(j3["volume"].get<double>(), j["volume"].get<double>(), 1e-5);
+}
+
+TEST(Cli, BadInputExitsWithTwoAndWritesNothing) {
+  seaload::test::TempDir dir;
+  seaload::test::write_text(dir / "cut.gdf", "x\n1 9.81\n0 0\n3\n0 0 -1\n1 0 -1\n");
+  const std::string err = (dir / "err.txt").string();
+  const Result r = run_seaload("mesh convert " + (dir / "cut.gdf").string() + " " + (dir / "out.stl").string(), err);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(read_file(err).find("cut.gdf:6: the panel list is truncated"), std::string::npos) << read_file(err);
+  EXPECT_FALSE(std::filesystem::exists(dir / "out.stl"));
+  EXPECT_EQ(run_seaload("mesh generate box --draft -1 -o " + (dir / "b.gdf").string(), err).status, 2);
+  EXPECT_NE(read_file(err).find("box draft must be a positive length"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(dir / "b.gdf"));
+  EXPECT_EQ(run_seaload("hydrostatics " + (dir / "cut.gdf").string() + " --cog 0,0", err).status, 2);
+  seaload::test::write_text(dir / "s.toml", "seaload_study = 1\nname = \"x\"\n[vessel]\nmesh = \"none.gdf\"\n");
+  EXPECT_EQ(run_seaload("run -o " + (dir / "rep").string() + " " + (dir / "s.toml").string(), err).status, 2);
+  EXPECT_NE(read_file(err).find("s.toml:4:8"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(dir / "rep"));
+}
+
+TEST(Cli, RunWritesTheReportAndIsQuietWhenAsked) {
+  seaload::test::TempDir dir;
+  seaload::test::write_text(dir / "s.toml", "seaload_study = 1\nname = \"box\"\n[vessel]\n[vessel.generator]\nshape = \"box\"\npanels = 300\n");
+  const std::string err = (dir / "err.txt").string();
+  const Result r = run_seaload("run --quiet -o " + (dir / "rep").string() + " " + (dir / "s.toml").string(), err);
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.out.find("index.html"), std::string::npos);
+  EXPECT_EQ(read_file(err), "");
+  EXPECT_TRUE(std::filesystem::exists(dir / "rep" / "summary.json"));
+}
