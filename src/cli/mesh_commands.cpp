@@ -90,8 +90,10 @@ void add_generate(CLI::App* mesh) {
   auto sw_o = std::make_shared<GenerateOptions>();
   auto* swath = gen->add_subcommand("swath", "Twin-hull SWATH (defaults: SWATH-B, Keane et al. 1991)");
   swath->add_option("--hull-length", sw->hull_length, "Lower-hull length, m")->capture_default_str();
-  swath->add_option("--hull-diameter", sw->hull_diameter, "Lower-hull diameter, m (0: from --displacement)")->capture_default_str();
-  swath->add_option("--displacement", sw->target_displacement, "Target displaced volume, m^3")->capture_default_str();
+  auto* diameter = swath->add_option("--hull-diameter", sw->hull_diameter, "Lower-hull diameter, m (default: from --displacement)");
+  swath->add_option("--displacement", sw->target_displacement, "Target displaced volume, m^3")
+      ->capture_default_str()
+      ->excludes(diameter);
   swath->add_option("--nose-length", sw->nose_length, "Nose taper length, m")->capture_default_str();
   swath->add_option("--tail-length", sw->tail_length, "Tail taper length, m")->capture_default_str();
   swath->add_option("--nose-shape", sw->nose_shape, "ellipsoidal | parabolic | conical")->capture_default_str();
@@ -122,12 +124,9 @@ void add_info(CLI::App* mesh) {
   info->add_flag("--json", *json, "JSON on stdout");
   info->callback([=] {
     Mesh m = read_mesh_file(*file, {false, false});
-    require_valid_panels(m, *file);
-    merge_duplicate_vertices(m);
-    clip_at_waterline(m);
-    if (m.faces.empty()) throw InputError("no panel lies below the free surface z = 0", {*file});
-    const int flipped = orient_normals(m);
-    const auto holes = open_edges(m);
+    const PreparationReport prep = prepare_wetted_mesh(m, *file, false);  // report holes, do not fail on them
+    const int flipped = prep.normals_flipped;
+    const auto& holes = prep.open_edges;
     const MeshQuality q = mesh_quality(m);
     const BoundingBox box = bounding_box(m);
     const Symmetry sym = detect_symmetry(m);
@@ -139,6 +138,7 @@ void add_info(CLI::App* mesh) {
     j["symmetry"] = {{"about_x0", sym.about_x0}, {"about_y0", sym.about_y0}, {"stored_half", m.symmetry.any()}};
     j["watertight"] = holes.empty();
     j["open_edges"] = holes.size();
+    if (!holes.empty()) j["first_open_edge"] = {to_json(holes[0].a), to_json(holes[0].b)};
     j["normals_flipped"] = flipped;
     j["normals"] = flipped == 0 ? "into the fluid" : "fixed: " + std::to_string(flipped) + " pointed into the body";
     if (*json) {

@@ -415,7 +415,7 @@ MeshQuality mesh_quality(const Mesh& m) {
   return q;
 }
 
-PreparationReport prepare_wetted_mesh(Mesh& m, const std::string& source) {
+PreparationReport prepare_wetted_mesh(Mesh& m, const std::string& source, bool require_closed) {
   PreparationReport report;
   require_valid_panels(m, source);
   merge_duplicate_vertices(m);
@@ -425,7 +425,8 @@ PreparationReport prepare_wetted_mesh(Mesh& m, const std::string& source) {
   if (report.normals_flipped > 0)
     log_warning(source + ": " + std::to_string(report.normals_flipped) + " of " + std::to_string(m.faces.size()) +
                 " panel normals pointed into the body; they were flipped to point into the fluid");
-  require_watertight(m, source);
+  if (require_closed) require_watertight(m, source);
+  report.open_edges = open_edges(m);
   return report;
 }
 

@@ -143,9 +143,10 @@ std::vector<Row> hydrostatics_rows(const Hydrostatics& h, const std::optional<St
     rows.push_back({"mass_imbalance", s->mass_imbalance, "-"});
   }
   const Mat6& C = s ? s->restoring : h.buoyancy_restoring;
+  const Real negligible = 1e-12 * C.cwiseAbs().maxCoeff();  // round-off of coefficients that vanish by symmetry
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 6; ++j) {
-      if (C(i, j) == 0) continue;
+      if (std::abs(C(i, j)) <= negligible) continue;
       const bool rot_i = i >= 3, rot_j = j >= 3;
       const std::string unit = rot_i && rot_j ? "N m/rad" : (rot_i || rot_j) ? "N/rad" : "N/m";
       rows.push_back({"C" + std::to_string(i + 1) + std::to_string(j + 1), C(i, j), unit});

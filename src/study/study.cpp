@@ -1,6 +1,7 @@
 #include "seaload/study/study.hpp"
 
 #include "seaload/core/errors.hpp"
+#include "seaload/core/version.hpp"
 #include "study/schema.hpp"
 
 namespace fs = std::filesystem;
@@ -22,8 +23,9 @@ MassItem read_mass_item(Section& s) {
   MassItem it;
   it.name = s.string_or("name", s.name());
   it.mass = s.number("mass", Range::positive());
-  it.position = s.optional_vec3("position").value_or(Vec3::Zero());
-  if (!s.has("position")) throw InputError("missing required key 'position' in [" + s.name() + "]", s.where());
+  const auto position = s.optional_vec3("position");
+  if (!position) throw InputError("missing required key 'position' in [" + s.name() + "] ([x, y, z] in m)", s.where());
+  it.position = *position;
   const auto radii = s.optional_vec3("radii_of_gyration");
   const auto inertia = s.optional_mat3("inertia");
   if (radii && inertia) s.fail("inertia", "and 'radii_of_gyration' cannot both be given");
@@ -147,10 +149,10 @@ Study load_study(const fs::path& file) {
   st.file = fs::absolute(file);
   const fs::path base = st.file.parent_path();
   Section top(root, "", source);
-  const auto version = top.optional_integer("seaload_study");
-  if (!version) throw InputError("missing 'seaload_study = " + std::to_string(study_schema_version) + "' (the schema version)", {source, 1, 1});
-  if (*version != study_schema_version)
-    top.fail("seaload_study", "is " + std::to_string(*version) + ", this seaload reads version " + std::to_string(study_schema_version));
+  const auto schema = top.optional_integer("seaload_study");
+  if (!schema) throw InputError("missing 'seaload_study = " + std::to_string(study_schema_version) + "' (the schema version)", {source, 1, 1});
+  if (*schema != study_schema_version)
+    top.fail("seaload_study", "is " + std::to_string(*schema) + ", this seaload reads version " + std::to_string(study_schema_version));
   const auto name = top.optional_string("name");
   if (!name || name->empty()) throw InputError("missing required key 'name' (names the report folder)", {source, 1, 1});
   if (name->find_first_of("/\\") != std::string::npos || *name == "." || *name == "..")
@@ -158,10 +160,10 @@ Study load_study(const fs::path& file) {
   st.name = *name;
   st.description = top.string_or("description", "");
   for (const auto& s : future_sections)
-    if (top.has(s)) throw InputError("section [" + s + "] is not supported yet by seaload " + std::string("0.1"), top.where(s));
+    if (top.has(s)) throw InputError("section [" + s + "] is not supported yet by seaload " + std::string(version()), top.where(s));
   for (const auto& s : future_sections) top.accept(s);
   nlohmann::json& settings = st.settings;
-  settings["seaload_study"] = *version;
+  settings["seaload_study"] = *schema;
   settings["name"] = st.name;
   settings["description"] = st.description;
 

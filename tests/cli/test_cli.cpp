@@ -97,6 +97,41 @@ TEST(Cli, BadInputExitsWithTwoAndWritesNothing) {
   EXPECT_FALSE(std::filesystem::exists(dir / "rep"));
 }
 
+TEST(Cli, EachBadMeshIsRefusedWithItsMessageAndNoOutput) {
+  seaload::test::TempDir dir;
+  const std::string header = "x\n1 9.81\n0 0\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"nan.gdf", header + "1\n0 0 -1\n1 nan -1\n1 1 -1\n0 1 -1\n"},
+      {"index.dat", "2 0\n1 0 0 -1\n2 1 0 -1\n3 1 1 -1\n0 0. 0. 0.\n1 2 3 7\n0 0 0 0\n"},
+      {"flat.stl", "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 -1\nvertex 1 1 -1\nvertex 2 2 -1\nendloop\nendfacet\nendsolid t\n"},
+      {"open.gdf", header + "1\n0 0 -1\n0 1 -1\n1 1 -1\n1 0 -1\n"},  // a lone deck panel: all edges open
+  };
+  const std::string err = (dir / "err.txt").string();
+  for (const auto& [name, text] : cases) {
+    seaload::test::write_text(dir / name, text);
+    const std::string out = (dir / (name + ".vtk")).string();
+    EXPECT_EQ(run_seaload("mesh convert " + (dir / name).string() + " " + out, err).status, 2) << name;
+    EXPECT_NE(read_file(err).find(name + ":"), std::string::npos) << read_file(err);
+    EXPECT_FALSE(std::filesystem::exists(out)) << name;
+  }
+  // Inward normals are fixed, with a warning, and the mesh is written.
+  seaload::test::write_text(dir / "inward.gdf", header + "5\n"
+      "0 0 -1\n1 0 -1\n1 1 -1\n0 1 -1\n"   // bottom, normal +z: into the box
+      "0 0 -1\n0 0 0\n1 0 0\n1 0 -1\n"     // y = 0 side, normal +y: inward
+      "1 1 -1\n1 1 0\n0 1 0\n0 1 -1\n"     // y = 1 side, normal -y: inward
+      "0 1 -1\n0 1 0\n0 0 0\n0 0 -1\n"     // x = 0 side, normal +x: inward
+      "1 0 -1\n1 0 0\n1 1 0\n1 1 -1\n");  // x = 1 side, normal -x: inward
+  EXPECT_EQ(run_seaload("mesh convert " + (dir / "inward.gdf").string() + " " + (dir / "fixed.gdf").string(), err).status, 0);
+  EXPECT_NE(read_file(err).find("5 of 5 panel normals pointed into the body"), std::string::npos) << read_file(err);
+  const auto j = nlohmann::json::parse(run_seaload("mesh info --json " + (dir / "fixed.gdf").string()).out);
+  EXPECT_EQ(j["normals_flipped"], 0);
+  EXPECT_NEAR(j["volume"].get<double>(), 1.0, 1e-12);
+  // mesh info reports a hole instead of failing.
+  const auto open = nlohmann::json::parse(run_seaload("mesh info --json " + (dir / "open.gdf").string()).out);
+  EXPECT_EQ(open["watertight"], false);
+  EXPECT_EQ(open["open_edges"], 4);
+}
+
 TEST(Cli, RunWritesTheReportAndIsQuietWhenAsked) {
   seaload::test::TempDir dir;
   seaload::test::write_text(dir / "s.toml", "seaload_study = 1\nname = \"box\"\n[vessel]\n[vessel.generator]\nshape = \"box\"\npanels = 300\n");

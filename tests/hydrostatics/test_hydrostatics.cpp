@@ -7,6 +7,7 @@
 #include "seaload/hydrostatics/hydrostatics.hpp"
 #include "seaload/mesh/generators.hpp"
 #include "seaload/mesh/operations.hpp"
+#include "mesh_fixtures.hpp"
 
 using namespace seaload;
 
@@ -96,13 +97,7 @@ TEST(Hydrostatics, VerticalCylinder) {
 }
 
 TEST(Hydrostatics, BoxIsExactAndRestoringMatrixFollowsTheReferencePoint) {
-  BoxParameters p;
-  p.length = 4;
-  p.beam = 2;
-  p.draft = 1;
-  MeshDensity d;
-  d.panel_size = 0.5;
-  const Mesh m = generate_box(p, d);
+  const Mesh m = test::box_mesh(4, 2, 1, 0.5);
   HydrostaticsOptions o;
   o.reference_point = Vec3(1.0, 0.5, -0.2);
   const Hydrostatics h = compute_hydrostatics(m, o);

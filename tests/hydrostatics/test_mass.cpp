@@ -2,6 +2,7 @@
 
 #include "seaload/hydrostatics/mass.hpp"
 #include "seaload/mesh/generators.hpp"
+#include "mesh_fixtures.hpp"
 #include "test_util.hpp"
 
 using namespace seaload;
@@ -37,13 +38,7 @@ TEST(Mass, RigidBodyMassMatrixAboutAnotherPoint) {
 }
 
 TEST(Stability, RestoringIsRhoGVTimesGmAndMetacentricHeights) {
-  BoxParameters p;
-  p.length = 4;
-  p.beam = 2;
-  p.draft = 1;
-  MeshDensity d;
-  d.panel_size = 0.25;
-  const Mesh mesh = generate_box(p, d);
+  const Mesh mesh = test::box_mesh(4, 2, 1, 0.25);
   HydrostaticsOptions o;
   o.reference_point = Vec3(0, 0, 0.2);  // at the CoG
   const Hydrostatics h = compute_hydrostatics(mesh, o);

@@ -6,6 +6,7 @@
 #include "seaload/mesh/generators.hpp"
 #include "seaload/mesh/io.hpp"
 #include "seaload/mesh/operations.hpp"
+#include "mesh_fixtures.hpp"
 #include "test_util.hpp"
 
 using namespace seaload;
@@ -47,13 +48,7 @@ TEST(BadMeshInput, StlWithZeroAreaTriangle) {
 }
 
 TEST(BadMeshInput, InwardNormalsAreFlippedWithAWarning) {
-  BoxParameters p;
-  p.length = 4;
-  p.beam = 2;
-  p.draft = 1;
-  MeshDensity d;
-  d.panel_size = 0.5;
-  Mesh inward = generate_box(p, d);
+  Mesh inward = test::box_mesh(4, 2, 1, 0.5);
   for (Face& f : inward.faces) f = {f[3], f[2], f[1], f[0]};
   std::stringstream s;
   write_gdf(inward, s);
@@ -69,10 +64,7 @@ TEST(BadMeshInput, InwardNormalsAreFlippedWithAWarning) {
 }
 
 TEST(BadMeshInput, OpenWettedSurfaceNamesTheHole) {
-  BoxParameters p;
-  MeshDensity d;
-  d.panel_size = 0.5;
-  Mesh m = generate_box(p, d);
+  Mesh m = test::box_mesh(1, 1, 1, 0.5);
   // Remove one bottom panel (all its corners at z = -1).
   for (size_t i = 0; i < m.faces.size(); ++i)
     if (panel_geometry(m, m.faces[i]).centroid.z() < -0.99) {

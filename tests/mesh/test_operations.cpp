@@ -3,6 +3,7 @@
 #include "seaload/hydrostatics/hydrostatics.hpp"
 #include "seaload/mesh/generators.hpp"
 #include "seaload/mesh/operations.hpp"
+#include "mesh_fixtures.hpp"
 #include "test_util.hpp"
 
 using namespace seaload;
@@ -40,13 +41,7 @@ TEST(Merging, DuplicateVerticesAreMergedAndDegeneratePanelsDropped) {
 }
 
 TEST(Symmetry, DetectedKeptAndExpanded) {
-  BoxParameters p;
-  p.length = 6;
-  p.beam = 2;
-  p.draft = 1.5;
-  MeshDensity d;
-  d.panel_size = 0.4;
-  const Mesh full = generate_box(p, d);
+  const Mesh full = test::box_mesh(6, 2, 1.5, 0.4);
   const Symmetry s = detect_symmetry(full);
   EXPECT_TRUE(s.about_x0);
   EXPECT_TRUE(s.about_y0);
@@ -68,10 +63,7 @@ TEST(Symmetry, DetectedKeptAndExpanded) {
 
 TEST(Orientation, ConsistentAndOutwardPerConnectedPart) {
   // Two separate boxes with a few panels flipped in each: both parts end up pointing out.
-  BoxParameters p;
-  MeshDensity d;
-  d.panel_size = 0.5;
-  Mesh a = generate_box(p, d);
+  const Mesh a = test::box_mesh(1, 1, 1, 0.5);
   Mesh m = a;
   const int nv = static_cast<int>(a.vertices.size());
   for (const Vec3& v : a.vertices) m.vertices.push_back(v + Vec3(5, 0, 0));

@@ -57,12 +57,13 @@ struct MeshQuality {
 MeshQuality mesh_quality(const Mesh& mesh);
 
 // The whole preparation a mesh read from a file goes through: validity, merging, clipping,
-// orientation (a warning when normals were flipped), watertightness. `source` names the file in
-// messages.
+// orientation (a warning when normals were flipped) and, when `require_closed`, watertightness.
+// `source` names the file in messages.
 struct PreparationReport {
   int panels_clipped = 0;   // split at, removed above, or moved to the lid from the waterline
   int normals_flipped = 0;  // panels whose normals pointed into the body
+  std::vector<OpenEdge> open_edges;
 };
-PreparationReport prepare_wetted_mesh(Mesh& mesh, const std::string& source);
+PreparationReport prepare_wetted_mesh(Mesh& mesh, const std::string& source, bool require_closed = true);
 
 }  // namespace seaload
