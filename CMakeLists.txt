@@ -21,6 +21,7 @@ find_package(CLI11 QUIET)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++ plplot)
 pkg_check_modules(CRYPTO REQUIRED IMPORTED_TARGET libcrypto)
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt_cxx)
 
 # Warnings apply to our code only.
 set(SEALOAD_WARNINGS -Wall -Wextra -Wpedantic)
@@ -45,7 +46,7 @@ function(seaload_module name)
 endfunction()
 
 seaload_module(core
-  SOURCES src/core/errors.cpp src/core/files.cpp src/core/progress.cpp src/core/parse.cpp
+  SOURCES src/core/errors.cpp src/core/files.cpp src/core/progress.cpp src/core/parse.cpp src/core/numerics.cpp
           ${CMAKE_BINARY_DIR}/generated/version_info.cpp
   DEPS Eigen3::Eigen fmt::fmt spdlog::spdlog PkgConfig::CRYPTO)
 add_dependencies(seaload_core seaload_version_info)
@@ -57,14 +58,22 @@ seaload_module(mesh
 seaload_module(hydrostatics
   SOURCES src/hydrostatics/hydrostatics.cpp src/hydrostatics/mass.cpp
   DEPS seaload_mesh)
+seaload_module(environment
+  SOURCES src/environment/spectrum.cpp src/environment/spreading.cpp src/environment/scatter.cpp
+          src/environment/joint_model.cpp src/environment/contour.cpp src/environment/optimize.cpp
+  DEPS seaload_core PkgConfig::NLOPT PkgConfig::TOMLPP)
+seaload_module(stats
+  SOURCES src/stats/transfer_function.cpp src/stats/short_term.cpp src/stats/long_term.cpp
+  DEPS seaload_environment)
 seaload_module(report
   SOURCES src/report/plot.cpp src/report/report_dir.cpp
   DEPS seaload_core PkgConfig::PLPLOT)
 seaload_module(study
   SOURCES src/study/study.cpp src/study/schema.cpp src/study/runner.cpp
-  DEPS seaload_hydrostatics seaload_mesh seaload_report PkgConfig::TOMLPP nlohmann_json::nlohmann_json)
+  DEPS seaload_hydrostatics seaload_mesh seaload_stats seaload_report PkgConfig::TOMLPP nlohmann_json::nlohmann_json)
 
-add_executable(seaload src/cli/main.cpp src/cli/mesh_commands.cpp src/cli/hydrostatics_command.cpp src/cli/run_command.cpp)
+add_executable(seaload src/cli/main.cpp src/cli/mesh_commands.cpp src/cli/hydrostatics_command.cpp src/cli/run_command.cpp
+                       src/cli/environment_commands.cpp src/cli/longterm_command.cpp)
 target_include_directories(seaload PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_compile_options(seaload PRIVATE ${SEALOAD_WARNINGS})
 target_link_libraries(seaload PRIVATE seaload_study nlohmann_json::nlohmann_json)

@@ -19,7 +19,12 @@ seaload_test(test_mesh SOURCES mesh/test_geometry.cpp mesh/test_io.cpp mesh/test
              DEPS seaload_hydrostatics)
 seaload_test(test_hydrostatics SOURCES hydrostatics/test_hydrostatics.cpp hydrostatics/test_mass.cpp
              DEPS seaload_hydrostatics)
-seaload_test(test_core SOURCES core/test_files.cpp DEPS seaload_core)
+seaload_test(test_core SOURCES core/test_files.cpp core/test_numerics.cpp DEPS seaload_core)
+seaload_test(test_environment SOURCES environment/test_spectrum.cpp environment/test_spreading.cpp
+                                      environment/test_scatter.cpp environment/test_contour.cpp environment/test_fit.cpp
+             DEPS seaload_environment)
+seaload_test(test_stats SOURCES stats/test_short_term.cpp stats/test_response.cpp stats/test_long_term.cpp
+             DEPS seaload_stats)
 seaload_test(test_study SOURCES study/test_study.cpp study/test_run.cpp DEPS seaload_study)
 add_dependencies(test_study seaload)
 seaload_test(test_cli SOURCES cli/test_cli.cpp DEPS seaload_core)

@@ -7,4 +7,6 @@ namespace seaload::cli {
 void add_mesh_commands(CLI::App& app);
 void add_hydrostatics_command(CLI::App& app);
 void add_run_command(CLI::App& app);
+void add_environment_commands(CLI::App& app);  // spectrum, contour, fit
+void add_longterm_command(CLI::App& app);
 }  // namespace seaload::cli

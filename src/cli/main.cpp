@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   seaload::cli::add_mesh_commands(app);
   seaload::cli::add_hydrostatics_command(app);
+  seaload::cli::add_environment_commands(app);
+  seaload::cli::add_longterm_command(app);
   seaload::cli::add_run_command(app);
   try {
     app.parse(argc, argv);

@@ -1,0 +1,82 @@
+// Long-term statistics of a response over a scatter diagram with heading and speed probabilities.
+//
+// Per-cycle exceedance (the "all cycles" long-term distribution):
+//   Q(x) = sum_i p_i nu_i exp(-x^2 / 2 m0_i) / sum_i p_i nu_i,   nu_i = sqrt(m2_i / m0_i) / 2 pi
+// and the sea-state-grouped form: the probability that the largest response in one sea state of
+// duration D exceeds x, sum_i p_i (1 - exp(-nu_i D exp(-x^2 / 2 m0_i))).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "seaload/environment/scatter.hpp"
+#include "seaload/stats/transfer_function.hpp"
+
+namespace seaload {
+
+// One combination of sea state, heading and speed with its probability and response moments.
+struct LongTermCase {
+  Real probability = 0;
+  Real m0 = 0, m2 = 0;
+  Real hs = 0, period = 0, heading_deg = 0, speed_kn = 0;
+  Real upcrossing_rate() const;  // nu = sqrt(m2/m0) / 2 pi, 1/s
+};
+
+struct WeightedValue {
+  Real value = 0;        // heading in deg or speed in kn
+  Real probability = 0;
+};
+
+enum class SpectrumFamily { issc, jonswap };
+SpectrumFamily spectrum_family_from_string(const std::string& s);  // issc | jonswap
+
+struct LongTermSetup {
+  SpectrumFamily spectrum = SpectrumFamily::issc;
+  Real jonswap_gamma = 3.3;  // <= 0: the DNV default
+  std::vector<WeightedValue> headings;  // probabilities sum to 1
+  std::vector<WeightedValue> speeds;
+  std::vector<SpreadingDirection> spreading{{0.0, 1.0}};
+  Real gravity = default_gravity;
+};
+// Headings 0, 30, ..., 330 deg, equally likely.
+std::vector<WeightedValue> uniform_headings(int count = 12);
+
+// Every (sea state, heading, speed) combination with a non-zero probability; the wave spectrum of a
+// sea state comes from its Hs and the scatter diagram's period.
+std::vector<LongTermCase> long_term_cases(const TransferFunction& tf, const ScatterDiagram& scatter, const LongTermSetup& setup);
+
+struct Contribution {
+  std::string what;  // "Hs 5.5 m, Tz 9.5 s" / "heading 180 deg" / "speed 10 kn"
+  Real fraction = 0; // share of the exceedances of the design value
+};
+
+class LongTermStatistics {
+ public:
+  LongTermStatistics(std::vector<LongTermCase> cases, Real duration_hours);
+  Real exceedance_per_cycle(Real x) const;   // Q(x)
+  Real mean_upcrossing_rate() const;         // sum p nu, 1/s
+  Real cycles(Real years) const;             // response cycles in a number of years
+  Real value_at_probability(Real q) const;   // x with Q(x) = q
+  Real value_for_return_period(Real years) const;  // Q(x) = 1 / cycles(years)
+  // Sea-state grouped: one sea state in the return period's number of sea states exceeds x.
+  Real sea_state_exceedance(Real x) const;
+  Real sea_state_grouped_value(Real years) const;
+  // Two-parameter Weibull Q(x) = exp(-(x/scale)^shape) fitted to Q between 1e-2 and 1e-9.
+  struct WeibullFit {
+    Real shape = 0, scale = 0, max_log_error = 0;
+  };
+  WeibullFit weibull_fit() const;
+  // Shares of the exceedances of x, by sea state (largest first, at most `top`), heading and speed.
+  std::vector<Contribution> dominant_sea_states(Real x, int top = 5) const;
+  std::vector<Contribution> by_heading(Real x) const;
+  std::vector<Contribution> by_speed(Real x) const;
+  const std::vector<LongTermCase>& cases() const { return cases_; }
+  Real duration_hours() const { return duration_h_; }
+
+ private:
+  std::vector<Contribution> grouped(Real x, const std::function<std::string(const LongTermCase&)>& key) const;
+  std::vector<LongTermCase> cases_;
+  Real duration_h_;
+  Real rate_ = 0;
+};
+
+}  // namespace seaload

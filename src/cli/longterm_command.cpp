@@ -1,0 +1,112 @@
+// seaload longterm --rao RAO.csv --scatter FILE [...]
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "cli/commands.hpp"
+#include "cli/output.hpp"
+#include "seaload/core/errors.hpp"
+#include "seaload/stats/long_term.hpp"
+#include "seaload/study/results_json.hpp"
+
+namespace seaload::cli {
+
+namespace {
+
+// CSV "NAME,probability" rows (header given), probabilities summing to 1.
+std::vector<WeightedValue> read_weights(const std::string& file, const std::string& header) {
+  std::ifstream in(file);
+  if (!in) throw InputError("cannot open '" + file + "'");
+  std::vector<WeightedValue> out;
+  std::string line;
+  int n = 0;
+  bool seen_header = false;
+  Real total = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    if (!seen_header) {
+      if (line != header) throw InputError("expected the header '" + header + "', found '" + line + "'", {file, n});
+      seen_header = true;
+      continue;
+    }
+    std::stringstream ss(line);
+    Real v = 0, p = 0;
+    char comma = 0;
+    std::string rest;
+    if (!(ss >> v >> comma >> p) || comma != ',' || (ss >> rest)) throw InputError("expected two numbers, found '" + line + "'", {file, n});
+    if (p < 0) throw InputError("a probability must be >= 0", {file, n});
+    out.push_back({v, p});
+    total += p;
+  }
+  if (out.empty()) throw InputError("no rows after the header '" + header + "'", {file});
+  if (std::abs(total - 1) > 1e-6) throw InputError("the probabilities sum to " + std::to_string(total) + ", not 1", {file});
+  return out;
+}
+
+}  // namespace
+
+void add_longterm_command(CLI::App& app) {
+  struct Options {
+    std::string rao, scatter, spectrum = "issc", headings = "uniform", speeds;
+    double gamma = 3.3, probability = 0, years = 0;
+    bool json = false;
+  };
+  auto o = std::make_shared<Options>();
+  auto* cmd = app.add_subcommand("longterm", "Long-term design value of a response over a scatter diagram");
+  cmd->add_option("--rao", o->rao, "RAO CSV: omega,heading_deg,speed_kn,amplitude,phase_deg")->required();
+  cmd->add_option("--scatter", o->scatter, "Scatter diagram CSV")->required();
+  cmd->add_option("--spectrum", o->spectrum, "issc | jonswap")->check(CLI::IsMember({"issc", "jonswap"}))->capture_default_str();
+  cmd->add_option("--gamma", o->gamma, "JONSWAP peak enhancement (0: DNV default)")->capture_default_str();
+  cmd->add_option("--headings", o->headings, "uniform (12 headings, 30 deg apart) or a CSV heading_deg,probability")->capture_default_str();
+  cmd->add_option("--speeds", o->speeds, "CSV speed_kn,probability (default: the RAO's speeds, equally likely)");
+  auto* p = cmd->add_option("--probability", o->probability, "Exceedance probability per cycle (default 1e-8)");
+  cmd->add_option("--return-period-years", o->years, "Return period, years")->excludes(p);
+  cmd->add_flag("--json", o->json, "JSON on stdout");
+  cmd->callback([o] {
+    const TransferFunction tf = read_transfer_function(o->rao);
+    const ScatterDiagram sd = read_scatter_diagram(o->scatter);
+    LongTermSetup setup;
+    setup.spectrum = spectrum_family_from_string(o->spectrum);
+    setup.jonswap_gamma = o->gamma;
+    setup.headings = o->headings == "uniform" ? uniform_headings() : read_weights(o->headings, "heading_deg,probability");
+    if (o->speeds.empty())
+      for (Real s : tf.speed_kn()) setup.speeds.push_back({s, 1.0 / tf.speed_kn().size()});
+    else
+      setup.speeds = read_weights(o->speeds, "speed_kn,probability");
+    const LongTermStatistics lt(long_term_cases(tf, sd, setup), sd.duration_hours);
+    Real q = o->probability > 0 ? o->probability : 1e-8;
+    if (o->probability < 0 || o->probability >= 1) throw InputError("--probability must be between 0 and 1");
+    if (o->years != 0) {
+      if (!(o->years * 8766 > sd.duration_hours))
+        throw InputError("--return-period-years must be longer than the sea-state duration (" + std::to_string(sd.duration_hours) + " h)");
+      q = 1 / lt.cycles(o->years);
+    }
+    const Real x = lt.value_at_probability(q);
+    const auto w = lt.weibull_fit();
+    auto shares = [](const std::vector<Contribution>& c) {
+      nlohmann::json a = nlohmann::json::array();
+      for (const auto& e : c) a.push_back({{"what", e.what}, {"fraction", e.fraction}});
+      return a;
+    };
+    nlohmann::json j = {{"response", tf.name()},
+                        {"design_value", x},
+                        {"probability", q},
+                        {"cycles", 1 / q},
+                        {"mean_upcrossing_rate", lt.mean_upcrossing_rate()},
+                        {"dominant_sea_states", shares(lt.dominant_sea_states(x))},
+                        {"by_heading", shares(lt.by_heading(x))},
+                        {"by_speed", shares(lt.by_speed(x))},
+                        {"weibull", {{"shape", w.shape}, {"scale", w.scale}}}};
+    if (o->years != 0) {
+      j["return_period_years"] = o->years;
+      j["sea_state_grouped_value"] = lt.sea_state_grouped_value(o->years);
+    }
+    if (o->json) std::cout << j.dump(2) << "\n";
+    else print_table(std::cout, "long-term " + tf.name(), j);
+  });
+}
+
+}  // namespace seaload::cli

@@ -1,0 +1,179 @@
+#include "seaload/stats/long_term.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "seaload/core/errors.hpp"
+#include "seaload/core/numerics.hpp"
+
+namespace seaload {
+
+namespace {
+constexpr Real seconds_per_year = 365.25 * 24 * 3600;
+
+std::string number(Real v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+}  // namespace
+
+Real LongTermCase::upcrossing_rate() const { return std::sqrt(m2 / m0) / (2 * pi); }
+
+SpectrumFamily spectrum_family_from_string(const std::string& s) {
+  if (s == "issc") return SpectrumFamily::issc;
+  if (s == "jonswap") return SpectrumFamily::jonswap;
+  throw InputError("spectrum must be issc or jonswap, found '" + s + "'");
+}
+
+std::vector<WeightedValue> uniform_headings(int count) {
+  std::vector<WeightedValue> h;
+  for (int i = 0; i < count; ++i) h.push_back({360.0 * i / count, 1.0 / count});
+  return h;
+}
+
+std::vector<LongTermCase> long_term_cases(const TransferFunction& tf, const ScatterDiagram& sd, const LongTermSetup& setup) {
+  auto total = [](const std::vector<WeightedValue>& v) {
+    Real t = 0;
+    for (const auto& x : v) {
+      if (x.probability < 0) throw InputError("probabilities must be >= 0");
+      t += x.probability;
+    }
+    return t;
+  };
+  if (std::abs(total(setup.headings) - 1) > 1e-6) throw InputError("heading probabilities must sum to 1");
+  if (std::abs(total(setup.speeds) - 1) > 1e-6) throw InputError("speed probabilities must sum to 1");
+  const ResponseQuadrature q(tf.omega());
+  // One kernel per (speed, heading): |H|^2 at the nodes, reused for every sea state.
+  std::vector<std::pair<const WeightedValue*, const WeightedValue*>> combos;
+  std::vector<ResponseKernel> kernels;
+  for (const auto& s : setup.speeds)
+    for (const auto& h : setup.headings) {
+      if (s.probability * h.probability == 0) continue;
+      combos.emplace_back(&s, &h);
+      kernels.emplace_back(tf, q, h.value, tf.speed_index(s.value), setup.spreading, setup.gravity);
+    }
+  std::vector<LongTermCase> cases;
+  for (int i = 0; i < sd.counts.rows(); ++i)
+    for (int j = 0; j < sd.counts.cols(); ++j) {
+      const Real p = sd.probability(i, j);
+      if (p == 0) continue;
+      const SpectrumPtr spectrum = setup.spectrum == SpectrumFamily::issc
+                                       ? issc_spectrum(sd.hs[i], sd.period[j], sd.period_kind)
+                                       : jonswap_spectrum(sd.hs[i], sd.period[j], sd.period_kind, setup.jonswap_gamma);
+      const std::vector<Real> S = spectrum_at_nodes(*spectrum, q);
+      for (size_t c = 0; c < combos.size(); ++c) {
+        const ResponseMoments m = kernels[c].moments(S);
+        if (!(m.m0 > 0) || !(m.m2 > 0)) continue;  // no response in this combination
+        cases.push_back({p * combos[c].first->probability * combos[c].second->probability, m.m0, m.m2, sd.hs[i],
+                         sd.period[j], combos[c].second->value, combos[c].first->value});
+      }
+    }
+  return cases;
+}
+
+LongTermStatistics::LongTermStatistics(std::vector<LongTermCase> cases, Real duration_hours)
+    : cases_(std::move(cases)), duration_h_(duration_hours) {
+  if (cases_.empty()) throw InputError("no sea state gives a response: nothing to do long-term statistics on");
+  if (!(duration_hours > 0)) throw InputError("the sea-state duration must be positive");
+  Real p = 0;
+  for (const auto& c : cases_) {
+    rate_ += c.probability * c.upcrossing_rate();
+    p += c.probability;
+  }
+  rate_ /= p;  // cases may omit combinations without response: rates per unit of the remaining time
+}
+
+Real LongTermStatistics::exceedance_per_cycle(Real x) const {
+  Real num = 0, den = 0;
+  for (const auto& c : cases_) {
+    const Real w = c.probability * c.upcrossing_rate();
+    num += w * std::exp(-x * x / (2 * c.m0));
+    den += w;
+  }
+  return num / den;
+}
+
+Real LongTermStatistics::mean_upcrossing_rate() const { return rate_; }
+Real LongTermStatistics::cycles(Real years) const { return rate_ * years * seconds_per_year; }
+
+Real LongTermStatistics::value_at_probability(Real q) const {
+  if (!(q > 0 && q < 1)) throw InputError("the exceedance probability must be between 0 and 1, found " + number(q));
+  Real hi = 0;
+  for (const auto& c : cases_) hi = std::max(hi, std::sqrt(c.m0));
+  hi *= std::sqrt(-2 * std::log(q)) + 1;  // Q(hi) <= exp(-hi^2 / 2 max m0) < q
+  return find_root([&](Real x) { return std::log(exceedance_per_cycle(x)) - std::log(q); }, 0.0, hi, 1e-12);
+}
+
+Real LongTermStatistics::value_for_return_period(Real years) const {
+  if (!(years * 8766 > duration_h_)) throw InputError("the return period must be longer than the sea-state duration");
+  return value_at_probability(1 / cycles(years));
+}
+
+Real LongTermStatistics::sea_state_exceedance(Real x) const {
+  Real s = 0, p = 0;
+  const Real D = duration_h_ * 3600;
+  for (const auto& c : cases_) {
+    s += c.probability * -std::expm1(-c.upcrossing_rate() * D * std::exp(-x * x / (2 * c.m0)));
+    p += c.probability;
+  }
+  return s / p;
+}
+
+Real LongTermStatistics::sea_state_grouped_value(Real years) const {
+  const Real sea_states = years * 8766 / duration_h_;
+  if (!(sea_states > 1)) throw InputError("the return period must be longer than the sea-state duration");
+  Real hi = 0;
+  for (const auto& c : cases_) hi = std::max(hi, std::sqrt(c.m0 * 2 * std::log(c.upcrossing_rate() * duration_h_ * 3600 * sea_states + 3)));
+  hi *= 1.5;
+  return find_root([&](Real x) { return std::log(sea_state_exceedance(x)) + std::log(sea_states); }, 0.0, hi, 1e-12);
+}
+
+LongTermStatistics::WeibullFit LongTermStatistics::weibull_fit() const {
+  // Least squares of ln(-ln Q) = k ln x - k ln scale over Q = 1e-2 ... 1e-9.
+  std::vector<Real> X, Y;
+  for (int e = 2; e <= 9; ++e) {
+    const Real q = std::pow(10.0, -e);
+    X.push_back(std::log(value_at_probability(q)));
+    Y.push_back(std::log(-std::log(q)));
+  }
+  const Real n = static_cast<Real>(X.size());
+  Real sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (size_t i = 0; i < X.size(); ++i) sx += X[i], sy += Y[i], sxx += X[i] * X[i], sxy += X[i] * Y[i];
+  WeibullFit w;
+  w.shape = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  w.scale = std::exp(-(sy - w.shape * sx) / n / w.shape);
+  for (size_t i = 0; i < X.size(); ++i)
+    w.max_log_error = std::max(w.max_log_error, std::abs(w.shape * (X[i] - std::log(w.scale)) - Y[i]));
+  return w;
+}
+
+std::vector<Contribution> LongTermStatistics::grouped(Real x, const std::function<std::string(const LongTermCase&)>& key) const {
+  std::map<std::string, Real> share;
+  Real total = 0;
+  for (const auto& c : cases_) {
+    const Real e = c.probability * c.upcrossing_rate() * std::exp(-x * x / (2 * c.m0));
+    share[key(c)] += e;
+    total += e;
+  }
+  std::vector<Contribution> out;
+  for (const auto& [k, v] : share) out.push_back({k, total > 0 ? v / total : 0});
+  std::sort(out.begin(), out.end(), [](const Contribution& a, const Contribution& b) { return a.fraction > b.fraction; });
+  return out;
+}
+
+std::vector<Contribution> LongTermStatistics::dominant_sea_states(Real x, int top) const {
+  auto out = grouped(x, [](const LongTermCase& c) { return "Hs " + number(c.hs) + " m, T " + number(c.period) + " s"; });
+  if (static_cast<int>(out.size()) > top) out.resize(top);
+  return out;
+}
+std::vector<Contribution> LongTermStatistics::by_heading(Real x) const {
+  return grouped(x, [](const LongTermCase& c) { return "heading " + number(c.heading_deg) + " deg"; });
+}
+std::vector<Contribution> LongTermStatistics::by_speed(Real x) const {
+  return grouped(x, [](const LongTermCase& c) { return "speed " + number(c.speed_kn) + " kn"; });
+}
+
+}  // namespace seaload
