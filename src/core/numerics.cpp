@@ -67,15 +67,23 @@ Real find_root(const std::function<Real(Real)>& f, Real a, Real b, Real x_tol) {
   if (fa == 0) return a;
   if (fb == 0) return b;
   if ((fa > 0) == (fb > 0)) throw NumericalError("find_root: the function has the same sign at both ends of the bracket");
-  for (int it = 0; it < 200 && std::abs(b - a) > x_tol * std::max(1.0, std::abs(a) + std::abs(b)); ++it) {
-    // Secant step, kept inside the bracket; bisection when it would leave it or stall.
-    Real x = b - fb * (b - a) / (fb - fa);
-    const Real mid = 0.5 * (a + b);
-    if (!(x > std::min(a, b) && x < std::max(a, b)) || it % 3 == 2) x = mid;
+  // Illinois variant of regula falsi (Dowell & Jarratt 1971): superlinear, and the bracket is kept.
+  int side = 0;
+  for (int it = 0; it < 200; ++it) {
+    const Real x = (a * fb - b * fa) / (fb - fa);
+    if (std::abs(b - a) <= x_tol * std::max(1.0, std::abs(a) + std::abs(b))) return x;
     const Real fx = f(x);
     if (fx == 0) return x;
-    if ((fx > 0) == (fa > 0)) a = x, fa = fx;
-    else b = x, fb = fx;
+    if ((fx > 0) == (fb > 0)) {
+      b = x, fb = fx;
+      if (side == -1) fa /= 2;
+      side = -1;
+    } else {
+      a = x, fa = fx;
+      if (side == 1) fb /= 2;
+      side = 1;
+    }
+    if (std::abs(b - a) <= x_tol * std::max(1.0, std::abs(a) + std::abs(b))) return 0.5 * (a + b);
   }
   return 0.5 * (a + b);
 }

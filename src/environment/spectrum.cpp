@@ -78,7 +78,11 @@ void require_positive(Real v, const char* what) {
 class TwoParameterSpectrum : public WaveSpectrum {
  public:
   TwoParameterSpectrum(Real A, Real B, std::string name) : A_(A), B_(B), name_(std::move(name)) {}
-  Real density(Real w) const override { return w <= 0 ? 0.0 : A_ * std::pow(w, -5) * std::exp(-B_ * std::pow(w, -4)); }
+  Real density(Real w) const override {
+    if (w <= 0) return 0.0;
+    const Real w4 = (w * w) * (w * w);
+    return A_ / (w4 * w) * std::exp(-B_ / w4);
+  }
   std::string description() const override { return name_; }
   Real peak_frequency_hint() const override { return std::pow(0.8 * B_, 0.25); }  // omega_p^4 = 4B/5
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <sstream>
 
 #include "seaload/core/errors.hpp"
@@ -34,7 +35,8 @@ std::vector<WeightedValue> uniform_headings(int count) {
   return h;
 }
 
-std::vector<LongTermCase> long_term_cases(const TransferFunction& tf, const ScatterDiagram& sd, const LongTermSetup& setup) {
+std::vector<std::vector<LongTermCase>> long_term_cases(const std::vector<TransferFunction>& tfs, const ScatterDiagram& sd,
+                                                       const LongTermSetup& setup) {
   auto total = [](const std::vector<WeightedValue>& v) {
     Real t = 0;
     for (const auto& x : v) {
@@ -45,33 +47,64 @@ std::vector<LongTermCase> long_term_cases(const TransferFunction& tf, const Scat
   };
   if (std::abs(total(setup.headings) - 1) > 1e-6) throw InputError("heading probabilities must sum to 1");
   if (std::abs(total(setup.speeds) - 1) > 1e-6) throw InputError("speed probabilities must sum to 1");
-  const ResponseQuadrature q(tf.omega());
-  // One kernel per (speed, heading): |H|^2 at the nodes, reused for every sea state.
-  std::vector<std::pair<const WeightedValue*, const WeightedValue*>> combos;
-  std::vector<ResponseKernel> kernels;
-  for (const auto& s : setup.speeds)
-    for (const auto& h : setup.headings) {
-      if (s.probability * h.probability == 0) continue;
-      combos.emplace_back(&s, &h);
-      kernels.emplace_back(tf, q, h.value, tf.speed_index(s.value), setup.spreading, setup.gravity);
-    }
-  std::vector<LongTermCase> cases;
+  // Sea-state spectra, built once.
+  struct SeaState {
+    Real p, hs, t;
+    SpectrumPtr spectrum;
+  };
+  std::vector<SeaState> states;
   for (int i = 0; i < sd.counts.rows(); ++i)
     for (int j = 0; j < sd.counts.cols(); ++j) {
       const Real p = sd.probability(i, j);
       if (p == 0) continue;
-      const SpectrumPtr spectrum = setup.spectrum == SpectrumFamily::issc
-                                       ? issc_spectrum(sd.hs[i], sd.period[j], sd.period_kind)
-                                       : jonswap_spectrum(sd.hs[i], sd.period[j], sd.period_kind, setup.jonswap_gamma);
-      const std::vector<Real> S = spectrum_at_nodes(*spectrum, q);
-      for (size_t c = 0; c < combos.size(); ++c) {
-        const ResponseMoments m = kernels[c].moments(S);
-        if (!(m.m0 > 0) || !(m.m2 > 0)) continue;  // no response in this combination
-        cases.push_back({p * combos[c].first->probability * combos[c].second->probability, m.m0, m.m2, sd.hs[i],
-                         sd.period[j], combos[c].second->value, combos[c].first->value});
+      states.push_back({p, sd.hs[i], sd.period[j],
+                        setup.spectrum == SpectrumFamily::issc
+                            ? issc_spectrum(sd.hs[i], sd.period[j], sd.period_kind)
+                            : jonswap_spectrum(sd.hs[i], sd.period[j], sd.period_kind, setup.jonswap_gamma)});
+    }
+  std::vector<std::vector<LongTermCase>> out(tfs.size());
+  const std::vector<Real>* grid = nullptr;
+  std::unique_ptr<ResponseQuadrature> q;
+  Eigen::MatrixXd S;  // spectrum at the nodes (rows) for each sea state (columns), for the current grid
+  for (size_t r = 0; r < tfs.size(); ++r) {
+    const TransferFunction& tf = tfs[r];
+    if (!grid || *grid != tf.omega()) {
+      grid = &tf.omega();
+      q = std::make_unique<ResponseQuadrature>(tf.omega());
+      S.resize(static_cast<Eigen::Index>(q->omega.size()), static_cast<Eigen::Index>(states.size()));
+      for (size_t k = 0; k < states.size(); ++k) {
+        const auto v = spectrum_at_nodes(*states[k].spectrum, *q);
+        S.col(static_cast<Eigen::Index>(k)) = Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
       }
     }
-  return cases;
+    // Rows 2c and 2c+1 weigh the nodes for m0 and m2 of (speed, heading) combination c: one
+    // matrix product gives every moment of every sea state.
+    std::vector<std::pair<const WeightedValue*, const WeightedValue*>> combos;
+    for (const auto& s : setup.speeds)
+      for (const auto& h : setup.headings)
+        if (s.probability * h.probability > 0) combos.emplace_back(&s, &h);
+    Eigen::MatrixXd K(2 * static_cast<Eigen::Index>(combos.size()), S.rows());
+    for (size_t c = 0; c < combos.size(); ++c) {
+      const ResponseKernel kernel(tf, *q, combos[c].second->value, tf.speed_index(combos[c].first->value), setup.spreading,
+                                  setup.gravity);
+      K.row(2 * static_cast<Eigen::Index>(c)) = kernel.moment_weights(0).transpose();
+      K.row(2 * static_cast<Eigen::Index>(c) + 1) = kernel.moment_weights(2).transpose();
+    }
+    const Eigen::MatrixXd M = K * S;
+    for (size_t c = 0; c < combos.size(); ++c)
+      for (size_t k = 0; k < states.size(); ++k) {
+        const Real m0 = M(2 * static_cast<Eigen::Index>(c), static_cast<Eigen::Index>(k));
+        const Real m2 = M(2 * static_cast<Eigen::Index>(c) + 1, static_cast<Eigen::Index>(k));
+        if (!(m0 > 0) || !(m2 > 0)) continue;  // no response in this combination
+        out[r].push_back({states[k].p * combos[c].first->probability * combos[c].second->probability, m0, m2, states[k].hs,
+                          states[k].t, combos[c].second->value, combos[c].first->value});
+      }
+  }
+  return out;
+}
+
+std::vector<LongTermCase> long_term_cases(const TransferFunction& tf, const ScatterDiagram& sd, const LongTermSetup& setup) {
+  return long_term_cases(std::vector<TransferFunction>{tf}, sd, setup).front();
 }
 
 LongTermStatistics::LongTermStatistics(std::vector<LongTermCase> cases, Real duration_hours)
@@ -104,7 +137,9 @@ Real LongTermStatistics::value_at_probability(Real q) const {
   Real hi = 0;
   for (const auto& c : cases_) hi = std::max(hi, std::sqrt(c.m0));
   hi *= std::sqrt(-2 * std::log(q)) + 1;  // Q(hi) <= exp(-hi^2 / 2 max m0) < q
-  return find_root([&](Real x) { return std::log(exceedance_per_cycle(x)) - std::log(q); }, 0.0, hi, 1e-12);
+  // In y = x^2, ln Q is close to linear (exactly so for one sea state): the root finder converges fast.
+  const Real y = find_root([&](Real yy) { return std::log(exceedance_per_cycle(std::sqrt(yy))) - std::log(q); }, 0.0, hi * hi, 1e-13);
+  return std::sqrt(y);
 }
 
 Real LongTermStatistics::value_for_return_period(Real years) const {

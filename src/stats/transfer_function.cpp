@@ -93,15 +93,16 @@ Real TransferFunction::amplitude(Real w, Real beta, size_t s) const {
 }
 
 ResponseQuadrature::ResponseQuadrature(const std::vector<Real>& grid, Real max_step) {
-  // 8-point Gauss-Legendre on [-1, 1].
-  static const Real x[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267, 0.9602898564975363};
-  static const Real w[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763};
+  // 4-point Gauss-Legendre on [-1, 1] (exact for degree 7; the cubic interpolant times a smooth
+  // spectrum over at most 0.05 rad/s).
+  static const Real x[2] = {0.3399810435848563, 0.8611363115940526};
+  static const Real w[2] = {0.6521451548625461, 0.3478548451374538};
   for (size_t i = 0; i + 1 < grid.size(); ++i) {
     const int parts = std::max(1, static_cast<int>(std::ceil((grid[i + 1] - grid[i]) / max_step)));
     const Real h = (grid[i + 1] - grid[i]) / parts;
     for (int p = 0; p < parts; ++p) {
       const Real c = grid[i] + (p + 0.5) * h;
-      for (int k = 0; k < 4; ++k)
+      for (int k = 0; k < 2; ++k)
         for (int sgn : {-1, 1}) {
           omega.push_back(c + sgn * 0.5 * h * x[k]);
           weight.push_back(0.5 * h * w[k]);
@@ -112,31 +113,40 @@ ResponseQuadrature::ResponseQuadrature(const std::vector<Real>& grid, Real max_s
 
 ResponseKernel::ResponseKernel(const TransferFunction& tf, const ResponseQuadrature& q, Real heading_deg, size_t s,
                                const std::vector<SpreadingDirection>& spreading, Real g) {
+  const Eigen::Index n = static_cast<Eigen::Index>(q.omega.size());
+  for (auto& w : weight_) w = Eigen::VectorXd::Zero(n);
   const Real U = tf.speed_kn()[s] * metres_per_second_per_knot;
   for (const SpreadingDirection& dir : spreading) {
     const Real beta = heading_deg + dir.offset * 180 / pi;
     const auto a = tf.amplitudes_at_heading(beta, s);
     const auto d = monotone_slopes(tf.omega(), a);
     const Real cosb = std::cos(beta * pi / 180);
-    for (size_t k = 0; k < q.omega.size(); ++k) {
+    for (Eigen::Index k = 0; k < n; ++k) {
       const Real w = q.omega[k], h = hermite(tf.omega(), a, d, w);
-      if (h == 0) continue;
+      const Real f = dir.weight * q.weight[k] * h * h;
       // Encounter frequency omega_e = omega - k U cos(beta), deep water k = omega^2 / g.
-      terms_.push_back({k, dir.weight * q.weight[k] * h * h, std::abs(w - w * w * U * cosb / g)});
+      const Real we = std::abs(w - w * w * U * cosb / g);
+      weight_[0][k] += f;
+      weight_[1][k] += f * we;
+      weight_[2][k] += f * we * we;
+      weight_[3][k] += f * we * we * we * we;
     }
   }
 }
 
-ResponseMoments ResponseKernel::moments(const std::vector<Real>& S) const {
-  ResponseMoments m;
-  for (const Term& t : terms_) {
-    const Real e = t.factor * S[t.node], we2 = t.omega_e * t.omega_e;
-    m.m0 += e;
-    m.m1 += e * t.omega_e;
-    m.m2 += e * we2;
-    m.m4 += e * we2 * we2;
+ResponseMoments ResponseKernel::moments(const std::vector<Real>& spectrum) const {
+  const Eigen::Map<const Eigen::VectorXd> S(spectrum.data(), static_cast<Eigen::Index>(spectrum.size()));
+  return {weight_[0].dot(S), weight_[1].dot(S), weight_[2].dot(S), weight_[3].dot(S)};
+}
+
+const Eigen::VectorXd& ResponseKernel::moment_weights(int n) const {
+  switch (n) {
+    case 0: return weight_[0];
+    case 1: return weight_[1];
+    case 2: return weight_[2];
+    case 4: return weight_[3];
+    default: throw Error("ResponseKernel: moments 0, 1, 2 and 4 only");
   }
-  return m;
 }
 
 std::vector<Real> spectrum_at_nodes(const WaveSpectrum& spectrum, const ResponseQuadrature& q) {

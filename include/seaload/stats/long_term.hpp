@@ -43,6 +43,10 @@ std::vector<WeightedValue> uniform_headings(int count = 12);
 // Every (sea state, heading, speed) combination with a non-zero probability; the wave spectrum of a
 // sea state comes from its Hs and the scatter diagram's period.
 std::vector<LongTermCase> long_term_cases(const TransferFunction& tf, const ScatterDiagram& scatter, const LongTermSetup& setup);
+// The same for several responses at once: each sea state's spectrum is evaluated once for all
+// responses that share a frequency grid.
+std::vector<std::vector<LongTermCase>> long_term_cases(const std::vector<TransferFunction>& tfs, const ScatterDiagram& scatter,
+                                                       const LongTermSetup& setup);
 
 struct Contribution {
   std::string what;  // "Hs 5.5 m, Tz 9.5 s" / "heading 180 deg" / "speed 10 kn"

@@ -8,6 +8,8 @@
 #include "seaload/environment/spectrum.hpp"
 #include "seaload/environment/spreading.hpp"
 
+#include <Eigen/Dense>
+
 namespace seaload {
 
 constexpr Real metres_per_second_per_knot = 1852.0 / 3600.0;
@@ -49,7 +51,7 @@ struct ResponseMoments {
 // resonances that the grid resolves are integrated accurately.
 struct ResponseQuadrature {
   std::vector<Real> omega, weight;
-  explicit ResponseQuadrature(const std::vector<Real>& grid, Real max_step = 0.02);
+  explicit ResponseQuadrature(const std::vector<Real>& grid, Real max_step = 0.05);
 };
 
 // |H|^2 at the quadrature nodes for one heading, speed and spreading, with the encounter
@@ -61,14 +63,13 @@ class ResponseKernel {
                  const std::vector<SpreadingDirection>& spreading, Real gravity);
   // Moments for the spectrum's values at the quadrature nodes.
   ResponseMoments moments(const std::vector<Real>& spectrum_at_nodes) const;
+  // The weights whose dot product with the spectrum at the nodes gives m_n, n = 0, 1, 2 or 4.
+  const Eigen::VectorXd& moment_weights(int n) const;
 
  private:
-  struct Term {
-    size_t node;
-    Real factor;  // spreading weight x quadrature weight x |H|^2
-    Real omega_e; // |encounter frequency|
-  };
-  std::vector<Term> terms_;
+  // weight_n[k] = sum over directions of spreading weight x quadrature weight x |H|^2 x |omega_e|^n
+  // at node k, so each moment is one dot product with the spectrum (n = 0, 1, 2, 4).
+  Eigen::VectorXd weight_[4];
 };
 
 std::vector<Real> spectrum_at_nodes(const WaveSpectrum& spectrum, const ResponseQuadrature& q);
