@@ -1,5 +1,4 @@
 // seaload longterm --rao RAO.csv --scatter FILE [...]
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -11,42 +10,6 @@
 #include "seaload/study/results_json.hpp"
 
 namespace seaload::cli {
-
-namespace {
-
-// CSV "NAME,probability" rows (header given), probabilities summing to 1.
-std::vector<WeightedValue> read_weights(const std::string& file, const std::string& header) {
-  std::ifstream in(file);
-  if (!in) throw InputError("cannot open '" + file + "'");
-  std::vector<WeightedValue> out;
-  std::string line;
-  int n = 0;
-  bool seen_header = false;
-  Real total = 0;
-  while (std::getline(in, line)) {
-    ++n;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty() || line[0] == '#') continue;
-    if (!seen_header) {
-      if (line != header) throw InputError("expected the header '" + header + "', found '" + line + "'", {file, n});
-      seen_header = true;
-      continue;
-    }
-    std::stringstream ss(line);
-    Real v = 0, p = 0;
-    char comma = 0;
-    std::string rest;
-    if (!(ss >> v >> comma >> p) || comma != ',' || (ss >> rest)) throw InputError("expected two numbers, found '" + line + "'", {file, n});
-    if (p < 0) throw InputError("a probability must be >= 0", {file, n});
-    out.push_back({v, p});
-    total += p;
-  }
-  if (out.empty()) throw InputError("no rows after the header '" + header + "'", {file});
-  if (std::abs(total - 1) > 1e-6) throw InputError("the probabilities sum to " + std::to_string(total) + ", not 1", {file});
-  return out;
-}
-
-}  // namespace
 
 void add_longterm_command(CLI::App& app) {
   struct Options {
@@ -71,11 +34,11 @@ void add_longterm_command(CLI::App& app) {
     LongTermSetup setup;
     setup.spectrum = spectrum_family_from_string(o->spectrum);
     setup.jonswap_gamma = o->gamma;
-    setup.headings = o->headings == "uniform" ? uniform_headings() : read_weights(o->headings, "heading_deg,probability");
+    setup.headings = o->headings == "uniform" ? uniform_headings() : read_weighted_values(o->headings, "heading_deg,probability");
     if (o->speeds.empty())
       for (Real s : tf.speed_kn()) setup.speeds.push_back({s, 1.0 / tf.speed_kn().size()});
     else
-      setup.speeds = read_weights(o->speeds, "speed_kn,probability");
+      setup.speeds = read_weighted_values(o->speeds, "speed_kn,probability");
     const LongTermStatistics lt(long_term_cases(tf, sd, setup), sd.duration_hours);
     Real q = o->probability > 0 ? o->probability : 1e-8;
     if (o->probability < 0 || o->probability >= 1) throw InputError("--probability must be between 0 and 1");

@@ -171,7 +171,8 @@ SpectrumPtr issc_spectrum(Real hs, Real period, PeriodKind kind) {
   require_positive(hs, "Hs");
   require_positive(period, "the wave period");
   const Real B = two_parameter_b(period, kind);
-  return std::make_shared<TwoParameterSpectrum>(hs * hs * B / 4, B, fmt("ISSC, Hs %.3g m, T %.3g s", hs, period));
+  const char* T = kind == PeriodKind::peak ? "Tp" : kind == PeriodKind::mean ? "T1" : "Tz";
+  return std::make_shared<TwoParameterSpectrum>(hs * hs * B / 4, B, "ISSC, Hs " + fmt("%.3g", hs, 0) + " m, " + T + " " + fmt("%.3g s", period, 0));
 }
 
 SpectrumPtr pierson_moskowitz_spectrum(Real hs, Real tp) {

@@ -75,56 +75,181 @@ void draw_view(plstream& pls, const View& view, const std::vector<Polygon3>& wet
     }
   };
   draw(wetted, 9);
-  draw(lid, 8);
+  draw(lid, 10);
 }
+
+}  // namespace
+
+namespace {
+
+// One PLplot page written to `file`: the driver checked before it starts, the exit handler
+// installed for its lifetime, white background, a colour palette for curves.
+class PlotSession {
+ public:
+  PlotSession(const fs::path& file, int width, int height) {
+    const std::string device = cairo_device_for(file);
+    plsexit(plot_exit_handler);
+    pls_ = std::make_unique<plstream>();
+    pls_->sdev(device.c_str());
+    pls_->sfnam(file.c_str());
+    pls_->spage(0, 0, width, height, 0, 0);
+    pls_->scolbg(255, 255, 255);
+    pls_->scol0(1, 0, 0, 0);  // axes and text: black
+    // Curve colours (Okabe-Ito, distinguishable with colour-blindness): indices 2..8.
+    const int palette[7][3] = {{0, 114, 178}, {213, 94, 0}, {0, 158, 115}, {204, 121, 167}, {86, 180, 233}, {230, 159, 0}, {90, 90, 90}};
+    for (int i = 0; i < 7; ++i) pls_->scol0(2 + i, palette[i][0], palette[i][1], palette[i][2]);
+    pls_->scol0(9, 31, 90, 166);    // wetted panels: blue
+    pls_->scol0(10, 230, 120, 20);  // lid panels: orange
+    pls_->init();
+    pls_->adv(0);
+  }
+  ~PlotSession() {
+    pls_.reset();  // closes and writes the file
+    plsexit(nullptr);
+  }
+  plstream& operator*() { return *pls_; }
+  plstream* operator->() { return pls_.get(); }
+  static int curve_colour(size_t i) { return 2 + static_cast<int>(i % 7); }
+
+  // A legend in page coordinates: one short line and label per entry, stacked downwards from
+  // (x, y) on a white box so it stays readable over the plot.
+  void legend(const std::vector<std::pair<int, std::string>>& entries, PLFLT x, PLFLT y) {
+    pls_->vpor(0.0, 1.0, 0.0, 1.0);
+    pls_->wind(0.0, 1.0, 0.0, 1.0);
+    size_t longest = 0;
+    for (const auto& e : entries) longest = std::max(longest, e.second.size());
+    const PLFLT step = 0.035, width = 0.07 + 0.0085 * static_cast<PLFLT>(longest);
+    PLFLT bx[4] = {x - 0.01, x + width, x + width, x - 0.01};
+    PLFLT by[4] = {y + 0.02, y + 0.02, y - step * static_cast<PLFLT>(entries.size()) + 0.01, y - step * static_cast<PLFLT>(entries.size()) + 0.01};
+    pls_->col0(0);
+    pls_->fill(4, bx, by);
+    pls_->col0(1);
+    for (const auto& [colour, text] : entries) {
+      const PLFLT lx[2] = {x, x + 0.04}, ly[2] = {y, y};
+      pls_->col0(colour);
+      pls_->width(2.5);
+      pls_->line(2, lx, ly);
+      pls_->width(1.0);
+      pls_->col0(1);
+      pls_->ptex(x + 0.05, y, 1.0, 0.0, 0.0, text.c_str());
+      y -= step;
+    }
+  }
+
+ private:
+  std::unique_ptr<plstream> pls_;
+};
 
 }  // namespace
 
 void plot_mesh_views(const std::vector<Polygon3>& wetted, const std::vector<Polygon3>& lid, const std::string& title,
                      const fs::path& file) {
   if (wetted.empty()) throw InputError("no panels to plot");
-  const std::string device = cairo_device_for(file);
   Vec3 lo = wetted[0][0], hi = lo;
   for (const auto* polys : {&wetted, &lid})
     for (const Polygon3& poly : *polys)
       for (const Vec3& p : poly) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-  plsexit(plot_exit_handler);
-  {
-    auto pls = std::make_unique<plstream>();
-    pls->sdev(device.c_str());
-    pls->sfnam(file.c_str());
-    pls->spage(0, 0, 1600, 1200, 0, 0);
-    pls->scolbg(255, 255, 255);
-    pls->scol0(1, 0, 0, 0);          // axes and text: black
-    pls->scol0(9, 31, 90, 166);      // wetted panels: blue
-    pls->scol0(8, 230, 120, 20);     // lid panels: orange
-    pls->init();
-    pls->adv(0);
-    pls->schr(0, 0.75);
-    pls->width(1.0);
-    draw_view(*pls, {0, 1, "Plan view (from above)", "x (m)", "y (m)"}, wetted, lid, lo, hi, 0.07, 0.97, 0.54, 0.88);
-    draw_view(*pls, {0, 2, "Profile (from port)", "x (m)", "z (m)"}, wetted, lid, lo, hi, 0.09, 0.62, 0.12, 0.44);
-    draw_view(*pls, {1, 2, "Body plan (from ahead)", "y (m)", "z (m)"}, wetted, lid, lo, hi, 0.72, 0.97, 0.12, 0.44);
-    // Title and legend, in page coordinates.
-    pls->vpor(0.0, 1.0, 0.0, 1.0);
-    pls->wind(0.0, 1.0, 0.0, 1.0);
-    pls->col0(1);
-    pls->schr(0, 1.1);
-    pls->ptex(0.5, 0.955, 1.0, 0.0, 0.5, title.c_str());
-    pls->schr(0, 0.75);
-    auto legend_entry = [&](PLFLT x, int colour, const char* text) {
-      const PLFLT lx[2] = {x, x + 0.04}, ly[2] = {0.035, 0.035};
-      pls->col0(colour);
-      pls->width(2.0);
-      pls->line(2, lx, ly);
-      pls->width(1.0);
-      pls->col0(1);
-      pls->ptex(x + 0.05, 0.035, 1.0, 0.0, 0.0, text);
-    };
-    legend_entry(0.30, 9, "wetted panels");
-    if (!lid.empty()) legend_entry(0.55, 8, "lid (interior free-surface) panels");
+  PlotSession pls(file, 1600, 1200);
+  pls->schr(0, 0.75);
+  pls->width(1.0);
+  draw_view(*pls, {0, 1, "Plan view (from above)", "x (m)", "y (m)"}, wetted, lid, lo, hi, 0.07, 0.97, 0.54, 0.88);
+  draw_view(*pls, {0, 2, "Profile (from port)", "x (m)", "z (m)"}, wetted, lid, lo, hi, 0.09, 0.62, 0.12, 0.44);
+  draw_view(*pls, {1, 2, "Body plan (from ahead)", "y (m)", "z (m)"}, wetted, lid, lo, hi, 0.72, 0.97, 0.12, 0.44);
+  pls->vpor(0.0, 1.0, 0.0, 1.0);
+  pls->wind(0.0, 1.0, 0.0, 1.0);
+  pls->col0(1);
+  pls->schr(0, 1.1);
+  pls->ptex(0.5, 0.955, 1.0, 0.0, 0.5, title.c_str());
+  pls->schr(0, 0.75);
+  std::vector<std::pair<int, std::string>> entries = {{9, "wetted panels"}};
+  if (!lid.empty()) entries.push_back({10, "lid (interior free-surface) panels"});
+  pls.legend(entries, 0.40, 0.065);
+}
+
+void plot_curves(const std::vector<Curve>& curves, const PlotLabels& labels, const fs::path& file) {
+  if (curves.empty()) throw InputError("no curves to plot");
+  Real xmin = 1e300, xmax = -1e300, ymax = 0;
+  for (const Curve& c : curves)
+    for (size_t i = 0; i < c.x.size(); ++i) {
+      xmin = std::min(xmin, c.x[i]);
+      xmax = std::max(xmax, c.x[i]);
+      ymax = std::max(ymax, c.y[i]);
+    }
+  if (!(ymax > 0)) ymax = 1;
+  PlotSession pls(file, 1400, 900);
+  pls->schr(0, 0.9);
+  pls->col0(1);
+  pls->vpor(0.10, 0.95, 0.18, 0.90);
+  pls->wind(xmin, xmax, 0, 1.05 * ymax);
+  pls->scol0(12, 210, 210, 210);  // light grey grid under the curves
+  pls->col0(12);
+  pls->box("g", 0, 0, "g", 0, 0);
+  pls->col0(1);
+  pls->box("bcnst", 0, 0, "bcnstv", 0, 0);
+  pls->lab(labels.x_label.c_str(), labels.y_label.c_str(), labels.title.c_str());
+  std::vector<std::pair<int, std::string>> entries;
+  for (size_t i = 0; i < curves.size(); ++i) {
+    pls->col0(PlotSession::curve_colour(i));
+    pls->width(2.5);
+    pls->line(static_cast<PLINT>(curves[i].x.size()), curves[i].x.data(), curves[i].y.data());
+    entries.push_back({PlotSession::curve_colour(i), curves[i].label});
   }
-  plsexit(nullptr);
+  pls->width(1.0);
+  pls->schr(0, 0.7);
+  pls.legend(entries, 0.56, 0.86);
+}
+
+void plot_scatter_diagram(const ScatterPlot& sp, const fs::path& file) {
+  const auto& he = sp.hs_edges;
+  const auto& te = sp.period_edges;
+  if (he.size() < 2 || te.size() < 2 || sp.counts.size() + 1 != he.size()) throw InputError("scatter plot: inconsistent classes");
+  Real hs_top = he.back();
+  for (const Curve& c : sp.overlays)
+    for (Real y : c.y) hs_top = std::max(hs_top, y);
+  Real t_top = te.back();
+  for (const Curve& c : sp.overlays)
+    for (Real x : c.x) t_top = std::max(t_top, x);
+  Real max_count = 0;
+  for (const auto& row : sp.counts)
+    for (Real v : row) max_count = std::max(max_count, v);
+  PlotSession pls(file, 1500, 1200);
+  pls->schr(0, 0.85);
+  pls->col0(1);
+  pls->vpor(0.09, 0.96, 0.14, 0.91);
+  pls->wind(te.front(), 1.02 * t_top, he.front(), 1.02 * hs_top);
+  // Cells: grey level by log occurrence, the count printed in each non-empty cell.
+  pls->scol0(11, 255, 255, 255);
+  for (size_t i = 0; i + 1 < he.size(); ++i)
+    for (size_t j = 0; j + 1 < te.size(); ++j) {
+      const Real v = sp.counts[i][j];
+      if (!(v > 0)) continue;
+      const Real level = max_count > 0 ? std::log10(1 + v) / std::log10(1 + max_count) : 0;
+      const int g = static_cast<int>(245 - 140 * level);
+      pls->scol0(11, g, g + 5 > 255 ? 255 : g + 5, 255);
+      pls->col0(11);
+      PLFLT x[4] = {te[j], te[j + 1], te[j + 1], te[j]}, y[4] = {he[i], he[i], he[i + 1], he[i + 1]};
+      pls->fill(4, x, y);
+      char text[32];
+      std::snprintf(text, sizeof text, v >= 10 ? "%.0f" : "%.1f", v);
+      pls->col0(1);
+      pls->schr(0, 0.45);
+      pls->ptex(0.5 * (te[j] + te[j + 1]), 0.5 * (he[i] + he[i + 1]) - 0.15 * (he[i + 1] - he[i]), 1.0, 0.0, 0.5, text);
+    }
+  pls->schr(0, 0.85);
+  pls->col0(1);
+  pls->box("bcnst", 0, 0, "bcnstv", 0, 0);
+  pls->lab(sp.labels.x_label.c_str(), sp.labels.y_label.c_str(), sp.labels.title.c_str());
+  std::vector<std::pair<int, std::string>> entries;
+  for (size_t i = 0; i < sp.overlays.size(); ++i) {
+    const Curve& c = sp.overlays[i];
+    pls->col0(PlotSession::curve_colour(i + 1));
+    pls->width(2.5);
+    pls->line(static_cast<PLINT>(c.x.size()), c.x.data(), c.y.data());
+    entries.push_back({PlotSession::curve_colour(i + 1), c.label});
+  }
+  pls->width(1.0);
+  pls->schr(0, 0.7);
+  if (!entries.empty()) pls.legend(entries, 0.12, 0.87);
 }
 
 }  // namespace seaload

@@ -14,6 +14,7 @@
 #include "seaload/report/plot.hpp"
 #include "seaload/report/report_dir.hpp"
 #include "seaload/study/results_json.hpp"
+#include "study/stages.hpp"
 
 namespace fs = std::filesystem;
 
@@ -154,77 +155,96 @@ std::vector<Row> hydrostatics_rows(const Hydrostatics& h, const std::optional<St
   return rows;
 }
 
-std::string fmt_number(Real v) {
-  std::ostringstream s;
-  s << std::setprecision(6) << v;
-  return s.str();
-}
-
-void write_index_html(const fs::path& file, const Study& st, const std::vector<Row>& rows, const MeshQuality& q,
-                      const std::string& date) {
-  write_file_atomically(file, [&](std::ostream& out) {
-    out << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>seaload: " << html_escape(st.name)
-        << "</title>\n<style>body{font-family:DejaVu Sans,sans-serif;max-width:1100px;margin:2em auto;}"
-           "table{border-collapse:collapse}td,th{border:1px solid #bbb;padding:3px 8px;text-align:right}"
-           "td:first-child{text-align:left}img{max-width:100%}</style></head><body>\n";
-    out << "<h1>" << html_escape(st.vessel.name) << " &mdash; " << html_escape(st.name) << "</h1>\n";
-    if (!st.description.empty()) out << "<p>" << html_escape(st.description) << "</p>\n";
-    out << "<p>seaload " << version() << " (commit " << git_commit() << "), " << date << ". Study file: <code>"
-        << html_escape(st.file.filename().string()) << "</code>.</p>\n";
-    out << "<h2>Panel mesh</h2>\n<p>" << q.panels << " panels (" << q.quads << " quadrilaterals, " << q.triangles
-        << " triangles), " << q.components << " connected part(s); panel area " << fmt_number(q.min_area) << " to "
-        << fmt_number(q.max_area) << " m&sup2;, aspect ratio up to " << fmt_number(q.max_aspect_ratio)
-        << ". Open <a href=\"mesh.vtk\">mesh.vtk</a> in ParaView.</p>\n<img src=\"mesh.png\" alt=\"three views of the panel mesh\">\n";
-    out << "<h2>Hydrostatics</h2>\n<p>SI units; restoring coefficients about the reference point "
-        << html_escape(st.settings["hydrostatics"]["reference_point"].dump()) << " m. Also as <a href=\"hydrostatics.csv\">hydrostatics.csv</a>; all settings and input hashes in <a href=\"summary.json\">summary.json</a>.</p>\n";
-    out << "<table><tr><th>quantity</th><th>value</th><th>unit</th></tr>\n";
-    for (const Row& r : rows)
-      out << "<tr><td>" << html_escape(r.quantity) << "</td><td>" << fmt_number(r.value) << "</td><td>"
-          << html_escape(r.unit) << "</td></tr>\n";
-    out << "</table>\n</body></html>\n";
-  });
-}
-
 }  // namespace
 
-RunSummary run_study(const Study& st, const RunOptions& options) {
-  RunSummary summary;
-  Progress progress("study stages done", 3);
-  const Mesh mesh = build_vessel_mesh(st.vessel);
-  const MeshQuality quality = mesh_quality(mesh);
-  summary.panels = quality.panels;
-  progress.step();
-  summary.hydrostatics = compute_hydrostatics(mesh, st.hydrostatics);
+namespace detail {
+
+StageOutput run_vessel_stage(const Study& st, ReportDirectory& report, RunSummary& summary) {
+  StageOutput out;
+  const VesselDefinition& vessel = *st.vessel;
+  const Mesh mesh = build_vessel_mesh(vessel);
+  const MeshQuality q = mesh_quality(mesh);
+  summary.panels = q.panels;
+  const Hydrostatics h = compute_hydrostatics(mesh, st.hydrostatics);
+  summary.hydrostatics = h;
   std::optional<MassProperties> mass;
-  if (st.vessel.mass) {
-    mass = resolve_mass(*st.vessel.mass, summary.hydrostatics);
-    summary.stability = compute_stability(summary.hydrostatics, *mass);
+  if (vessel.mass) {
+    mass = resolve_mass(*vessel.mass, h);
+    summary.stability = compute_stability(h, *mass);
   }
-  progress.step();
+  if (!vessel.mesh_file.empty()) out.inputs.push_back(input_record(vessel.mesh_file, "mesh"));
+  out.results["mesh"] = mesh_quality_json(q);
+  const Symmetry sym = detect_symmetry(mesh);
+  out.results["mesh"]["symmetry"] = {{"about_x0", sym.about_x0}, {"about_y0", sym.about_y0}};
+  out.results["hydrostatics"] = hydrostatics_json(h);
+  if (summary.stability) out.results["stability"] = stability_json(*summary.stability, *mass);
 
-  summary.report_dir = options.output_dir.empty() ? fs::path("reports") / st.name : options.output_dir;
-  ReportDirectory report(summary.report_dir);
-  const std::string date = utc_now();
-  nlohmann::json inputs = nlohmann::json::array();
-  inputs.push_back({{"path", st.file.string()}, {"sha256", sha256_of_file(st.file)}, {"role", "study"}});
-  if (!st.vessel.mesh_file.empty())
-    inputs.push_back({{"path", st.vessel.mesh_file.string()}, {"sha256", sha256_of_file(st.vessel.mesh_file)}, {"role", "mesh"}});
-  nlohmann::json results = {{"mesh", mesh_quality_json(quality)}, {"hydrostatics", hydrostatics_json(summary.hydrostatics)}};
-  results["mesh"]["symmetry"] = {{"about_x0", detect_symmetry(mesh).about_x0}, {"about_y0", detect_symmetry(mesh).about_y0}};
-  if (summary.stability) results["stability"] = stability_json(*summary.stability, *mass);
-  const nlohmann::json doc = {{"seaload_version", version()}, {"git_commit", git_commit()}, {"date", date},
-                              {"inputs", inputs},           {"settings", st.settings},   {"results", results}};
-  write_file_atomically(report.file("summary.json"), [&](std::ostream& out) { out << doc.dump(2) << "\n"; });
-
-  const auto rows = hydrostatics_rows(summary.hydrostatics, summary.stability, mass);
-  write_file_atomically(report.file("hydrostatics.csv"), [&](std::ostream& out) {
-    out << "quantity,value,unit\n" << std::setprecision(12);
-    for (const Row& r : rows) out << r.quantity << "," << r.value << "," << r.unit << "\n";
+  const auto rows = hydrostatics_rows(h, summary.stability, mass);
+  write_file_atomically(report.file("hydrostatics.csv"), [&](std::ostream& os) {
+    os << "quantity,value,unit\n" << std::setprecision(12);
+    for (const Row& r : rows) os << r.quantity << "," << r.value << "," << r.unit << "\n";
   });
   write_mesh_file(mesh, report.file("mesh.vtk"));
   plot_mesh_views(polygons(mesh, mesh.faces), polygons(mesh, mesh.lid_faces),
-                  st.vessel.name + ": " + std::to_string(quality.panels) + " panels", report.file("mesh.png"));
-  write_index_html(report.file("index.html"), st, rows, quality, date);
+                  vessel.name + ": " + std::to_string(q.panels) + " panels", report.file("mesh.png"));
+
+  std::ostringstream html;
+  html << "<h2>Panel mesh</h2>\n<p>" << q.panels << " panels (" << q.quads << " quadrilaterals, " << q.triangles
+       << " triangles), " << q.components << " connected part(s); panel area " << format_number(q.min_area) << " to "
+       << format_number(q.max_area) << " m&sup2;, aspect ratio up to " << format_number(q.max_aspect_ratio)
+       << ". Open <a href=\"mesh.vtk\">mesh.vtk</a> in ParaView.</p>\n<img src=\"mesh.png\" alt=\"three views of the panel mesh\">\n";
+  html << "<h2>Hydrostatics</h2>\n<p>SI units; restoring coefficients about the reference point "
+       << html_escape(st.settings["hydrostatics"]["reference_point"].dump())
+       << " m. Also as <a href=\"hydrostatics.csv\">hydrostatics.csv</a>.</p>\n";
+  std::vector<std::vector<std::string>> cells;
+  for (const Row& r : rows) cells.push_back({r.quantity, format_number(r.value), r.unit});
+  html << html_table({"quantity", "value", "unit"}, cells);
+  out.html = html.str();
+  return out;
+}
+
+}  // namespace detail
+
+RunSummary run_study(const Study& st, const RunOptions& options) {
+  RunSummary summary;
+  const int stages = (st.vessel ? 1 : 0) + (st.environment ? 1 : 0) + 1;
+  Progress progress("study stages done", stages);
+  summary.report_dir = options.output_dir.empty() ? fs::path("reports") / st.name : options.output_dir;
+  ReportDirectory report(summary.report_dir);
+  std::vector<detail::StageOutput> parts;
+  if (st.vessel) {
+    parts.push_back(detail::run_vessel_stage(st, report, summary));
+    progress.step();
+  }
+  if (st.environment) {
+    parts.push_back(detail::run_environment_stage(st, report));
+    progress.step();
+  }
+  const std::string date = utc_now();
+  nlohmann::json inputs = nlohmann::json::array({detail::input_record(st.file, "study")});
+  nlohmann::json results = nlohmann::json::object();
+  std::string body;
+  for (const auto& p : parts) {
+    for (const auto& i : p.inputs) inputs.push_back(i);
+    results.update(p.results);
+    body += p.html;
+  }
+  const nlohmann::json doc = {{"seaload_version", version()}, {"git_commit", git_commit()}, {"date", date},
+                              {"inputs", inputs},           {"settings", st.settings},   {"results", results}};
+  write_file_atomically(report.file("summary.json"), [&](std::ostream& out) { out << doc.dump(2) << "\n"; });
+  const std::string title = st.vessel ? st.vessel->name + " &mdash; " + html_escape(st.name) : html_escape(st.name);
+  write_file_atomically(report.file("index.html"), [&](std::ostream& out) {
+    out << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>seaload: " << html_escape(st.name)
+        << "</title>\n<style>body{font-family:DejaVu Sans,sans-serif;max-width:1100px;margin:2em auto;}"
+           "table{border-collapse:collapse;margin-bottom:1em}td,th{border:1px solid #bbb;padding:3px 8px;text-align:right}"
+           "td:first-child{text-align:left}img{max-width:100%}</style></head><body>\n";
+    out << "<h1>" << title << "</h1>\n";
+    if (!st.description.empty()) out << "<p>" << html_escape(st.description) << "</p>\n";
+    out << "<p>seaload " << version() << " (commit " << git_commit() << "), " << date << ". Study file: <code>"
+        << html_escape(st.file.filename().string())
+        << "</code>; all settings, input files with their SHA-256 and the results in <a href=\"summary.json\">summary.json</a>.</p>\n";
+    out << body << "</body></html>\n";
+  });
   report.commit();
   progress.step();
   return summary;

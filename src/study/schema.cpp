@@ -152,6 +152,36 @@ std::optional<Mat3> Section::optional_mat3(const std::string& key) {
   return m;
 }
 
+std::vector<Real> Section::number_array(const std::string& key, Range range) {
+  const toml::node* n = get(key);
+  std::vector<Real> out;
+  if (!n) return out;
+  const toml::array* a = n->as_array();
+  if (!a) fail(key, "must be an array of numbers, found " + type_name(*n));
+  for (size_t i = 0; i < a->size(); ++i) {
+    const toml::node& e = *a->get(i);
+    if (!e.is_number()) fail(key, "must be an array of numbers, element " + std::to_string(i + 1) + " is " + type_name(e));
+    const Real v = e.is_integer() ? static_cast<Real>(e.as_integer()->get()) : e.as_floating_point()->get();
+    check_range(key, v, range);
+    out.push_back(v);
+  }
+  return out;
+}
+
+std::vector<std::string> Section::string_array(const std::string& key) {
+  const toml::node* n = get(key);
+  std::vector<std::string> out;
+  if (!n) return out;
+  const toml::array* a = n->as_array();
+  if (!a) fail(key, "must be an array of strings, found " + type_name(*n));
+  for (size_t i = 0; i < a->size(); ++i) {
+    const toml::node& e = *a->get(i);
+    if (!e.is_string()) fail(key, "must be an array of strings, element " + std::to_string(i + 1) + " is " + type_name(e));
+    out.push_back(e.as_string()->get());
+  }
+  return out;
+}
+
 std::optional<Section> Section::optional_table(const std::string& key) {
   const toml::node* n = get(key);
   if (!n) return std::nullopt;

@@ -1,5 +1,7 @@
 #include "seaload/study/study.hpp"
 
+#include <algorithm>
+
 #include "seaload/core/errors.hpp"
 #include "seaload/core/version.hpp"
 #include "study/schema.hpp"
@@ -14,8 +16,7 @@ using detail::Range;
 using detail::Section;
 
 // Stages that later versions add; a study naming them is rejected rather than half-run.
-const std::vector<std::string> future_sections = {"hydrodynamics", "environment", "statistics", "responses",
-                                                  "design", "operability"};
+const std::vector<std::string> future_sections = {"hydrodynamics", "responses", "design", "operability"};
 
 nlohmann::json vec_json(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
@@ -133,6 +134,93 @@ void read_generator(Section& g, VesselDefinition& v, nlohmann::json& out) {
   g.finish();
 }
 
+fs::path existing_file(Section& s, const std::string& key, const std::string& value, const fs::path& base) {
+  const fs::path p = fs::absolute(base / value).lexically_normal();
+  if (!fs::is_regular_file(p)) s.fail(key, "names '" + p.string() + "', which does not exist");
+  return p;
+}
+
+EnvironmentSettings read_environment(Section& e, const fs::path& base, nlohmann::json& out) {
+  EnvironmentSettings env;
+  if (auto scatter = e.optional_string("scatter")) {
+    env.scatter = existing_file(e, "scatter", *scatter, base);
+    out["scatter"] = *scatter;
+  }
+  env.spectrum = spectrum_family_from_string(e.string_or("spectrum", "issc", {"issc", "jonswap"}));
+  env.gamma = e.number_or("gamma", env.gamma, Range::non_negative());
+  out["spectrum"] = env.spectrum == SpectrumFamily::issc ? "issc" : "jonswap";
+  out["gamma"] = env.gamma;
+  if (auto model = e.optional_string("joint_model")) {
+    env.joint_model = *model;
+    const auto names = predefined_joint_model_names();
+    if (*model == "fit") {
+      if (env.scatter.empty()) e.fail("joint_model", "= \"fit\" needs a 'scatter' diagram to fit to");
+    } else if (std::find(names.begin(), names.end(), *model) == names.end()) {
+      env.joint_model_file = existing_file(e, "joint_model", *model, base);
+      read_joint_model(env.joint_model_file);  // reject a bad model file now, not after other stages ran
+    }
+    out["joint_model"] = *model;
+  }
+  env.contour_method = contour_method_from_string(e.string_or("contour_method", "iform", {"iform", "isorm", "hdc"}));
+  out["contour_method"] = e.string_or("contour_method", "iform");
+  for (Real y : e.number_array("contour_return_periods_years", Range::positive())) env.return_periods_years.push_back(y);
+  if (!env.return_periods_years.empty() && env.joint_model.empty())
+    e.fail("contour_return_periods_years", "needs a 'joint_model' to draw contours of");
+  out["contour_return_periods_years"] = env.return_periods_years;
+  env.sea_state_hours = e.number_or("sea_state_hours", 0.0, Range::non_negative());
+  out["sea_state_hours"] = env.sea_state_hours;
+  const std::string spreading = e.string_or("spreading", "none", {"none", "cos2s", "cosn"});
+  const Real exponent = e.number_or("spreading_exponent", 2.0, Range::positive());
+  env.spreading_directions = e.integer_or("spreading_directions", 9, Range::between(1, 181));
+  if (spreading != "none") env.spreading = Spreading{spreading == "cos2s" ? SpreadingKind::cos_2s : SpreadingKind::cos_n, exponent};
+  out["spreading"] = spreading;
+  out["spreading_exponent"] = exponent;
+  out["spreading_directions"] = env.spreading_directions;
+  for (Section& sp : e.array_of_tables("spectra")) {
+    SpectrumRequest r;
+    r.type = sp.string_or("type", "", {"issc", "pierson-moskowitz", "jonswap", "torsethaugen"});
+    if (r.type.empty()) throw InputError("missing required key 'type' in [" + sp.name() + "]", sp.where());
+    r.hs = sp.number("hs", Range::positive());
+    const auto tp = sp.optional_number("tp", Range::positive()), tz = sp.optional_number("tz", Range::positive()),
+               t1 = sp.optional_number("t1", Range::positive());
+    if ((tp ? 1 : 0) + (tz ? 1 : 0) + (t1 ? 1 : 0) != 1)
+      throw InputError("[" + sp.name() + "] needs exactly one of 'tp', 'tz', 't1' (s)", sp.where());
+    r.period = tp ? *tp : tz ? *tz : *t1;
+    r.period_kind = tp ? PeriodKind::peak : tz ? PeriodKind::zero_crossing : PeriodKind::mean;
+    if ((r.type == "torsethaugen" || r.type == "pierson-moskowitz") && !tp) sp.fail("tp", "is the period the " + r.type + " spectrum takes");
+    r.gamma = sp.number_or("gamma", 3.3, Range::non_negative());
+    sp.finish();
+    env.spectra.push_back(r);
+    out["spectra"].push_back({{"type", r.type}, {"hs", r.hs}, {"period", r.period}, {"period_kind", period_name(r.period_kind)}, {"gamma", r.gamma}});
+  }
+  e.finish();
+  return env;
+}
+
+StatisticsSettings read_statistics(Section& s, const fs::path& base, nlohmann::json& out) {
+  StatisticsSettings st;
+  for (const std::string& r : s.string_array("raos")) {
+    st.raos.push_back(existing_file(s, "raos", r, base));
+    out["raos"].push_back(r);
+  }
+  if (st.raos.empty()) throw InputError("[statistics] needs 'raos = [\"FILE.csv\", ...]' (RAO tables per metre of wave amplitude)", s.where());
+  const std::string headings = s.string_or("headings", "uniform");
+  if (headings != "uniform") st.headings_file = existing_file(s, "headings", headings, base);
+  out["headings"] = headings;
+  if (auto speeds = s.optional_string("speeds")) {
+    st.speeds_file = existing_file(s, "speeds", *speeds, base);
+    out["speeds"] = *speeds;
+  }
+  st.probability = s.optional_number("probability", {0.0, 1.0, true});
+  st.return_period_years = s.optional_number("return_period_years", Range::positive());
+  if (st.probability && st.return_period_years) s.fail("return_period_years", "and 'probability' cannot both be given");
+  if (!st.probability && !st.return_period_years) st.probability = 1e-8;
+  if (st.probability) out["probability"] = *st.probability;
+  if (st.return_period_years) out["return_period_years"] = *st.return_period_years;
+  s.finish();
+  return st;
+}
+
 }  // namespace
 
 Study load_study(const fs::path& file) {
@@ -167,9 +255,24 @@ Study load_study(const fs::path& file) {
   settings["name"] = st.name;
   settings["description"] = st.description;
 
+  if (auto env = top.optional_table("environment")) st.environment = read_environment(*env, base, settings["environment"]);
+  if (auto stats = top.optional_table("statistics")) {
+    st.statistics = read_statistics(*stats, base, settings["statistics"]);
+    if (!st.environment || st.environment->scatter.empty())
+      throw InputError("[statistics] needs a scatter diagram: 'scatter' in [environment]", stats->where());
+  }
   auto vessel = top.optional_table("vessel");
-  if (!vessel) throw InputError("missing required section [vessel]", {source, 1, 1});
-  VesselDefinition& v = st.vessel;
+  if (!vessel && !st.environment) throw InputError("a study needs a [vessel] or an [environment] section", {source, 1, 1});
+  if (!vessel) {
+    HydrostaticsOptions& h = st.hydrostatics;
+    if (top.has("hydrostatics")) throw InputError("[hydrostatics] needs a [vessel] to apply to", top.where("hydrostatics"));
+    top.accept("hydrostatics");
+    settings["hydrostatics"] = {{"rho", h.water_density}, {"g", h.gravity}};
+    top.finish();
+    return st;
+  }
+  st.vessel.emplace();
+  VesselDefinition& v = *st.vessel;
   v.name = vessel->string_or("name", st.name);
   settings["vessel"]["name"] = v.name;
   const auto mesh = vessel->optional_string("mesh");

@@ -40,16 +40,16 @@ TEST(Study, ValidStudyLoadsWithDefaults) {
   test::write_text(dir / "s.toml", valid_study);
   const Study s = load_study(dir / "s.toml");
   EXPECT_EQ(s.name, "barge");
-  EXPECT_EQ(s.vessel.generator, "box");
-  EXPECT_EQ(s.vessel.box.beam, 8.0);
-  EXPECT_EQ(s.vessel.density.target_panels, 600);
-  ASSERT_TRUE(s.vessel.mass.has_value());
-  EXPECT_FALSE(s.vessel.mass->mass.has_value());  // rho * volume, resolved later
+  EXPECT_EQ(s.vessel->generator, "box");
+  EXPECT_EQ(s.vessel->box.beam, 8.0);
+  EXPECT_EQ(s.vessel->density.target_panels, 600);
+  ASSERT_TRUE(s.vessel->mass.has_value());
+  EXPECT_FALSE(s.vessel->mass->mass.has_value());  // rho * volume, resolved later
   EXPECT_EQ(s.hydrostatics.water_density, 1000.0);
   EXPECT_EQ(s.hydrostatics.gravity, default_gravity);
   EXPECT_EQ(s.hydrostatics.reference_point, Vec3(0, 0, 1));  // the CoG when none is given
   EXPECT_EQ(s.settings["hydrostatics"]["g"], default_gravity);
-  EXPECT_FALSE(s.vessel.box.lid);
+  EXPECT_FALSE(s.vessel->box.lid);
 }
 
 TEST(Study, UnknownKeyNamesItsLineAndTheValidKeys) {
@@ -70,8 +70,8 @@ TEST(Study, WrongTypeMissingMeshNegativeDraftAndFutureSections) {
   test::expect_input_error([&] { load_study(dir / "b.toml"); }, {"b.toml:4:8:", "'mesh' in [vessel]", "hull.gdf", "does not exist"});
   test::write_text(dir / "c.toml", replace(valid_study, "draft = 2.5", "draft = -2.5"));
   test::expect_input_error([&] { load_study(dir / "c.toml"); }, {"c.toml:11:9:", "'draft'", "must be > 0, found -2.5"});
-  test::write_text(dir / "d.toml", std::string(valid_study) + "\n[environment]\nspectrum = \"issc\"\n");
-  test::expect_input_error([&] { load_study(dir / "d.toml"); }, {"d.toml:21:1:", "[environment] is not supported yet"});
+  test::write_text(dir / "d.toml", std::string(valid_study) + "\n[hydrodynamics]\nomega = [0.5]\n");
+  test::expect_input_error([&] { load_study(dir / "d.toml"); }, {"d.toml:21:1:", "[hydrodynamics] is not supported yet"});
   test::write_text(dir / "e.toml", replace(valid_study, "seaload_study = 1", "seaload_study = 2"));
   test::expect_input_error([&] { load_study(dir / "e.toml"); }, {"e.toml:1:17:", "reads version 1"});
   test::write_text(dir / "f.toml", replace(valid_study, "[hydrostatics]", "[hydrostatics"));
@@ -99,10 +99,10 @@ mass = 3000.0
 position = [-1.0, 0.0, 2.0]
 )");
   const Study s = load_study(dir / "s.toml");
-  EXPECT_EQ(s.vessel.mesh_file, std::filesystem::absolute(dir / "meshes" / "hull.gdf"));
-  ASSERT_TRUE(s.vessel.mass->mass.has_value());
-  EXPECT_EQ(*s.vessel.mass->mass, 4000.0);
-  EXPECT_NEAR((s.vessel.mass->centre_of_gravity - Vec3(-0.5, 0, 1.5)).norm(), 0.0, 1e-12);
+  EXPECT_EQ(s.vessel->mesh_file, std::filesystem::absolute(dir / "meshes" / "hull.gdf"));
+  ASSERT_TRUE(s.vessel->mass->mass.has_value());
+  EXPECT_EQ(*s.vessel->mass->mass, 4000.0);
+  EXPECT_NEAR((s.vessel->mass->centre_of_gravity - Vec3(-0.5, 0, 1.5)).norm(), 0.0, 1e-12);
   test::write_text(dir / "t.toml", R"(seaload_study = 1
 name = "items"
 [vessel]

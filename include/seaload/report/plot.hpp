@@ -15,4 +15,24 @@ using Polygon3 = std::vector<Vec3>;
 void plot_mesh_views(const std::vector<Polygon3>& wetted_panels, const std::vector<Polygon3>& lid_panels,
                      const std::string& title, const std::filesystem::path& file);
 
+// Line plots: one curve per entry with a legend, labelled axes (units in the labels).
+struct Curve {
+  std::string label;
+  std::vector<Real> x, y;
+};
+struct PlotLabels {
+  std::string title, x_label, y_label;
+};
+void plot_curves(const std::vector<Curve>& curves, const PlotLabels& labels, const std::filesystem::path& file);
+
+// A wave scatter diagram: cells shaded by occurrence with their counts printed, and curves (such
+// as environmental contours) drawn over it. counts[i][j]: Hs class i, period class j.
+struct ScatterPlot {
+  std::vector<Real> hs_edges, period_edges;
+  std::vector<std::vector<Real>> counts;
+  std::vector<Curve> overlays;  // x = period (s), y = Hs (m)
+  PlotLabels labels;
+};
+void plot_scatter_diagram(const ScatterPlot& plot, const std::filesystem::path& file);
+
 }  // namespace seaload

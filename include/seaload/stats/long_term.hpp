@@ -5,6 +5,8 @@
 // and the sea-state-grouped form: the probability that the largest response in one sea state of
 // duration D exceeds x, sum_i p_i (1 - exp(-nu_i D exp(-x^2 / 2 m0_i))).
 #pragma once
+#include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -37,6 +39,10 @@ struct LongTermSetup {
   std::vector<SpreadingDirection> spreading{{0.0, 1.0}};
   Real gravity = default_gravity;
 };
+// Reads a CSV of "VALUE,probability" rows under `header` ("heading_deg,probability" or
+// "speed_kn,probability"); the probabilities must sum to 1. Errors name the file and line.
+std::vector<WeightedValue> read_weighted_values(const std::filesystem::path& file, const std::string& header);
+
 // Headings 0, 30, ..., 330 deg, equally likely.
 std::vector<WeightedValue> uniform_headings(int count = 12);
 

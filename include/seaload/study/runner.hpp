@@ -13,7 +13,7 @@ struct RunOptions {
 
 struct RunSummary {
   std::filesystem::path report_dir;
-  Hydrostatics hydrostatics;
+  std::optional<Hydrostatics> hydrostatics;  // when the study has a vessel
   std::optional<Stability> stability;
   int panels = 0;
 };

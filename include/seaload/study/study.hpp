@@ -8,7 +8,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "seaload/environment/contour.hpp"
+#include "seaload/environment/spectrum.hpp"
+#include "seaload/environment/spreading.hpp"
 #include "seaload/hydrostatics/hydrostatics.hpp"
+#include "seaload/stats/long_term.hpp"
 #include "seaload/hydrostatics/mass.hpp"
 #include "seaload/mesh/generators.hpp"
 
@@ -37,11 +41,43 @@ struct VesselDefinition {
   std::optional<MassModel> mass;
 };
 
+// A spectrum the report shows and tabulates ([[environment.spectra]]).
+struct SpectrumRequest {
+  std::string type;  // issc | pierson-moskowitz | jonswap | torsethaugen
+  Real hs = 0, period = 0;
+  PeriodKind period_kind = PeriodKind::peak;
+  Real gamma = 3.3;
+};
+
+struct EnvironmentSettings {
+  std::filesystem::path scatter;           // absolute; empty when none
+  SpectrumFamily spectrum = SpectrumFamily::issc;  // for the sea states of the scatter diagram
+  Real gamma = 3.3;
+  std::string joint_model;                 // "", a predefined name, "fit" (to the scatter diagram) or a file
+  std::filesystem::path joint_model_file;  // absolute, when a file
+  ContourMethod contour_method = ContourMethod::iform;
+  std::vector<Real> return_periods_years;  // contours to draw
+  Real sea_state_hours = 0;                // 0: the scatter diagram's duration (3 h without one)
+  std::optional<Spreading> spreading;      // short-crested seas when given
+  int spreading_directions = 9;
+  std::vector<SpectrumRequest> spectra;
+};
+
+struct StatisticsSettings {
+  std::vector<std::filesystem::path> raos;  // absolute
+  std::filesystem::path headings_file;      // empty: 12 headings, equally likely
+  std::filesystem::path speeds_file;        // empty: the RAOs' speeds, equally likely
+  std::optional<Real> probability;          // per cycle
+  std::optional<Real> return_period_years;
+};
+
 struct Study {
   std::filesystem::path file;
   std::string name;
   std::string description;
-  VesselDefinition vessel;
+  std::optional<VesselDefinition> vessel;
+  std::optional<EnvironmentSettings> environment;
+  std::optional<StatisticsSettings> statistics;
   HydrostaticsOptions hydrostatics;
   bool reference_point_given = false;  // otherwise the CoG (or the origin without a mass model)
   nlohmann::json settings;             // every setting as resolved, defaults included

@@ -1,0 +1,48 @@
+// The stages of a study run; each writes its files into the report folder and returns its
+// results (for summary.json), the inputs it read (with their hashes) and its part of index.html.
+#pragma once
+#include <iomanip>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "seaload/core/files.hpp"
+#include "seaload/report/report_dir.hpp"
+#include "seaload/study/runner.hpp"
+
+namespace seaload::detail {
+
+struct StageOutput {
+  nlohmann::json results = nlohmann::json::object();
+  nlohmann::json inputs = nlohmann::json::array();
+  std::string html;
+};
+
+StageOutput run_vessel_stage(const Study& study, ReportDirectory& report, RunSummary& summary);
+StageOutput run_environment_stage(const Study& study, ReportDirectory& report);
+
+inline std::string format_number(double v, int digits = 6) {
+  std::ostringstream s;
+  s << std::setprecision(digits) << v;
+  return s.str();
+}
+
+inline nlohmann::json input_record(const std::filesystem::path& file, const std::string& role) {
+  return {{"path", file.string()}, {"sha256", sha256_of_file(file)}, {"role", role}};
+}
+
+// An HTML table from a header and rows of cells (already formatted).
+inline std::string html_table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows) {
+  std::string s = "<table><tr>";
+  for (const auto& h : header) s += "<th>" + html_escape(h) + "</th>";
+  s += "</tr>\n";
+  for (const auto& row : rows) {
+    s += "<tr>";
+    for (const auto& c : row) s += "<td>" + html_escape(c) + "</td>";
+    s += "</tr>\n";
+  }
+  return s + "</table>\n";
+}
+
+}  // namespace seaload::detail
