@@ -23,7 +23,7 @@ void add_longterm_command(CLI::App& app) {
   cmd->add_option("--scatter", o->scatter, "Scatter diagram CSV")->required();
   cmd->add_option("--spectrum", o->spectrum, "issc | jonswap")->check(CLI::IsMember({"issc", "jonswap"}))->capture_default_str();
   cmd->add_option("--gamma", o->gamma, "JONSWAP peak enhancement (0: DNV default)")->capture_default_str();
-  cmd->add_option("--headings", o->headings, "uniform (12 headings, 30 deg apart) or a CSV heading_deg,probability")->capture_default_str();
+  cmd->add_option("--headings", o->headings, "uniform (equally likely: 30 deg apart, or the RAO's own headings when they do not span the circle) or a CSV heading_deg,probability")->capture_default_str();
   cmd->add_option("--speeds", o->speeds, "CSV speed_kn,probability (default: the RAO's speeds, equally likely)");
   auto* p = cmd->add_option("--probability", o->probability, "Exceedance probability per cycle (default 1e-8)");
   cmd->add_option("--return-period-years", o->years, "Return period, years")->excludes(p);
@@ -34,7 +34,7 @@ void add_longterm_command(CLI::App& app) {
     LongTermSetup setup;
     setup.spectrum = spectrum_family_from_string(o->spectrum);
     setup.jonswap_gamma = o->gamma;
-    setup.headings = o->headings == "uniform" ? uniform_headings() : read_weighted_values(o->headings, "heading_deg,probability");
+    setup.headings = o->headings == "uniform" ? uniform_headings(tf) : read_weighted_values(o->headings, "heading_deg,probability");
     if (o->speeds.empty())
       for (Real s : tf.speed_kn()) setup.speeds.push_back({s, 1.0 / tf.speed_kn().size()});
     else

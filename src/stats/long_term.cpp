@@ -62,9 +62,12 @@ std::vector<WeightedValue> read_weighted_values(const std::filesystem::path& pat
   return out;
 }
 
-std::vector<WeightedValue> uniform_headings(int count) {
+std::vector<WeightedValue> uniform_headings(const TransferFunction& tf) {
   std::vector<WeightedValue> h;
-  for (int i = 0; i < count; ++i) h.push_back({360.0 * i / count, 1.0 / count});
+  if (tf.covers_all_headings())
+    for (int i = 0; i < 12; ++i) h.push_back({30.0 * i, 1.0 / 12});
+  else
+    for (Real b : tf.heading_deg()) h.push_back({b, 1.0 / tf.heading_deg().size()});
   return h;
 }
 

@@ -141,7 +141,7 @@ StageOutput run_environment_stage(const Study& st, ReportDirectory& report) {
     setup.spectrum = env.spectrum;
     setup.jonswap_gamma = env.gamma;
     if (env.spreading) setup.spreading = discretise(*env.spreading, env.spreading_directions);
-    setup.headings = s.headings_file.empty() ? uniform_headings() : read_weighted_values(s.headings_file, "heading_deg,probability");
+    if (!s.headings_file.empty()) setup.headings = read_weighted_values(s.headings_file, "heading_deg,probability");
     if (!s.headings_file.empty()) out.inputs.push_back(input_record(s.headings_file, "heading probabilities"));
     if (!s.speeds_file.empty()) out.inputs.push_back(input_record(s.speeds_file, "speed probabilities"));
     std::vector<TransferFunction> tfs;
@@ -155,6 +155,7 @@ StageOutput run_environment_stage(const Study& st, ReportDirectory& report) {
       std::vector<std::vector<LongTermCase>> cases;
       for (const TransferFunction& tf : tfs) {
         LongTermSetup one = setup;
+        if (s.headings_file.empty()) one.headings = uniform_headings(tf);
         if (s.speeds_file.empty())
           for (Real v : tf.speed_kn()) one.speeds.push_back({v, 1.0 / tf.speed_kn().size()});
         else

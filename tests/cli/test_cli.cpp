@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
+#include <fstream>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
@@ -35,8 +37,9 @@ using seaload::read_file;
 TEST(Cli, VersionAndHelpOnEverySubcommand) {
   EXPECT_EQ(run_seaload("--version").status, 0);
   EXPECT_NE(run_seaload("--version").out.find("seaload 0."), std::string::npos);
-  for (const char* sub : {"", "mesh", "mesh generate", "mesh generate sphere", "mesh generate cylinder",
-                          "mesh generate box", "mesh generate swath", "mesh info", "mesh convert", "hydrostatics", "run"}) {
+  for (const char* sub : {"", "mesh", "mesh generate", "mesh generate sphere", "mesh generate cylinder", "mesh generate box",
+                          "mesh generate swath", "mesh info", "mesh convert", "hydrostatics", "run", "spectrum", "contour",
+                          "fit", "longterm"}) {
     const Result r = run_seaload(std::string(sub) + " --help");
     EXPECT_EQ(r.status, 0) << sub;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub;
@@ -130,6 +133,53 @@ TEST(Cli, EachBadMeshIsRefusedWithItsMessageAndNoOutput) {
   const auto open = nlohmann::json::parse(run_seaload("mesh info --json " + (dir / "open.gdf").string()).out);
   EXPECT_EQ(open["watertight"], false);
   EXPECT_EQ(open["open_edges"], 4);
+}
+
+TEST(Cli, SpectrumContourFitAndLongTermOnTheShippedScatterDiagram) {
+  seaload::test::TempDir dir;
+  const std::string scatter = std::string(SEALOAD_TEST_DATA) + "/iacs_rec34_north_atlantic.csv";
+  const Result sp = run_seaload("spectrum jonswap --hs 4 --tz 8 --json --csv " + (dir / "s.csv").string());
+  ASSERT_EQ(sp.status, 0);
+  const auto s = nlohmann::json::parse(sp.out);
+  EXPECT_NEAR(s["m0"].get<double>(), 1.0, 1e-4);  // Hs^2/16
+  EXPECT_NEAR(s["tz"].get<double>(), 8.0, 1e-4);
+  for (const char* key : {"tp", "t1"}) EXPECT_TRUE(s.contains(key));
+  EXPECT_NE(read_file(dir / "s.csv").find("omega_rad_s,S_m2s_rad"), std::string::npos);
+
+  const Result c = run_seaload("contour --model vbg2012 --return-period-years 25 --duration-hours 3 --method isorm --json");
+  ASSERT_EQ(c.status, 0);
+  const auto cj = nlohmann::json::parse(c.out);
+  EXPECT_NEAR(cj["max_hs"].get<double>(), 17.4, 0.087);
+  for (const char* key : {"t_at_max_hs", "max_t", "points"}) EXPECT_TRUE(cj.contains(key));
+
+  // fit writes a model that contour accepts.
+  const std::string model = (dir / "na.toml").string();
+  ASSERT_EQ(run_seaload("fit -o " + model + " " + scatter).status, 0);
+  const Result c2 = run_seaload("contour --model " + model + " --return-period-years 100 --duration-hours 3 --json");
+  ASSERT_EQ(c2.status, 0);
+  EXPECT_GT(nlohmann::json::parse(c2.out)["max_hs"].get<double>(), 12.0);
+
+  // longterm with a unit RAO is the wave amplitude's long-term distribution.
+  {
+    std::ofstream rao(dir / "unit.csv");
+    rao << "omega,heading_deg,speed_kn,amplitude,phase_deg\n";
+    for (int i = 0; i < 300; ++i) rao << 0.02 * std::pow(1.02, i) << ",0,0,1,0\n";
+  }
+  seaload::test::write_text(dir / "head.csv", "heading_deg,probability\n0,1\n");
+  const Result lt = run_seaload("longterm --json --rao " + (dir / "unit.csv").string() + " --scatter " + scatter +
+                                " --headings " + (dir / "head.csv").string() + " --return-period-years 20");
+  ASSERT_EQ(lt.status, 0);
+  const auto l = nlohmann::json::parse(lt.out);
+  for (const char* key : {"design_value", "probability", "cycles", "dominant_sea_states"}) EXPECT_TRUE(l.contains(key)) << key;
+  EXPECT_GT(l["design_value"].get<double>(), 10.0);  // a 20-year wave amplitude in the North Atlantic
+  EXPECT_LT(l["design_value"].get<double>(), 20.0);
+  // Return period shorter than a sea state: a clear error.
+  const std::string err = (dir / "err.txt").string();
+  EXPECT_EQ(run_seaload("longterm --rao " + (dir / "unit.csv").string() + " --scatter " + scatter + " --return-period-years 0.0001", err).status, 2);
+  EXPECT_NE(read_file(err).find("longer than the sea-state duration"), std::string::npos);
+  EXPECT_EQ(run_seaload("spectrum issc --hs -1 --tz 8", err).status, 2);
+  EXPECT_NE(read_file(err).find("--hs must be a positive"), std::string::npos);
+  EXPECT_EQ(run_seaload("spectrum issc --hs 2 --tz 0", err).status, 2);
 }
 
 TEST(Cli, RunWritesTheReportAndIsQuietWhenAsked) {

@@ -43,8 +43,9 @@ struct LongTermSetup {
 // "speed_kn,probability"); the probabilities must sum to 1. Errors name the file and line.
 std::vector<WeightedValue> read_weighted_values(const std::filesystem::path& file, const std::string& header);
 
-// Headings 0, 30, ..., 330 deg, equally likely.
-std::vector<WeightedValue> uniform_headings(int count = 12);
+// Headings equally likely: 0, 30, ..., 330 deg when the RAO's headings span the circle, otherwise
+// the RAO's own headings (e.g. 0..180 deg for a vessel symmetric about its centreplane).
+std::vector<WeightedValue> uniform_headings(const TransferFunction& tf);
 
 // Every (sea state, heading, speed) combination with a non-zero probability; the wave spectrum of a
 // sea state comes from its Hs and the scatter diagram's period.

@@ -29,6 +29,7 @@ class TransferFunction {
   // |H| at the grid frequencies for one heading (interpolated in heading).
   std::vector<Real> amplitudes_at_heading(Real heading_deg, size_t speed_index) const;
   size_t speed_index(Real speed_kn) const;  // InputError when not a grid speed
+  bool covers_all_headings() const { return periodic_; }
 
  private:
   std::string name_;
