@@ -83,3 +83,18 @@ TEST(JointModelFit, ModelFilesRoundTripAndRejectBadKeys) {
   test::write_text(dir / "neg.toml", "[hs]\nalpha = -1\nbeta = 1\ngamma = 0\n[log_period]\na0 = 1\na1 = 1\na2 = 1\nb0 = 0.1\nb1 = 0\nb2 = 0\n");
   test::expect_input_error([&] { read_joint_model(dir / "neg.toml"); }, {"neg.toml", "alpha"});
 }
+
+TEST(JointModelFit, ShippedScatterDiagramsGiveTheDnvWeibullParameters) {
+  // DNV-RP-C205 fitted its North Atlantic and world-wide Hs-Tz models to these same Global Wave
+  // Statistics tables: fitting the tables again must land close to the published Weibull
+  // parameters (a check of both the fit and the predefined values).
+  for (const auto& [file, model] : {std::pair{"iacs_rec34_north_atlantic.csv", "dnv-north-atlantic"},
+                                    std::pair{"dnv_worldwide_scatter.csv", "dnv-world-wide"}}) {
+    const JointModel fitted = fit_joint_model(read_scatter_diagram(std::string(SEALOAD_TEST_DATA) + "/" + file)).model;
+    const JointModel dnv = predefined_joint_model(model);
+    EXPECT_NEAR(fitted.alpha / dnv.alpha, 1.0, 0.04) << file;
+    EXPECT_NEAR(fitted.beta / dnv.beta, 1.0, 0.03) << file;
+    EXPECT_NEAR(fitted.gamma, dnv.gamma, 0.1) << file;
+    for (Real h : {1.0, 3.0, 6.0}) EXPECT_NEAR(fitted.log_t_mean(h), dnv.log_t_mean(h), 0.05) << file << " Hs " << h;
+  }
+}
