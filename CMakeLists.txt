@@ -55,6 +55,9 @@ seaload_module(mesh
           src/mesh/io_stl.cpp src/mesh/io_vtk.cpp src/mesh/io.cpp src/mesh/revolution.cpp
           src/mesh/generators.cpp src/mesh/swath.cpp
   DEPS seaload_core)
+seaload_module(green
+  SOURCES src/green/rankine.cpp
+  DEPS seaload_core)
 seaload_module(hydrostatics
   SOURCES src/hydrostatics/hydrostatics.cpp src/hydrostatics/mass.cpp
   DEPS seaload_mesh)

@@ -1,0 +1,95 @@
+#include "seaload/green/rankine.hpp"
+
+#include <cmath>
+
+#include "seaload/core/errors.hpp"
+
+namespace seaload {
+
+FlatPanel make_flat_panel(const std::vector<Vec3>& corners) {
+  if (corners.size() < 3 || corners.size() > 4) throw Error("a flat panel has 3 or 4 corners");
+  FlatPanel p;
+  p.corners = corners;
+  const Vec3 vector_area = corners.size() == 3 ? Vec3(0.5 * (corners[1] - corners[0]).cross(corners[2] - corners[0]))
+                                               : Vec3(0.5 * (corners[2] - corners[0]).cross(corners[3] - corners[1]));
+  p.area = vector_area.norm();
+  p.normal = vector_area / p.area;
+  // Area centroid of the fan of triangles from corner 0.
+  Real total = 0;
+  for (size_t t = 1; t + 1 < corners.size(); ++t) {
+    const Real a = 0.5 * (corners[t] - corners[0]).cross(corners[t + 1] - corners[0]).dot(p.normal);
+    p.centroid += a * (corners[0] + corners[t] + corners[t + 1]) / 3.0;
+    total += a;
+  }
+  p.centroid /= total;
+  for (const Vec3& a : corners)
+    for (const Vec3& b : corners) p.diameter = std::max(p.diameter, (a - b).norm());
+  // Corners of a warped quad are moved onto the mean plane through the centroid (Hess & Smith).
+  for (Vec3& c : p.corners) c -= p.normal * p.normal.dot(c - p.centroid);
+  return p;
+}
+
+PanelIntegral rankine_exact(const FlatPanel& s, const Vec3& P) {
+  // Newman (1986), "Distributions of sources and normal dipoles over a quadrilateral panel",
+  // J. Eng. Math. 20: Int 1/r dS = sum_i d_i L_i - h Omega, with, for edge i from a to b of length
+  // l, L_i = ln((r_a + r_b + l) / (r_a + r_b - l)), d_i the distance of the field point's projection
+  // from the edge's line (positive on the panel's side), h the height above the panel along its
+  // normal and Omega the solid angle the panel subtends, signed with h.
+  // grad = -sum_i m_i L_i - Omega n, m_i the edge's outward in-plane normal.
+  PanelIntegral out;
+  const size_t n = s.corners.size();
+  const Real h = (P - s.centroid).dot(s.normal);
+  Real omega = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const Vec3& a = s.corners[i];
+    const Vec3& b = s.corners[(i + 1) % n];
+    const Vec3 edge = b - a;
+    const Real l = edge.norm();
+    const Vec3 m = edge.cross(s.normal) / l;  // outward for corners counter-clockwise about the normal
+    const Real ra = (P - a).norm(), rb = (P - b).norm();
+    const Real d = -(P - a).dot(m);
+    const Real denom = ra + rb - l;
+    const Real L = denom > 1e-14 * (ra + rb) ? std::log((ra + rb + l) / denom) : 0.0;  // on the edge line's extension
+    out.potential += d * L;
+    out.gradient -= m * L;
+  }
+  // Solid angle by Van Oosterom & Strackee (1983) over a fan of triangles.
+  const Vec3 A = s.corners[0] - P;
+  for (size_t t = 1; t + 1 < n; ++t) {
+    const Vec3 B = s.corners[t] - P, C = s.corners[t + 1] - P;
+    const Real a = A.norm(), b = B.norm(), c = C.norm();
+    const Real num = A.dot(B.cross(C));
+    const Real den = a * b * c + A.dot(B) * c + A.dot(C) * b + B.dot(C) * a;
+    omega += 2 * std::atan2(num, den);
+  }
+  // num > 0 when P lies below the panel (opposite its normal): the sign convention flips.
+  omega = -omega;
+  if (std::abs(h) < 1e-12 * s.diameter) omega = 2 * pi;  // on the panel: the limit from the normal's side
+  out.potential -= h * omega;
+  out.gradient -= omega * s.normal;
+  return out;
+}
+
+PanelIntegral rankine(const FlatPanel& s, const Vec3& P, Real far_ratio) {
+  const Real dist = (P - s.centroid).norm();
+  if (dist < far_ratio * s.diameter) return rankine_exact(s, P);
+  // 4-point Gauss rule on each fan triangle (Strang & Fix): enough for r > 4 diameters.
+  PanelIntegral out;
+  static const Real w[4] = {-27.0 / 48, 25.0 / 48, 25.0 / 48, 25.0 / 48};
+  static const Real bary[4][3] = {{1.0 / 3, 1.0 / 3, 1.0 / 3}, {0.6, 0.2, 0.2}, {0.2, 0.6, 0.2}, {0.2, 0.2, 0.6}};
+  const size_t n = s.corners.size();
+  for (size_t t = 1; t + 1 < n; ++t) {
+    const Vec3 &a = s.corners[0], &b = s.corners[t], &c = s.corners[t + 1];
+    const Real area = 0.5 * (b - a).cross(c - a).norm();
+    for (int k = 0; k < 4; ++k) {
+      const Vec3 Q = bary[k][0] * a + bary[k][1] * b + bary[k][2] * c;
+      const Vec3 R = P - Q;
+      const Real r = R.norm();
+      out.potential += w[k] * area / r;
+      out.gradient -= w[k] * area * R / (r * r * r);
+    }
+  }
+  return out;
+}
+
+}  // namespace seaload
