@@ -56,7 +56,7 @@ seaload_module(mesh
           src/mesh/generators.cpp src/mesh/swath.cpp
   DEPS seaload_core)
 seaload_module(green
-  SOURCES src/green/rankine.cpp
+  SOURCES src/green/rankine.cpp src/green/wave_term.cpp
   DEPS seaload_core)
 seaload_module(hydrostatics
   SOURCES src/hydrostatics/hydrostatics.cpp src/hydrostatics/mass.cpp
