@@ -14,6 +14,18 @@ struct WaveTerm {
   Real d_dv = 0;   // dI/dV
 };
 
+// Production evaluator from Newman's (1985) closed form
+//   I = -pi/2 e^V [H0(X) + Y0(X)] - Int_V^0 e^{V-t} / sqrt(X^2 + t^2) dt
+// (H0 Struve, Y0 Bessel of the second kind), the integral by Gauss-Legendre after t = -X sinh w;
+// valid for V <= 0 including the free surface V = 0 (X > 0). Agrees with the reference to 1e-8
+// (tests).
+WaveTerm wave_term(Real X, Real V);
+
+// Struve functions H0, H1 (power series for x <= 8, the Laplace integral of A&S 12.1.29 beyond;
+// Abramowitz & Stegun 12.1.3).
+Real struve_h0(Real x);
+Real struve_h1(Real x);
+
 // Slow reference evaluator by direct quadrature along the real axis, the pole removed by
 // subtraction; for V < 0 (both points below the free surface). Accurate to about 1e-9; for tests.
 WaveTerm wave_term_reference(Real X, Real V);
