@@ -58,6 +58,9 @@ seaload_module(mesh
 seaload_module(green
   SOURCES src/green/rankine.cpp src/green/wave_term.cpp
   DEPS seaload_core)
+seaload_module(bem
+  SOURCES src/bem/solver.cpp
+  DEPS seaload_green seaload_mesh)
 seaload_module(hydrostatics
   SOURCES src/hydrostatics/hydrostatics.cpp src/hydrostatics/mass.cpp
   DEPS seaload_mesh)

@@ -40,6 +40,7 @@ PanelIntegral rankine_exact(const FlatPanel& s, const Vec3& P) {
   const size_t n = s.corners.size();
   const Real h = (P - s.centroid).dot(s.normal);
   Real omega = 0;
+  bool inside = true;  // the field point's projection lies inside the panel
   for (size_t i = 0; i < n; ++i) {
     const Vec3& a = s.corners[i];
     const Vec3& b = s.corners[(i + 1) % n];
@@ -48,6 +49,7 @@ PanelIntegral rankine_exact(const FlatPanel& s, const Vec3& P) {
     const Vec3 m = edge.cross(s.normal) / l;  // outward for corners counter-clockwise about the normal
     const Real ra = (P - a).norm(), rb = (P - b).norm();
     const Real d = -(P - a).dot(m);
+    inside &= d >= 0;
     const Real denom = ra + rb - l;
     const Real L = denom > 1e-14 * (ra + rb) ? std::log((ra + rb + l) / denom) : 0.0;  // on the edge line's extension
     out.potential += d * L;
@@ -64,7 +66,8 @@ PanelIntegral rankine_exact(const FlatPanel& s, const Vec3& P) {
   }
   // num > 0 when P lies below the panel (opposite its normal): the sign convention flips.
   omega = -omega;
-  if (std::abs(h) < 1e-12 * s.diameter) omega = 2 * pi;  // on the panel: the limit from the normal's side
+  // In the panel's plane: 2 pi on the panel (the limit from the normal's side), 0 beside it.
+  if (std::abs(h) < 1e-12 * s.diameter) omega = inside ? 2 * pi : 0.0;
   out.potential -= h * omega;
   out.gradient -= omega * s.normal;
   return out;

@@ -48,6 +48,17 @@ TEST(Rankine, GradientIsTheDerivativeOfThePotentialAndJumpsByFourPi) {
   EXPECT_NEAR(rankine_exact(p, p.centroid).gradient.dot(p.normal), -2 * pi, 1e-12);  // on the panel: the normal's side
 }
 
+TEST(Rankine, CoplanarPointBesideThePanelHasNoSolidAngle) {
+  // A point in the panel's plane but outside it: the normal velocity is the in-plane limit, with no
+  // 2 pi jump (coplanar neighbours occur in any mesh with flat parts).
+  const FlatPanel p = make_flat_panel({{0, 0, -1}, {1, 0, -1}, {1, 1, -1}, {0, 1, -1}});
+  const Vec3 beside(1.7, 0.4, -1.0);
+  const Real e = 1e-7;
+  const Real fd = (rankine_exact(p, beside + Vec3(0, 0, e)).potential - rankine_exact(p, beside - Vec3(0, 0, e)).potential) / (2 * e);
+  EXPECT_NEAR(rankine_exact(p, beside).gradient.z(), fd, 1e-6);
+  EXPECT_NEAR(rankine_exact(p, beside).gradient.z(), 0.0, 1e-9);
+}
+
 TEST(Rankine, FarFieldGaussRuleAgreesWithTheExactIntegral) {
   const FlatPanel p = make_flat_panel({{0, 0, -1}, {1, 0, -1}, {1, 1, -1}, {0, 1, -1}});
   for (Real dist : {4.5, 8.0, 20.0}) {
