@@ -97,7 +97,11 @@ FrequencyResult solve_frequency(const Mesh& mesh, Real omega, const BemOptions& 
   //   S_ij = Int_j G dS, D_ij = n_i . grad_i Int_j G dS,
   //   G = 1/r + 1/r1 + K (2 I(X, V) - 2 pi i e^V J0(X)), X = K R, V = K (z + zeta),
   // the Rankine parts integrated exactly near the panel, the wave part by quadrature (wave_part).
-  Eigen::MatrixXcd S(N, N), D(N, N);
+  // D: the source formulation's normal velocity (n_i . grad_x); P: the potential formulation's
+  // dipole term 2 pi delta_ij - Int_j dG/dn_xi, with grad_xi G = (-gx, -gy, gz) of grad_x G for the
+  // image and wave parts (they depend on z + zeta) and the solid angle for the direct 1/r part.
+  const bool potential = o.formulation == BemFormulation::potential;
+  Eigen::MatrixXcd S(N, N), L(N, N);
   for (int i = 0; i < N; ++i) {
     const Vec3& x = panels[i].centroid;
     const Vec3& n = panels[i].normal;
@@ -105,11 +109,27 @@ FrequencyResult solve_frequency(const Mesh& mesh, Real omega, const BemOptions& 
       const PanelIntegral direct = rankine(panels[j], x), image = rankine(images[j], x);
       const WaveIntegral wave = wave_part(panels[j], images[j], x, K);
       S(i, j) = direct.potential + image.potential + wave.value;
-      // (Eigen's dot conjugates its left operand: keep the real normal there.)
-      D(i, j) = (direct.gradient + image.gradient).dot(n) + n.cast<Complex>().dot(wave.gradient);
+      if (!potential) {
+        // (Eigen's dot conjugates its left operand: keep the real normal there.)
+        L(i, j) = (direct.gradient + image.gradient).dot(n) + n.cast<Complex>().dot(wave.gradient);
+        continue;
+      }
+      const Vec3& m = panels[j].normal;
+      // Int_j n_xi . grad_xi (1/r) dS = Omega_j(x) = -n_j . grad_x Int_j 1/r dS; 0 on the panel (PV).
+      const Real omega_direct = i == j ? 0.0 : -direct.gradient.dot(m);
+      // Image: the dipole of the mirrored panel with its mirrored normal.
+      const Real omega_image = -image.gradient.dot(images[j].normal);
+      const Complex wave_dn = -m.x() * wave.gradient[0] - m.y() * wave.gradient[1] + m.z() * wave.gradient[2];
+      L(i, j) = (i == j ? 2 * pi : 0.0) - omega_direct - omega_image - wave_dn;
     }
   }
-  const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(D);
+  const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(L);
+  // Potentials on the panels for normal velocities v: phi = S sigma with L sigma = v (source), or
+  // L phi = -S v (potential).
+  auto potentials = [&](const Eigen::MatrixXcd& v) -> Eigen::MatrixXcd {
+    if (potential) return lu.solve(-(S * v));
+    return S * lu.solve(v);
+  };
   FrequencyResult out;
   out.omega = omega;
   // Radiation: d phi_j / dn = n_j (unit velocity of mode j).
@@ -119,8 +139,7 @@ FrequencyResult solve_frequency(const Mesh& mesh, Real omega, const BemOptions& 
     normals.row(i) = generalised_normal(panels[i], o.reference_point).transpose().cast<Complex>();
     areas[i] = panels[i].area;
   }
-  const Eigen::MatrixXcd sigma = lu.solve(normals);
-  out.radiation_potential = S * sigma;
+  out.radiation_potential = potentials(normals);
   // Force k from mode j: F_k = i omega rho Int phi_j n_k dS = -(i omega A_kj + B_kj) per unit velocity.
   const Eigen::MatrixXcd force = (normals.transpose() * areas.asDiagonal() * out.radiation_potential);
   for (int k = 0; k < 6; ++k)
@@ -139,7 +158,7 @@ FrequencyResult solve_frequency(const Mesh& mesh, Real omega, const BemOptions& 
       phi0[i] = e;
       dphi0[i] = e * (Complex(0, 1) * grad_re_k.dot(panels[i].normal) + K * panels[i].normal.z());
     }
-    const Eigen::VectorXcd phi7 = S * lu.solve(Eigen::VectorXcd(-dphi0));
+    const Eigen::VectorXcd phi7 = potentials(Eigen::VectorXcd(-dphi0));
     const Complex iwr(0, omega * o.water_density);
     Vec6c fk, fd, fh;
     for (int k = 0; k < 6; ++k) {

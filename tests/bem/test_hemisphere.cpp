@@ -1,5 +1,5 @@
 // The floating hemisphere in deep water against Hulme (1982), the Haskind relation and
-// reciprocity. Coarse meshes here (the fast suite); the refinement shows the error falling.
+// reciprocity. 200 and 800 panels here (the fast suite); the refinement shows the error falling.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -53,25 +53,36 @@ NonDimensional solve_hemisphere(int panels, Real ka, FrequencyResult* full = nul
 
 TEST(Hemisphere, AgreesWithHulmeAndTheErrorFallsUnderRefinement) {
   const auto heave = hulme("hulme1982_hemisphere_heave.csv"), surge = hulme("hulme1982_hemisphere_surge.csv");
-  for (Real ka : {0.5, 1.0}) {
+  for (Real ka : {0.3, 1.0}) {
     const NonDimensional coarse = solve_hemisphere(200, ka), fine = solve_hemisphere(800, ka);
     const auto& h = heave.at(ka);
     const auto& s = surge.at(ka);
     auto err = [](Real v, Real ref) { return std::abs(v / ref - 1); };
-    // Measured: about 3 % at 200 panels, 2 % at 800 (1.3-2 % at 1600); the 1 % of the issue needs
-    // a better waterline treatment (see the issue note).
-    EXPECT_LT(err(fine.a33, h[1]), 0.03) << "ka " << ka;
-    EXPECT_LT(err(fine.b33, h[2]), 0.03) << "ka " << ka;
-    EXPECT_LT(err(fine.a11, s[1]), 0.03) << "ka " << ka;
-    EXPECT_LT(err(fine.b11, s[2]), 0.04) << "ka " << ka;
-    EXPECT_LT(err(fine.a33, h[1]), err(coarse.a33, h[1])) << "ka " << ka;
-    EXPECT_LT(err(fine.a11, s[1]), err(coarse.a11, s[1])) << "ka " << ka;
+    // Potential formulation: within 1 % at 800 panels, and closer than at 200.
+    EXPECT_LT(err(fine.a33, h[1]), 0.01) << "ka " << ka;
+    EXPECT_LT(err(fine.b33, h[2]), 0.01) << "ka " << ka;
+    EXPECT_LT(err(fine.a11, s[1]), 0.01) << "ka " << ka;
+    EXPECT_LT(err(fine.b11, s[2]), 0.01) << "ka " << ka;
+    EXPECT_LT(err(fine.a33, h[1]) + err(fine.b33, h[2]) + err(fine.a11, s[1]) + err(fine.b11, s[2]),
+              err(coarse.a33, h[1]) + err(coarse.b33, h[2]) + err(coarse.a11, s[1]) + err(coarse.b11, s[2]))
+        << "ka " << ka;
     // Haskind: the excitation from the diffraction solution and from the radiation potentials agree,
     // and both agree with the value derived from Hulme's damping.
     EXPECT_NEAR(fine.x3 / fine.x3_haskind, 1.0, 0.01) << "ka " << ka;
-    EXPECT_NEAR(fine.x3 / h[5], 1.0, 0.02) << "ka " << ka;
-    EXPECT_NEAR(fine.x1 / s[3], 1.0, 0.02) << "ka " << ka;
+    EXPECT_NEAR(fine.x3 / h[5], 1.0, 0.01) << "ka " << ka;
+    EXPECT_NEAR(fine.x1 / s[3], 1.0, 0.01) << "ka " << ka;
   }
+}
+
+TEST(Hemisphere, ShorterWavesNeedTheFinerMesh) {
+  // At ka = 2 the damping is small (b33 = 0.1031): 1.0 % high at 1000 panels, 0.6 % at 1600.
+  const auto heave = hulme("hulme1982_hemisphere_heave.csv"), surge = hulme("hulme1982_hemisphere_surge.csv");
+  const NonDimensional r = solve_hemisphere(1600, 2.0);
+  EXPECT_NEAR(r.a33 / heave.at(2.0)[1], 1.0, 0.01);
+  EXPECT_NEAR(r.b33 / heave.at(2.0)[2], 1.0, 0.01);
+  EXPECT_NEAR(r.a11 / surge.at(2.0)[1], 1.0, 0.01);
+  EXPECT_NEAR(r.b11 / surge.at(2.0)[2], 1.0, 0.01);
+  EXPECT_NEAR(r.x3 / r.x3_haskind, 1.0, 0.01);
 }
 
 TEST(Hemisphere, AddedMassAndDampingAreSymmetric) {

@@ -12,7 +12,16 @@ namespace seaload {
 
 using Vec6c = Eigen::Matrix<Complex, 6, 1>;
 
+// Source formulation: phi = sum sigma_j Int_j G, solved for the source densities from the normal
+// velocities (Hess & Smith 1964). Potential formulation: Green's second identity,
+// 2 pi phi_i - sum_j phi_j Int_j dG/dn_xi = -sum_j (dphi/dn)_j Int_j G, solved for the potentials
+// directly. Measured on a sphere in unbounded fluid (A33 = 0.5 rho V): source 3.9 % / 2.4 % high
+// at 400 / 1600 panels (first order), potential 1.3 % / 0.35 % low (second order, the
+// inscribed volume's deficit): the potential formulation is the default.
+enum class BemFormulation { potential, source };
+
 struct BemOptions {
+  BemFormulation formulation = BemFormulation::potential;
   Real water_density = default_water_density;
   Real gravity = default_gravity;
   Vec3 reference_point = Vec3::Zero();   // rotation centre of modes 4-6
