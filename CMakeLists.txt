@@ -79,10 +79,10 @@ seaload_module(study
   DEPS seaload_hydrostatics seaload_mesh seaload_stats seaload_report PkgConfig::TOMLPP nlohmann_json::nlohmann_json)
 
 add_executable(seaload src/cli/main.cpp src/cli/mesh_commands.cpp src/cli/hydrostatics_command.cpp src/cli/run_command.cpp
-                       src/cli/environment_commands.cpp src/cli/longterm_command.cpp)
+                       src/cli/environment_commands.cpp src/cli/longterm_command.cpp src/cli/solve_command.cpp)
 target_include_directories(seaload PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_compile_options(seaload PRIVATE ${SEALOAD_WARNINGS})
-target_link_libraries(seaload PRIVATE seaload_study nlohmann_json::nlohmann_json)
+target_link_libraries(seaload PRIVATE seaload_study seaload_bem nlohmann_json::nlohmann_json)
 if(TARGET CLI11::CLI11)
   target_link_libraries(seaload PRIVATE CLI11::CLI11)
 endif()

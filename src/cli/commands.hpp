@@ -9,4 +9,5 @@ void add_hydrostatics_command(CLI::App& app);
 void add_run_command(CLI::App& app);
 void add_environment_commands(CLI::App& app);  // spectrum, contour, fit
 void add_longterm_command(CLI::App& app);
+void add_solve_command(CLI::App& app);
 }  // namespace seaload::cli

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   seaload::cli::add_hydrostatics_command(app);
   seaload::cli::add_environment_commands(app);
   seaload::cli::add_longterm_command(app);
+  seaload::cli::add_solve_command(app);
   seaload::cli::add_run_command(app);
   try {
     app.parse(argc, argv);

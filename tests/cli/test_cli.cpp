@@ -1,7 +1,9 @@
 // The `seaload` command: exit status, --help on every subcommand, messages and outputs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <sstream>
 #include <cmath>
 #include <fstream>
 #include <cstdio>
@@ -39,7 +41,7 @@ TEST(Cli, VersionAndHelpOnEverySubcommand) {
   EXPECT_NE(run_seaload("--version").out.find("seaload 0."), std::string::npos);
   for (const char* sub : {"", "mesh", "mesh generate", "mesh generate sphere", "mesh generate cylinder", "mesh generate box",
                           "mesh generate swath", "mesh info", "mesh convert", "hydrostatics", "run", "spectrum", "contour",
-                          "fit", "longterm"}) {
+                          "fit", "longterm", "solve"}) {
     const Result r = run_seaload(std::string(sub) + " --help");
     EXPECT_EQ(r.status, 0) << sub;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub;
@@ -180,6 +182,27 @@ TEST(Cli, SpectrumContourFitAndLongTermOnTheShippedScatterDiagram) {
   EXPECT_EQ(run_seaload("spectrum issc --hs -1 --tz 8", err).status, 2);
   EXPECT_NE(read_file(err).find("--hs must be a positive"), std::string::npos);
   EXPECT_EQ(run_seaload("spectrum issc --hs 2 --tz 0", err).status, 2);
+}
+
+TEST(Cli, SolveWritesRadiationAndExcitationTables) {
+  // A GDF laid out as other programs write it: comments after the header values, one panel per line.
+  seaload::test::TempDir dir;
+  std::ostringstream gdf;
+  gdf << "box barge 2 x 1 x 0.5 m, written by hand\n1.0 9.80665  ULEN GRAV\n0 0  ISX ISY\n5  NPAN\n";
+  gdf << "-1 -0.5 -0.5  -1 0.5 -0.5  1 0.5 -0.5  1 -0.5 -0.5\n"   // bottom, normal -z
+         "-1 -0.5 -0.5  1 -0.5 -0.5  1 -0.5 0  -1 -0.5 0\n"       // y = -0.5, normal -y
+         "-1 0.5 -0.5  -1 0.5 0  1 0.5 0  1 0.5 -0.5\n"           // y = +0.5, normal +y
+         "-1 -0.5 -0.5  -1 -0.5 0  -1 0.5 0  -1 0.5 -0.5\n"       // x = -1, normal -x
+         "1 -0.5 -0.5  1 0.5 -0.5  1 0.5 0  1 -0.5 0\n";          // x = +1, normal +x
+  seaload::test::write_text(dir / "box.gdf", gdf.str());
+  const std::string out = (dir / "solved").string();
+  ASSERT_EQ(run_seaload("solve " + (dir / "box.gdf").string() + " --omega 1:2:2 --headings 180,90 -o " + out).status, 0);
+  const std::string rad = read_file(dir / "solved" / "radiation.csv"), exc = read_file(dir / "solved" / "excitation.csv");
+  EXPECT_EQ(rad.rfind("omega,radiating_dof,influenced_dof,added_mass,radiation_damping\n", 0), 0u);
+  EXPECT_EQ(exc.rfind("omega,heading_deg,dof,froude_krylov_re,froude_krylov_im,diffraction_re,diffraction_im,excitation_re,excitation_im\n", 0), 0u);
+  EXPECT_EQ(std::count(rad.begin(), rad.end(), '\n'), 1 + 2 * 36);
+  EXPECT_EQ(std::count(exc.begin(), exc.end(), '\n'), 1 + 2 * 2 * 6);
+  EXPECT_EQ(run_seaload("solve " + (dir / "box.gdf").string() + " --omega 1 --depth 20 -o " + out).status, 2);
 }
 
 TEST(Cli, RunWritesTheReportAndIsQuietWhenAsked) {

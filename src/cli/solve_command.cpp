@@ -1,0 +1,119 @@
+// seaload solve MESH --omega FROM:TO:N (or --periods T,...) [--headings DEG,...] -o DIR
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "cli/commands.hpp"
+#include "seaload/bem/solver.hpp"
+#include "seaload/core/errors.hpp"
+#include "seaload/core/files.hpp"
+#include "seaload/core/parse.hpp"
+#include "seaload/core/progress.hpp"
+#include "seaload/mesh/io.hpp"
+#include "seaload/mesh/operations.hpp"
+
+namespace fs = std::filesystem;
+
+namespace seaload::cli {
+
+namespace {
+
+std::vector<Real> parse_list(const std::string& text, const std::string& what) {
+  std::vector<Real> v;
+  std::stringstream ss(text);
+  for (std::string p; std::getline(ss, p, ',');) v.push_back(parse_real(p, what));
+  if (v.empty()) throw InputError(what + ": expected a comma-separated list of numbers");
+  return v;
+}
+
+std::vector<Real> frequencies(const std::string& omega, const std::string& periods) {
+  if (omega.empty() == periods.empty()) throw InputError("give the frequencies as --omega FROM:TO:N or --periods T1,T2,... (s)");
+  std::vector<Real> w;
+  if (!omega.empty()) {
+    std::vector<std::string> parts;
+    std::stringstream ss(omega);
+    for (std::string p; std::getline(ss, p, ':');) parts.push_back(p);
+    if (parts.size() == 3) {
+      const Real a = parse_real(parts[0], "--omega"), b = parse_real(parts[1], "--omega"), n = parse_real(parts[2], "--omega");
+      if (!(a > 0) || !(b >= a) || n < 1 || n != std::floor(n)) throw InputError("--omega: expected 0 < FROM <= TO and an integer N >= 1");
+      for (int i = 0; i < static_cast<int>(n); ++i) w.push_back(n == 1 ? a : a + (b - a) * i / (n - 1));
+    } else {
+      w = parse_list(omega, "--omega");
+    }
+  } else {
+    for (Real t : parse_list(periods, "--periods")) w.push_back(2 * pi / t);
+  }
+  for (Real x : w)
+    if (!(x > 0)) throw InputError("wave frequencies must be positive");
+  return w;
+}
+
+const char* dof_names[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+
+}  // namespace
+
+void add_solve_command(CLI::App& app) {
+  struct Options {
+    std::string mesh, omega, periods, headings = "180", ref = "0,0,0", depth = "inf", out, formulation = "potential";
+    double rho = default_water_density, g = default_gravity;
+  };
+  auto o = std::make_shared<Options>();
+  auto* cmd = app.add_subcommand("solve", "Radiation and diffraction: added mass, damping and exciting forces");
+  cmd->add_option("MESH", o->mesh, "Wetted-surface mesh (.gdf, .dat, .stl)")->required();
+  cmd->add_option("--omega", o->omega, "Wave frequencies, FROM:TO:N or a list, rad/s");
+  cmd->add_option("--periods", o->periods, "Wave periods, a list, s");
+  cmd->add_option("--headings", o->headings, "Wave headings, deg (180 = head seas)")->capture_default_str();
+  cmd->add_option("--depth", o->depth, "Water depth, m (inf only for now)")->capture_default_str();
+  cmd->add_option("--rho", o->rho, "Water density, kg/m^3")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--g", o->g, "Acceleration of gravity, m/s^2")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--ref", o->ref, "Reference point X,Y,Z of the rotational modes, m")->capture_default_str();
+  cmd->add_option("--formulation", o->formulation, "potential (default) or source")
+      ->check(CLI::IsMember({"potential", "source"}))
+      ->capture_default_str();
+  cmd->add_option("-o,--output", o->out, "Output folder")->required();
+  cmd->callback([o] {
+    if (o->depth != "inf") throw InputError("--depth: only infinite depth (inf) is supported yet, found '" + o->depth + "'");
+    const std::vector<Real> omegas = frequencies(o->omega, o->periods);
+    const std::vector<Real> headings_deg = parse_list(o->headings, "--headings");
+    const Mesh mesh = read_mesh_file(o->mesh, {true, true});
+    BemOptions b;
+    b.water_density = o->rho;
+    b.gravity = o->g;
+    b.reference_point = parse_vec3(o->ref, "--ref");
+    b.formulation = o->formulation == "source" ? BemFormulation::source : BemFormulation::potential;
+    for (Real h : headings_deg) b.headings_rad.push_back(h * pi / 180);
+    std::error_code ec;
+    fs::create_directories(o->out, ec);
+    if (ec) throw InputError("cannot create the output folder '" + o->out + "': " + ec.message());
+    std::vector<FrequencyResult> results;
+    Progress progress("frequencies solved", static_cast<int>(omegas.size()));
+    for (Real w : omegas) {
+      results.push_back(solve_frequency(mesh, w, b));
+      progress.step();
+    }
+    progress.finish();
+    write_file_atomically(fs::path(o->out) / "radiation.csv", [&](std::ostream& os) {
+      os << "omega,radiating_dof,influenced_dof,added_mass,radiation_damping\n" << std::setprecision(10);
+      for (const auto& r : results)
+        for (int j = 0; j < 6; ++j)
+          for (int k = 0; k < 6; ++k)
+            os << r.omega << "," << dof_names[j] << "," << dof_names[k] << "," << r.added_mass(k, j) << "," << r.radiation_damping(k, j) << "\n";
+    });
+    write_file_atomically(fs::path(o->out) / "excitation.csv", [&](std::ostream& os) {
+      os << "omega,heading_deg,dof,froude_krylov_re,froude_krylov_im,diffraction_re,diffraction_im,excitation_re,excitation_im\n"
+         << std::setprecision(10);
+      for (const auto& r : results)
+        for (size_t h = 0; h < headings_deg.size(); ++h)
+          for (int k = 0; k < 6; ++k)
+            os << r.omega << "," << headings_deg[h] << "," << dof_names[k] << "," << r.froude_krylov[h][k].real() << ","
+               << r.froude_krylov[h][k].imag() << "," << r.diffraction[h][k].real() << "," << r.diffraction[h][k].imag() << ","
+               << r.excitation[h][k].real() << "," << r.excitation[h][k].imag() << "\n";
+    });
+    std::cout << "wrote " << (fs::path(o->out) / "radiation.csv").string() << " and excitation.csv (" << omegas.size()
+              << " frequencies, " << mesh.faces.size() << " panels)\n";
+  });
+}
+
+}  // namespace seaload::cli
