@@ -18,6 +18,7 @@ find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 QUIET)
+find_package(OpenMP REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++ plplot)
 pkg_check_modules(CRYPTO REQUIRED IMPORTED_TARGET libcrypto)
@@ -60,7 +61,7 @@ seaload_module(green
   DEPS seaload_core)
 seaload_module(bem
   SOURCES src/bem/solver.cpp
-  DEPS seaload_green seaload_mesh)
+  DEPS seaload_green seaload_mesh OpenMP::OpenMP_CXX)
 seaload_module(hydrostatics
   SOURCES src/hydrostatics/hydrostatics.cpp src/hydrostatics/mass.cpp
   DEPS seaload_mesh)

@@ -102,6 +102,8 @@ FrequencyResult solve_frequency(const Mesh& mesh, Real omega, const BemOptions& 
   // image and wave parts (they depend on z + zeta) and the solid angle for the direct 1/r part.
   const bool potential = o.formulation == BemFormulation::potential;
   Eigen::MatrixXcd S(N, N), L(N, N);
+  // Rows are independent: one thread per block of collocation points (the evaluators are pure).
+#pragma omp parallel for schedule(dynamic, 8)
   for (int i = 0; i < N; ++i) {
     const Vec3& x = panels[i].centroid;
     const Vec3& n = panels[i].normal;
