@@ -47,7 +47,7 @@ function(seaload_module name)
 endfunction()
 
 seaload_module(core
-  SOURCES src/core/errors.cpp src/core/files.cpp src/core/progress.cpp src/core/parse.cpp src/core/numerics.cpp
+  SOURCES src/core/errors.cpp src/core/files.cpp src/core/progress.cpp src/core/parse.cpp src/core/numerics.cpp src/core/csv.cpp
           ${CMAKE_BINARY_DIR}/generated/version_info.cpp
   DEPS Eigen3::Eigen fmt::fmt spdlog::spdlog PkgConfig::CRYPTO)
 add_dependencies(seaload_core seaload_version_info)

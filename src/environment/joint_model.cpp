@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "environment/optimize.hpp"
+#include "seaload/core/csv.hpp"
 #include "seaload/core/errors.hpp"
 #include "seaload/core/numerics.hpp"
 
@@ -289,36 +290,15 @@ JointModelFit fit_joint_model(const std::vector<Real>& hs, const std::vector<Rea
 }
 
 void read_sea_state_series(const std::filesystem::path& file, std::vector<Real>& hs, std::vector<Real>& t, PeriodKind& kind) {
-  const std::string src = file.string();
-  std::ifstream in(file);
-  if (!in) throw InputError("cannot open the sea-state series", {src});
-  std::string line;
-  int n = 0;
-  bool header = false;
-  hs.clear(), t.clear();
-  while (std::getline(in, line)) {
-    ++n;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty() || line[0] == '#') continue;
-    if (!header) {
-      if (line == "hs_m,tz_s") kind = PeriodKind::zero_crossing;
-      else if (line == "hs_m,tp_s") kind = PeriodKind::peak;
-      else if (line == "hs_m,t1_s") kind = PeriodKind::mean;
-      else throw InputError("expected the header 'hs_m,tz_s' (or hs_m,tp_s, hs_m,t1_s), found '" + line + "'", {src, n});
-      header = true;
-      continue;
-    }
-    std::stringstream ss(line);
-    Real h = 0, p = 0;
-    char comma = 0;
-    std::string rest;
-    if (!(ss >> h >> comma >> p) || comma != ',' || (ss >> rest))
-      throw InputError("expected 'Hs,T' (two numbers), found '" + line + "'", {src, n});
-    if (!(h > 0)) throw InputError("Hs must be positive, found " + std::to_string(h), {src, n});
-    if (!(p > 0)) throw InputError("the period must be positive, found " + std::to_string(p), {src, n});
-    hs.push_back(h), t.push_back(p);
+  const TwoColumnTable table = read_two_column_csv(file, {"hs_m,tz_s", "hs_m,tp_s", "hs_m,t1_s"});
+  kind = table.header == "hs_m,tz_s" ? PeriodKind::zero_crossing : table.header == "hs_m,tp_s" ? PeriodKind::peak : PeriodKind::mean;
+  for (size_t k = 0; k < table.first.size(); ++k) {
+    if (!(table.first[k] > 0)) throw InputError("Hs must be positive, found " + std::to_string(table.first[k]), {table.file, table.lines[k]});
+    if (!(table.second[k] > 0))
+      throw InputError("the period must be positive, found " + std::to_string(table.second[k]), {table.file, table.lines[k]});
   }
-  if (!header) throw InputError("no header line 'hs_m,tz_s'", {src});
+  hs = table.first;
+  t = table.second;
 }
 
 }  // namespace seaload

@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "seaload/core/csv.hpp"
 #include "seaload/core/errors.hpp"
 #include "seaload/core/numerics.hpp"
 
@@ -327,40 +328,17 @@ SpectrumPtr tabulated_spectrum(std::vector<Real> omega, std::vector<Real> densit
 }
 
 SpectrumPtr read_tabulated_spectrum(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  const std::string src = file.string();
-  if (!in) throw InputError("cannot open spectrum file", {src});
-  std::string line;
-  int line_no = 0;
-  bool hertz = false, header = false;
+  const TwoColumnTable table = read_two_column_csv(file, {"omega_rad_s,S_m2s_rad", "f_hz,S_m2_hz"});
+  const bool hertz = table.header == "f_hz,S_m2_hz";
   std::vector<Real> w, s;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty() || line[0] == '#') continue;
-    if (!header) {
-      if (line == "omega_rad_s,S_m2s_rad") hertz = false;
-      else if (line == "f_hz,S_m2_hz") hertz = true;
-      else throw InputError("expected the header 'omega_rad_s,S_m2s_rad' or 'f_hz,S_m2_hz', found '" + line + "'", {src, line_no});
-      header = true;
-      continue;
-    }
-    std::stringstream ss(line);
-    std::string a, b, extra;
-    if (!std::getline(ss, a, ',') || !std::getline(ss, b, ',') || std::getline(ss, extra, ','))
-      throw InputError("expected two comma-separated numbers, found '" + line + "'", {src, line_no});
-    char* end = nullptr;
-    const Real x = std::strtod(a.c_str(), &end);
-    const bool ok_x = end != a.c_str() && *end == '\0';
-    const Real y = std::strtod(b.c_str(), &end);
-    if (!ok_x || end == b.c_str() || *end != '\0' || !std::isfinite(x) || !std::isfinite(y))
-      throw InputError("not a number in '" + line + "'", {src, line_no});
-    if (y < 0) throw InputError("spectral density must be >= 0, found " + b, {src, line_no});
-    if (!w.empty() && !((hertz ? 2 * pi * x : x) > w.back())) throw InputError("frequencies must increase", {src, line_no});
-    w.push_back(hertz ? 2 * pi * x : x);
-    s.push_back(hertz ? y / (2 * pi) : y);  // S(omega) = S(f) / 2 pi
+  for (size_t k = 0; k < table.first.size(); ++k) {
+    const SourceLocation at{table.file, table.lines[k], 0};
+    if (table.second[k] < 0) throw InputError("spectral density must be >= 0", at);
+    const Real omega = hertz ? 2 * pi * table.first[k] : table.first[k];
+    if (!w.empty() && !(omega > w.back())) throw InputError("frequencies must increase", at);
+    w.push_back(omega);
+    s.push_back(hertz ? table.second[k] / (2 * pi) : table.second[k]);  // S(omega) = S(f) / 2 pi
   }
-  if (!header) throw InputError("no header line: expected 'omega_rad_s,S_m2s_rad' or 'f_hz,S_m2_hz'", {src});
   return tabulated_spectrum(std::move(w), std::move(s), "tabulated (" + file.filename().string() + ")");
 }
 

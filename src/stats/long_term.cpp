@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <sstream>
 
+#include "seaload/core/csv.hpp"
 #include "seaload/core/errors.hpp"
 #include "seaload/core/numerics.hpp"
 
@@ -30,35 +30,16 @@ SpectrumFamily spectrum_family_from_string(const std::string& s) {
   throw InputError("spectrum must be issc or jonswap, found '" + s + "'");
 }
 
-std::vector<WeightedValue> read_weighted_values(const std::filesystem::path& path, const std::string& header) {
-  const std::string file = path.string();
-  std::ifstream in(path);
-  if (!in) throw InputError("cannot open the file" + std::string(std::filesystem::exists(path) ? "" : ": no such file"), {file});
+std::vector<WeightedValue> read_weighted_values(const std::filesystem::path& file, const std::string& header) {
+  const TwoColumnTable table = read_two_column_csv(file, {header});
   std::vector<WeightedValue> out;
-  std::string line;
-  int n = 0;
-  bool seen_header = false;
   Real total = 0;
-  while (std::getline(in, line)) {
-    ++n;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty() || line[0] == '#') continue;
-    if (!seen_header) {
-      if (line != header) throw InputError("expected the header '" + header + "', found '" + line + "'", {file, n});
-      seen_header = true;
-      continue;
-    }
-    std::stringstream ss(line);
-    Real v = 0, p = 0;
-    char comma = 0;
-    std::string rest;
-    if (!(ss >> v >> comma >> p) || comma != ',' || (ss >> rest)) throw InputError("expected two numbers, found '" + line + "'", {file, n});
-    if (p < 0) throw InputError("a probability must be >= 0", {file, n});
-    out.push_back({v, p});
-    total += p;
+  for (size_t k = 0; k < table.first.size(); ++k) {
+    if (table.second[k] < 0) throw InputError("a probability must be >= 0", {table.file, table.lines[k]});
+    out.push_back({table.first[k], table.second[k]});
+    total += table.second[k];
   }
-  if (out.empty()) throw InputError("no rows after the header '" + header + "'", {file});
-  if (std::abs(total - 1) > 1e-6) throw InputError("the probabilities sum to " + number(total) + ", not 1", {file});
+  if (std::abs(total - 1) > 1e-6) throw InputError("the probabilities sum to " + number(total) + ", not 1", {table.file});
   return out;
 }
 

@@ -104,7 +104,7 @@ TEST(Spectrum, TabulatedFromFileAndBadInput) {
   test::write_text(dir / "a.csv", "omega,S\n0.1,1\n");
   test::expect_input_error([&] { read_tabulated_spectrum(dir / "a.csv"); }, {"a.csv:1", "header"});
   test::write_text(dir / "b.csv", "omega_rad_s,S_m2s_rad\n0.1,1\n0.2,x\n");
-  test::expect_input_error([&] { read_tabulated_spectrum(dir / "b.csv"); }, {"b.csv:3", "not a number"});
+  test::expect_input_error([&] { read_tabulated_spectrum(dir / "b.csv"); }, {"b.csv:3", "expected two numbers", "0.2,x"});
   test::write_text(dir / "c.csv", "omega_rad_s,S_m2s_rad\n0.3,1\n0.2,1\n");
   test::expect_input_error([&] { read_tabulated_spectrum(dir / "c.csv"); }, {"c.csv:3", "increase"});
   test::expect_input_error([] { issc_spectrum(-1, 8, PeriodKind::peak); }, {"Hs must be positive"});
