@@ -43,7 +43,7 @@ void add_longterm_command(CLI::App& app) {
     Real q = o->probability > 0 ? o->probability : 1e-8;
     if (o->probability < 0 || o->probability >= 1) throw InputError("--probability must be between 0 and 1");
     if (o->years != 0) {
-      if (!(o->years * 8766 > sd.duration_hours))
+      if (!(o->years * hours_per_year > sd.duration_hours))
         throw InputError("--return-period-years must be longer than the sea-state duration (" + std::to_string(sd.duration_hours) + " h)");
       q = 1 / lt.cycles(o->years);
     }

@@ -20,7 +20,6 @@ ContourMethod contour_method_from_string(const std::string& s) {
 namespace {
 
 using Point = std::pair<Real, Real>;
-constexpr Real hours_per_year = 365.25 * 24;
 
 // Level f_c of the highest-density region holding 1 - alpha of the probability: the cells of a
 // fine (h, ln t) grid below f_c hold alpha (grid clustered towards the Weibull location, where the

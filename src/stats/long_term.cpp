@@ -13,7 +13,7 @@
 namespace seaload {
 
 namespace {
-constexpr Real seconds_per_year = 365.25 * 24 * 3600;
+constexpr Real seconds_per_year = hours_per_year * 3600;
 
 std::string number(Real v) {
   std::ostringstream s;
@@ -160,7 +160,7 @@ Real LongTermStatistics::value_at_probability(Real q) const {
 }
 
 Real LongTermStatistics::value_for_return_period(Real years) const {
-  if (!(years * 8766 > duration_h_)) throw InputError("the return period must be longer than the sea-state duration");
+  if (!(years * hours_per_year > duration_h_)) throw InputError("the return period must be longer than the sea-state duration");
   return value_at_probability(1 / cycles(years));
 }
 
@@ -175,7 +175,7 @@ Real LongTermStatistics::sea_state_exceedance(Real x) const {
 }
 
 Real LongTermStatistics::sea_state_grouped_value(Real years) const {
-  const Real sea_states = years * 8766 / duration_h_;
+  const Real sea_states = years * hours_per_year / duration_h_;
   if (!(sea_states > 1)) throw InputError("the return period must be longer than the sea-state duration");
   Real hi = 0;
   for (const auto& c : cases_) hi = std::max(hi, std::sqrt(c.m0 * 2 * std::log(c.upcrossing_rate() * duration_h_ * 3600 * sea_states + 3)));

@@ -151,19 +151,17 @@ StageOutput run_environment_stage(const Study& st, ReportDirectory& report) {
     }
     std::vector<std::vector<std::string>> rows;
     nlohmann::json results = nlohmann::json::array();
-    const auto all_cases = [&] {
-      std::vector<std::vector<LongTermCase>> cases;
-      for (const TransferFunction& tf : tfs) {
-        LongTermSetup one = setup;
-        if (s.headings_file.empty()) one.headings = uniform_headings(tf);
-        if (s.speeds_file.empty())
-          for (Real v : tf.speed_kn()) one.speeds.push_back({v, 1.0 / tf.speed_kn().size()});
-        else
-          one.speeds = read_weighted_values(s.speeds_file, "speed_kn,probability");
-        cases.push_back(long_term_cases(tf, *sd, one));
-      }
-      return cases;
-    }();
+    const std::vector<WeightedValue> speeds =
+        s.speeds_file.empty() ? std::vector<WeightedValue>{} : read_weighted_values(s.speeds_file, "speed_kn,probability");
+    std::vector<std::vector<LongTermCase>> all_cases;
+    for (const TransferFunction& tf : tfs) {
+      LongTermSetup one = setup;  // headings and speeds default to each RAO's own grid
+      one.headings = s.headings_file.empty() ? uniform_headings(tf) : setup.headings;
+      one.speeds = speeds;
+      if (speeds.empty())
+        for (Real v : tf.speed_kn()) one.speeds.push_back({v, 1.0 / tf.speed_kn().size()});
+      all_cases.push_back(long_term_cases(tf, *sd, one));
+    }
     for (size_t r = 0; r < tfs.size(); ++r) {
       const LongTermStatistics lt(all_cases[r], hours);
       const Real q = s.probability ? *s.probability : 1 / lt.cycles(*s.return_period_years);

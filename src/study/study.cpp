@@ -161,8 +161,9 @@ EnvironmentSettings read_environment(Section& e, const fs::path& base, nlohmann:
     }
     out["joint_model"] = *model;
   }
-  env.contour_method = contour_method_from_string(e.string_or("contour_method", "iform", {"iform", "isorm", "hdc"}));
-  out["contour_method"] = e.string_or("contour_method", "iform");
+  const std::string method = e.string_or("contour_method", "iform", {"iform", "isorm", "hdc"});
+  env.contour_method = contour_method_from_string(method);
+  out["contour_method"] = method;
   for (Real y : e.number_array("contour_return_periods_years", Range::positive())) env.return_periods_years.push_back(y);
   if (!env.return_periods_years.empty() && env.joint_model.empty())
     e.fail("contour_return_periods_years", "needs a 'joint_model' to draw contours of");

@@ -13,6 +13,7 @@ using Vec6 = Eigen::Matrix<double, 6, 1>;
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 
 constexpr Real pi = 3.14159265358979323846;
+constexpr Real hours_per_year = 365.25 * 24;  // Julian year, for return periods
 
 // Defaults for sea water and gravity; every stage takes them as settings.
 constexpr Real default_water_density = 1025.0;  // kg/m^3
