@@ -41,9 +41,10 @@ Real hermite(const std::vector<Real>& x, const std::vector<Real>& y, const std::
 }  // namespace
 
 TransferFunction::TransferFunction(std::string name, std::vector<Real> omega, std::vector<Real> heading_deg,
-                                   std::vector<Real> speed_kn, std::vector<std::vector<std::vector<Real>>> amplitude)
+                                   std::vector<Real> speed_kn, Grid amplitude, Grid phase_deg)
     : name_(std::move(name)), omega_(std::move(omega)), heading_deg_(std::move(heading_deg)), speed_kn_(std::move(speed_kn)),
-      amplitude_(std::move(amplitude)) {
+      amplitude_(std::move(amplitude)), phase_deg_(std::move(phase_deg)) {
+  if (phase_deg_.empty()) phase_deg_ = Grid(amplitude_.size(), std::vector<std::vector<Real>>(heading_deg_.size(), std::vector<Real>(omega_.size(), 0.0)));
   if (omega_.size() < 2) throw InputError("a transfer function needs at least two frequencies");
   if (heading_deg_.empty() || speed_kn_.empty()) throw InputError("a transfer function needs headings and speeds");
   const Real span = heading_deg_.back() - heading_deg_.front();
@@ -168,7 +169,11 @@ TransferFunction read_transfer_function(const std::filesystem::path& file) {
   std::string line;
   int n = 0;
   bool header = false;
-  std::map<std::tuple<Real, Real, Real>, std::pair<Real, int>> values;  // (speed, heading, omega) -> (amplitude, line)
+  struct Value {
+    Real amplitude, phase_deg;
+    int line;
+  };
+  std::map<std::tuple<Real, Real, Real>, Value> values;  // (speed, heading, omega)
   std::set<Real> ws, hs, ss;
   while (std::getline(in, line)) {
     ++n;
@@ -196,14 +201,14 @@ TransferFunction read_transfer_function(const std::filesystem::path& file) {
     const auto key = std::make_tuple(v[2], v[1], v[0]);
     if (auto it = values.find(key); it != values.end())
       throw InputError("duplicate grid point (omega " + std::to_string(v[0]) + ", heading " + std::to_string(v[1]) +
-                           " deg, speed " + std::to_string(v[2]) + " kn), first given on line " + std::to_string(it->second.second),
+                           " deg, speed " + std::to_string(v[2]) + " kn), first given on line " + std::to_string(it->second.line),
                        {src, n});
-    values[key] = {v[3], n};
+    values[key] = {v[3], v[4], n};
     ws.insert(v[0]), hs.insert(v[1]), ss.insert(v[2]);
   }
   if (!header) throw InputError("no header line", {src});
   const std::vector<Real> w(ws.begin(), ws.end()), h(hs.begin(), hs.end()), s(ss.begin(), ss.end());
-  std::vector<std::vector<std::vector<Real>>> a(s.size(), std::vector<std::vector<Real>>(h.size(), std::vector<Real>(w.size())));
+  TransferFunction::Grid a(s.size(), std::vector<std::vector<Real>>(h.size(), std::vector<Real>(w.size()))), ph = a;
   for (size_t i = 0; i < s.size(); ++i)
     for (size_t j = 0; j < h.size(); ++j)
       for (size_t k = 0; k < w.size(); ++k) {
@@ -212,9 +217,10 @@ TransferFunction read_transfer_function(const std::filesystem::path& file) {
           throw InputError("missing grid point: omega " + std::to_string(w[k]) + ", heading " + std::to_string(h[j]) +
                                " deg, speed " + std::to_string(s[i]) + " kn (every combination of the grid must be given)",
                            {src});
-        a[i][j][k] = it->second.first;
+        a[i][j][k] = it->second.amplitude;
+        ph[i][j][k] = it->second.phase_deg;
       }
-  return TransferFunction(file.stem().string(), w, h, s, a);
+  return TransferFunction(file.stem().string(), w, h, s, a, ph);
 }
 
 }  // namespace seaload

@@ -87,4 +87,5 @@ TEST(ResponseSpectrum, RaoFileBadInput) {
   const TransferFunction tf = read_transfer_function(dir / "ok.csv");
   EXPECT_NEAR(tf.amplitude(0.55, 180, 0), 2.0, 1e-12);  // monotone cubic through two points: linear
   EXPECT_EQ(tf.amplitude(0.7, 180, 0), 0.0);            // zero outside the grid
+  EXPECT_EQ(tf.phase_deg_grid()[0][0][1], 10.0);        // phases kept with the grid
 }

@@ -16,9 +16,13 @@ constexpr Real metres_per_second_per_knot = 1852.0 / 3600.0;
 
 class TransferFunction {
  public:
-  // amplitude[s][h][w] and phase_deg[s][h][w]: speed s, heading h, frequency w.
+  using Grid = std::vector<std::vector<std::vector<Real>>>;  // [speed][heading][frequency]
+  // amplitude[s][h][w] (per metre of wave amplitude) and phase_deg[s][h][w] (relative to the
+  // wave at the origin; empty: zero): speed s, heading h, frequency w.
   TransferFunction(std::string name, std::vector<Real> omega, std::vector<Real> heading_deg, std::vector<Real> speed_kn,
-                   std::vector<std::vector<std::vector<Real>>> amplitude);
+                   Grid amplitude, Grid phase_deg = {});
+  const Grid& amplitude_grid() const { return amplitude_; }
+  const Grid& phase_deg_grid() const { return phase_deg_; }
   const std::string& name() const { return name_; }
   const std::vector<Real>& omega() const { return omega_; }
   const std::vector<Real>& heading_deg() const { return heading_deg_; }
@@ -34,7 +38,7 @@ class TransferFunction {
  private:
   std::string name_;
   std::vector<Real> omega_, heading_deg_, speed_kn_;
-  std::vector<std::vector<std::vector<Real>>> amplitude_;
+  Grid amplitude_, phase_deg_;
   bool periodic_ = false;
 };
 
