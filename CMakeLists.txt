@@ -76,7 +76,7 @@ seaload_module(report
   SOURCES src/report/plot.cpp src/report/report_dir.cpp
   DEPS seaload_core PkgConfig::PLPLOT)
 seaload_module(study
-  SOURCES src/study/study.cpp src/study/schema.cpp src/study/runner.cpp src/study/environment_stage.cpp
+  SOURCES src/study/study.cpp src/study/schema.cpp src/study/runner.cpp src/study/results_json.cpp src/study/environment_stage.cpp
   DEPS seaload_hydrostatics seaload_mesh seaload_stats seaload_report PkgConfig::TOMLPP nlohmann_json::nlohmann_json)
 
 add_executable(seaload src/cli/main.cpp src/cli/mesh_commands.cpp src/cli/hydrostatics_command.cpp src/cli/run_command.cpp

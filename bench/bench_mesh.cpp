@@ -8,14 +8,21 @@
 
 using namespace seaload;
 
-static void GenerateSwathAtFixedDiameter(benchmark::State& state) {
+namespace {
+// SWATH-B with the diameter fixed (no displacement solve), `stations` panels along the hull.
+GeneratedSwath fixed_swath(int64_t stations) {
   SwathParameters p;
   p.hull_diameter = 4.55;
   p.target_displacement = 0;
   MeshDensity d;
-  d.panel_size = 73.2 / static_cast<double>(state.range(0));
+  d.panel_size = p.hull_length / static_cast<double>(stations);
+  return generate_swath(p, d);
+}
+}  // namespace
+
+static void GenerateSwathAtFixedDiameter(benchmark::State& state) {
   size_t panels = 0;
-  for (auto _ : state) panels = generate_swath(p, d).mesh.faces.size();
+  for (auto _ : state) panels = fixed_swath(state.range(0)).mesh.faces.size();
   state.counters["panels"] = static_cast<double>(panels);
 }
 BENCHMARK(GenerateSwathAtFixedDiameter)->Arg(40)->Arg(80)->Arg(160)->Unit(benchmark::kMillisecond);
@@ -29,12 +36,7 @@ static void GenerateSwathForDisplacementAndCount(benchmark::State& state) {
 BENCHMARK(GenerateSwathForDisplacementAndCount)->Arg(800)->Arg(3000)->Unit(benchmark::kMillisecond);
 
 static void HydrostaticsAndChecks(benchmark::State& state) {
-  SwathParameters p;
-  p.hull_diameter = 4.55;
-  p.target_displacement = 0;
-  MeshDensity d;
-  d.panel_size = 73.2 / static_cast<double>(state.range(0));
-  const Mesh m = generate_swath(p, d).mesh;
+  const Mesh m = fixed_swath(state.range(0)).mesh;
   for (auto _ : state) {
     Mesh copy = m;
     prepare_wetted_mesh(copy, "bench");
