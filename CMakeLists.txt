@@ -54,13 +54,13 @@ add_dependencies(seaload_core seaload_version_info)
 seaload_module(mesh
   SOURCES src/mesh/mesh.cpp src/mesh/operations.cpp src/mesh/io_gdf.cpp src/mesh/io_nemoh.cpp
           src/mesh/io_stl.cpp src/mesh/io_vtk.cpp src/mesh/io.cpp src/mesh/revolution.cpp
-          src/mesh/generators.cpp src/mesh/swath.cpp
+          src/mesh/generators.cpp src/mesh/swath.cpp src/mesh/lid.cpp
   DEPS seaload_core)
 seaload_module(green
-  SOURCES src/green/rankine.cpp src/green/wave_term.cpp
+  SOURCES src/green/rankine.cpp src/green/wave_term.cpp src/green/wave_table.cpp
   DEPS seaload_core)
 seaload_module(bem
-  SOURCES src/bem/solver.cpp
+  SOURCES src/bem/solver.cpp src/bem/influence.cpp
   DEPS seaload_green seaload_mesh OpenMP::OpenMP_CXX)
 seaload_module(hydrostatics
   SOURCES src/hydrostatics/hydrostatics.cpp src/hydrostatics/mass.cpp

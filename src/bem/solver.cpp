@@ -1,187 +1,358 @@
 #include "seaload/bem/solver.hpp"
 
+#include <chrono>
 #include <cmath>
-#include <functional>
+#include <fstream>
+#include <sstream>
 
+#include "bem/influence.hpp"
 #include "seaload/core/errors.hpp"
-#include "seaload/green/rankine.hpp"
-#include "seaload/green/wave_term.hpp"
+#include "seaload/mesh/operations.hpp"
 
 namespace seaload {
 
+using namespace bem_detail;
+
 namespace {
 
-FlatPanel panel_of(const Mesh& m, const Face& f) {
-  std::vector<Vec3> c;
-  for (int k = 0; k < corner_count(f); ++k) c.push_back(m.vertices[f[k]]);
-  return make_flat_panel(c);
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// The panel mirrored in the free surface (z -> -z), corners reversed so its normal is the mirror
-// image of the original's.
-FlatPanel image_of(const FlatPanel& p) {
-  std::vector<Vec3> c(p.corners.rbegin(), p.corners.rend());
-  for (Vec3& v : c) v.z() = -v.z();
-  return make_flat_panel(c);
+double available_memory_bytes() {
+  std::ifstream in("/proc/meminfo");
+  std::string key;
+  double kb = 0;
+  std::string unit;
+  while (in >> key >> kb >> unit)
+    if (key == "MemAvailable:") return kb * 1024;
+  return 0;  // unknown: no limit
 }
 
-// Generalised normals n_1..6 = (n, (x - r) x n) at a panel.
-Vec6 generalised_normal(const FlatPanel& p, const Vec3& ref) {
-  Vec6 n;
-  n.head<3>() = p.normal;
-  n.tail<3>() = (p.centroid - ref).cross(p.normal);
-  return n;
-}
-
-// Integral over panel p of the wave part K F(X, V) of G and its gradient at x, F = 2 I - 2 pi i e^V J0:
-// one point at the centroid far from the panel's image; near it, where the gradient grows like
-// the image source's 1/r1, triangles of a fan subdivided `levels` times with a 4-point rule each.
-struct WaveIntegral {
-  Complex value;
-  Eigen::Matrix<Complex, 3, 1> gradient;
-};
-
-WaveIntegral wave_part(const FlatPanel& p, const FlatPanel& image, const Vec3& x, Real K) {
-  auto add_point = [&](const Vec3& xi, Real weight, WaveIntegral& out) {
-    const Real dx = x.x() - xi.x(), dy = x.y() - xi.y(), R = std::hypot(dx, dy);
-    const Real X = K * R, V = K * (x.z() + xi.z());
-    const WaveTerm w = wave_term(X, V);
-    const Real ev = std::exp(V), j0 = std::cyl_bessel_j(0.0, X), j1 = std::cyl_bessel_j(1.0, X);
-    out.value += K * weight * Complex(2 * w.value, -2 * pi * ev * j0);
-    // dF/dX = 2 I_X + 2 pi i e^V J1, dF/dV = 2 I_V - 2 pi i e^V J0; grad = K^2 (dF/dX (dx, dy)/R, dF/dV).
-    const Complex dF_dX(2 * w.d_dx, 2 * pi * ev * j1), dF_dV(2 * w.d_dv, -2 * pi * ev * j0);
-    if (R > 0) {
-      out.gradient[0] += K * K * weight * dF_dX * dx / R;
-      out.gradient[1] += K * K * weight * dF_dX * dy / R;
-    }
-    out.gradient[2] += K * K * weight * dF_dV;
-  };
-  WaveIntegral out{Complex(0), Eigen::Matrix<Complex, 3, 1>::Zero()};
-  const Real d = (x - image.centroid).norm();
-  if (d > 4 * p.diameter) {
-    add_point(p.centroid, p.area, out);
-    return out;
-  }
-  const int levels = d > 1.5 * p.diameter ? 0 : 2;
-  static const Real w4[4] = {-27.0 / 48, 25.0 / 48, 25.0 / 48, 25.0 / 48};
-  static const Real b4[4][3] = {{1.0 / 3, 1.0 / 3, 1.0 / 3}, {0.6, 0.2, 0.2}, {0.2, 0.6, 0.2}, {0.2, 0.2, 0.6}};
-  std::function<void(const Vec3&, const Vec3&, const Vec3&, int)> triangle = [&](const Vec3& a, const Vec3& b, const Vec3& c, int level) {
-    if (level > 0) {
-      const Vec3 ab = (a + b) / 2, bc = (b + c) / 2, ca = (c + a) / 2;
-      triangle(a, ab, ca, level - 1);
-      triangle(ab, b, bc, level - 1);
-      triangle(ca, bc, c, level - 1);
-      triangle(ab, bc, ca, level - 1);
-      return;
-    }
-    const Real area = 0.5 * (b - a).cross(c - a).norm();
-    for (int k = 0; k < 4; ++k) add_point(b4[k][0] * a + b4[k][1] * b + b4[k][2] * c, w4[k] * area, out);
-  };
-  for (size_t t = 1; t + 1 < p.corners.size(); ++t) triangle(p.corners[0], p.corners[t], p.corners[t + 1], levels);
-  return out;
+std::string gib(double bytes) {
+  std::ostringstream s;
+  s.precision(3);
+  s << bytes / (1024.0 * 1024 * 1024) << " GiB";
+  return s.str();
 }
 
 }  // namespace
 
-FrequencyResult solve_frequency(const Mesh& mesh, Real omega, const BemOptions& o) {
-  if (mesh.symmetry.any()) throw Error("solve_frequency: expand the mesh's symmetry first");
-  if (!(omega > 0)) throw InputError("the wave frequency must be positive");
-  const int N = static_cast<int>(mesh.faces.size());
-  std::vector<FlatPanel> panels, images;
-  for (const Face& f : mesh.faces) {
-    panels.push_back(panel_of(mesh, f));
-    images.push_back(image_of(panels.back()));
-  }
-  const Real K = omega * omega / o.gravity;
-  // Influence of a unit source density on panel j at collocation point i (the centroid):
-  //   S_ij = Int_j G dS, D_ij = n_i . grad_i Int_j G dS,
-  //   G = 1/r + 1/r1 + K (2 I(X, V) - 2 pi i e^V J0(X)), X = K R, V = K (z + zeta),
-  // the Rankine parts integrated exactly near the panel, the wave part by quadrature (wave_part).
-  // D: the source formulation's normal velocity (n_i . grad_x); P: the potential formulation's
-  // dipole term 2 pi delta_ij - Int_j dG/dn_xi, with grad_xi G = (-gx, -gy, gz) of grad_x G for the
-  // image and wave parts (they depend on z + zeta) and the solid angle for the direct 1/r part.
-  const bool potential = o.formulation == BemFormulation::potential;
-  Eigen::MatrixXcd S(N, N), L(N, N);
-  // Rows are independent: one thread per block of collocation points (the evaluators are pure).
-#pragma omp parallel for schedule(dynamic, 8)
-  for (int i = 0; i < N; ++i) {
-    const Vec3& x = panels[i].centroid;
-    const Vec3& n = panels[i].normal;
-    for (int j = 0; j < N; ++j) {
-      const PanelIntegral direct = rankine(panels[j], x), image = rankine(images[j], x);
-      const WaveIntegral wave = wave_part(panels[j], images[j], x, K);
-      S(i, j) = direct.potential + image.potential + wave.value;
-      if (!potential) {
-        // (Eigen's dot conjugates its left operand: keep the real normal there.)
-        L(i, j) = (direct.gradient + image.gradient).dot(n) + n.cast<Complex>().dot(wave.gradient);
-        continue;
-      }
-      const Vec3& m = panels[j].normal;
-      // Int_j n_xi . grad_xi (1/r) dS = Omega_j(x) = -n_j . grad_x Int_j 1/r dS; 0 on the panel (PV).
-      const Real omega_direct = i == j ? 0.0 : -direct.gradient.dot(m);
-      // Image: the dipole of the mirrored panel with its mirrored normal.
-      const Real omega_image = -image.gradient.dot(images[j].normal);
-      const Complex wave_dn = -m.x() * wave.gradient[0] - m.y() * wave.gradient[1] + m.z() * wave.gradient[2];
-      L(i, j) = (i == j ? 2 * pi : 0.0) - omega_direct - omega_image - wave_dn;
+double bem_memory_estimate(long long n, int subproblems) {
+  // Per sub-problem: the Rankine source and dipole matrices (real), the per-frequency source and
+  // system matrices (complex; the LU overwrites the system matrix): 48 bytes per entry.
+  return 48.0 * static_cast<double>(n) * static_cast<double>(n) * subproblems;
+}
+
+struct BemSolver::Impl {
+  BemOptions o;
+  int nb = 0, nl = 0, n = 0;  // stored body panels, stored lid panels, unknowns per sub-problem
+  // The symmetry group as sign vectors (identity first) and the characters chi[s][g] of the
+  // sub-problems: s even/odd in y (and x).
+  std::vector<Vec3> group;
+  std::vector<std::vector<Real>> chi;
+  std::vector<std::vector<FlatPanel>> panels, images;  // [g][j], j over body then lid panels
+  std::vector<Eigen::MatrixXd> rankine_source, rankine_normal;  // per sub-problem, n x n
+  // Full body surface, index g * nb + j.
+  std::vector<Vec3> centroids, normals;
+  std::vector<Real> areas;
+  Eigen::MatrixXd dof_normals;  // full body panels x dofs: the normal velocity of each mode
+  std::vector<std::string> names;
+
+  int groups() const { return static_cast<int>(group.size()); }
+  int full() const { return groups() * nb; }
+
+  Collocation collocation(int i) const { return {panels[0][i].centroid, panels[0][i].normal}; }
+  SourcePanel source(int g, int j) const { return {&panels[g][j], &images[g][j], j >= nb}; }
+
+  // Rankine matrices of every sub-problem for image sign +1 (the free-surface Green function's
+  // Rankine part, also the omega -> 0 limit) or -1 (the omega -> infinity limit), over `count`
+  // unknowns (n, or nb without the lid).
+  void rankine_matrices(Real image_sign, int count, std::vector<Eigen::MatrixXd>& S, std::vector<Eigen::MatrixXd>& L) const {
+    const int G = groups();
+    S.assign(G, Eigen::MatrixXd::Zero(count, count));
+    L.assign(G, Eigen::MatrixXd::Zero(count, count));
+#pragma omp parallel for schedule(dynamic, 4)
+    for (int i = 0; i < count; ++i) {
+      const Collocation x = collocation(i);
+      for (int g = 0; g < G; ++g)
+        for (int j = 0; j < count; ++j) {
+          const Influence<Real> r = rankine_influence(x, source(g, j), image_sign, o.formulation, g == 0 && i == j);
+          for (int s = 0; s < G; ++s) {
+            S[s](i, j) += chi[s][g] * r.source;
+            L[s](i, j) += chi[s][g] * r.normal;
+          }
+        }
     }
   }
-  const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(L);
-  // Potentials on the panels for normal velocities v: phi = S sigma with L sigma = v (source), or
-  // L phi = -S v (potential).
-  auto potentials = [&](const Eigen::MatrixXcd& v) -> Eigen::MatrixXcd {
-    if (potential) return lu.solve(-(S * v));
-    return S * lu.solve(v);
-  };
+
+  // Projection of full-surface values on sub-problem s (rows of the stored body panels), and back.
+  Eigen::MatrixXcd project(const Eigen::MatrixXcd& v, int s) const {
+    Eigen::MatrixXcd out = Eigen::MatrixXcd::Zero(nb, v.cols());
+    for (int g = 0; g < groups(); ++g) out += (chi[s][g] / groups()) * v.middleRows(g * nb, nb);
+    return out;
+  }
+
+  // Body potentials for the normal velocities v (full surface x problems), given per sub-problem
+  // the source matrix S (count x count) and the LU of the system matrix.
+  template <class LU>
+  Eigen::MatrixXcd potentials(const Eigen::MatrixXcd& v, const std::vector<Eigen::MatrixXcd>& S, const std::vector<LU>& lu) const {
+    Eigen::MatrixXcd phi = Eigen::MatrixXcd::Zero(full(), v.cols());
+    for (int s = 0; s < groups(); ++s) {
+      const Eigen::MatrixXcd vs = project(v, s);
+      if (vs.norm() == 0) continue;  // nothing of this symmetry in the problems
+      Eigen::MatrixXcd part;
+      if (o.formulation == BemFormulation::potential) {
+        // L phi = -S v (v zero on the lid).
+        part = lu[s].solve(Eigen::MatrixXcd(-(S[s].leftCols(nb) * vs))).topRows(nb);
+      } else {
+        // L sigma = v, phi = S sigma.
+        part = S[s] * lu[s].solve(vs);
+      }
+      for (int g = 0; g < groups(); ++g) phi.middleRows(g * nb, nb) += chi[s][g] * part;
+    }
+    return phi;
+  }
+
+  // The potential formulation's diagonal: 2 pi on the body and -4 pi on the lid. The extended
+  // equation (after Lee, Newman & Zhu 1996): lid unknowns phi' with, at lid points,
+  //   -4 pi phi' - Int_B phi dG/dn - Int_L phi' dG/dzeta = -Int_B G dphi/dn,
+  // the body equation gaining -Int_L phi' dG/dzeta. The true solution has phi' = 0 (the body
+  // part at a lid point is Green's identity inside the body: zero). With W the double layer of
+  // (phi, phi'), a homogeneous solution gives W = 0 on the body from inside and, with the
+  // coefficient -4 pi, dW/dz = 0 on the lid: W vanishes inside, then outside (the exterior
+  // Neumann problem is unique), so (phi, phi') = 0 at every frequency.
+  void add_diagonal(Eigen::MatrixXcd& L) const {
+    if (o.formulation != BemFormulation::potential) return;
+    for (int i = 0; i < L.rows(); ++i) L(i, i) += i < nb ? 2 * pi : -4 * pi;
+  }
+
+  Eigen::MatrixXd added_mass_limit(Real image_sign) const {
+    std::vector<Eigen::MatrixXd> Sr, Lr;
+    rankine_matrices(image_sign, nb, Sr, Lr);
+    std::vector<Eigen::MatrixXcd> S(groups());
+    std::vector<Eigen::PartialPivLU<Eigen::MatrixXcd>> lu;
+    for (int s = 0; s < groups(); ++s) {
+      S[s] = Sr[s].cast<Complex>();
+      Eigen::MatrixXcd L = Lr[s].cast<Complex>();
+      add_diagonal(L);
+      lu.emplace_back(L);
+    }
+    const Eigen::MatrixXcd phi = potentials(dof_normals.cast<Complex>(), S, lu);
+    // A_kj = -rho Int phi_j n_k dS (the potentials are real in both limits).
+    const Eigen::MatrixXd weighted = dof_normals.transpose() * Eigen::Map<const Eigen::VectorXd>(areas.data(), full()).asDiagonal();
+    return -o.water_density * (weighted * phi.real());
+  }
+};
+
+BemSolver::BemSolver(const Mesh& wetted, const BemOptions& options, std::vector<GeneralizedMode> modes) : impl_(new Impl) {
+  Impl& m = *impl_;
+  m.o = options;
+  if (options.remove_irregular_frequencies && options.formulation == BemFormulation::source)
+    throw InputError("the interior lid (irregular-frequency removal) works with the potential formulation only: "
+                     "use the potential formulation, or switch the lid off (--no-lid)");
+  // The stored part and its symmetry: a half/quarter mesh as given; a full mesh reduced when it
+  // is symmetric and symmetry is wanted.
+  Mesh stored = wetted;
+  if (!stored.symmetry.any() && options.use_symmetry) {
+    // Both planes, else the one no panel straddles.
+    const Symmetry found = detect_symmetry(stored);
+    for (const Symmetry& planes : {found, Symmetry{false, found.about_y0}, Symmetry{found.about_x0, false}}) {
+      if (!planes.any()) continue;
+      try {
+        stored = keep_symmetric_part(stored, planes);
+        break;
+      } catch (const InputError&) {
+        // a panel straddles this plane
+      }
+    }
+  }
+  if (options.remove_irregular_frequencies && stored.lid_faces.empty()) {
+    // A lid from the full waterline, then cut back to the stored part.
+    Mesh full = expand_symmetry(stored);
+    add_waterline_lid(full);
+    const Symmetry planes = stored.symmetry;
+    stored = planes.any() ? keep_symmetric_part(full, planes) : full;
+  }
+  if (!options.remove_irregular_frequencies) stored.lid_faces.clear();
+  m.group = {Vec3(1, 1, 1)};
+  if (stored.symmetry.about_y0) m.group.push_back(Vec3(1, -1, 1));
+  if (stored.symmetry.about_x0) {
+    const size_t k = m.group.size();
+    for (size_t g = 0; g < k; ++g) m.group.push_back(m.group[g].cwiseProduct(Vec3(-1, 1, 1)));
+  }
+  // Characters: sub-problem s takes sign -1 under the reflections its bits name.
+  const int G = m.groups();
+  m.chi.assign(G, std::vector<Real>(G, 1.0));
+  for (int s = 0; s < G; ++s)
+    for (int g = 0; g < G; ++g) m.chi[s][g] = __builtin_popcount(s & g) % 2 ? -1.0 : 1.0;
+
+  m.nb = static_cast<int>(stored.faces.size());
+  m.nl = static_cast<int>(stored.lid_faces.size());
+  m.n = m.nb + m.nl;
+  if (m.nb == 0) throw InputError("the wetted mesh has no panels");
+  const double need = bem_memory_estimate(m.n, G);
+  const double limit = options.max_memory_bytes > 0 ? options.max_memory_bytes : available_memory_bytes();
+  if (limit > 0 && need > limit)
+    throw InputError("the panel solver would need about " + gib(need) + " for " + std::to_string(m.n) + " unknowns x " +
+                     std::to_string(G) + " sub-problems, more than the " + gib(limit) +
+                     (options.max_memory_bytes > 0 ? " allowed by --max-memory" : " of memory available") +
+                     ": use a coarser mesh or its symmetry");
+  std::vector<FlatPanel> base;
+  for (const Face& f : stored.faces) base.push_back(panel_of(stored, f));
+  for (const Face& f : stored.lid_faces) base.push_back(panel_of(stored, f));
+  for (int g = 0; g < G; ++g) {
+    std::vector<FlatPanel> p, im;
+    for (const FlatPanel& b : base) {
+      p.push_back(g == 0 ? b : reflected(b, m.group[g]));
+      im.push_back(reflected(p.back(), Vec3(1, 1, -1)));
+    }
+    m.panels.push_back(std::move(p));
+    m.images.push_back(std::move(im));
+  }
+  for (int g = 0; g < G; ++g)
+    for (int j = 0; j < m.nb; ++j) {
+      m.centroids.push_back(m.panels[g][j].centroid);
+      m.normals.push_back(m.panels[g][j].normal);
+      m.areas.push_back(m.panels[g][j].area);
+    }
+  // Rigid modes n_1..6 = (n, (x - r) x n), then the generalised modes u . n.
+  m.names = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+  const int F = m.full();
+  m.dof_normals.resize(F, 6 + static_cast<int>(modes.size()));
+  for (int i = 0; i < F; ++i) {
+    m.dof_normals.block<1, 3>(i, 0) = m.normals[i].transpose();
+    m.dof_normals.block<1, 3>(i, 3) = (m.centroids[i] - options.reference_point).cross(m.normals[i]).transpose();
+  }
+  for (size_t k = 0; k < modes.size(); ++k) {
+    if (static_cast<int>(modes[k].displacement.size()) != F)
+      throw InputError("generalised mode '" + modes[k].name + "' has " + std::to_string(modes[k].displacement.size()) +
+                       " panel displacements, the body has " + std::to_string(F) + " panels");
+    for (int i = 0; i < F; ++i) m.dof_normals(i, 6 + k) = modes[k].displacement[i].dot(m.normals[i]);
+    m.names.push_back(modes[k].name);
+  }
+  m.rankine_matrices(1.0, m.n, m.rankine_source, m.rankine_normal);
+}
+
+BemSolver::~BemSolver() = default;
+
+FrequencyResult BemSolver::solve(Real omega) const {
+  const Impl& m = *impl_;
+  const BemOptions& o = m.o;
+  if (!(omega > 0)) throw InputError("the wave frequency must be positive");
+  const Real K = omega * omega / o.gravity;
+  const int G = m.groups(), n = m.n, F = m.full();
   FrequencyResult out;
   out.omega = omega;
-  // Radiation: d phi_j / dn = n_j (unit velocity of mode j).
-  Eigen::MatrixXcd normals(N, 6);
-  Eigen::VectorXd areas(N);
-  for (int i = 0; i < N; ++i) {
-    normals.row(i) = generalised_normal(panels[i], o.reference_point).transpose().cast<Complex>();
-    areas[i] = panels[i].area;
+  auto t0 = std::chrono::steady_clock::now();
+  // Wave parts of every (collocation point, image panel) pair, summed into each sub-problem with
+  // its characters; rows are independent (one thread per block of collocation points).
+  std::vector<Eigen::MatrixXcd> S(G), L(G);
+  for (int s = 0; s < G; ++s) {
+    S[s] = m.rankine_source[s].cast<Complex>();
+    L[s] = m.rankine_normal[s].cast<Complex>();
   }
-  out.radiation_potential = potentials(normals);
-  // Force k from mode j: F_k = i omega rho Int phi_j n_k dS = -(i omega A_kj + B_kj) per unit velocity.
-  const Eigen::MatrixXcd force = (normals.transpose() * areas.asDiagonal() * out.radiation_potential);
-  for (int k = 0; k < 6; ++k)
-    for (int j = 0; j < 6; ++j) {
-      out.added_mass(k, j) = -o.water_density * force(k, j).real();
-      out.radiation_damping(k, j) = o.water_density * omega * force(k, j).imag();
-    }
-  // Diffraction: incident potential phi0 = (i g / omega) e^{Kz} e^{-iK(x cos b + y sin b)} (unit amplitude).
-  for (Real beta : o.headings_rad) {
-    Eigen::VectorXcd phi0(N), dphi0(N);
-    for (int i = 0; i < N; ++i) {
-      const Vec3& x = panels[i].centroid;
-      const Complex e = Complex(0, o.gravity / omega) * std::exp(K * x.z()) *
-                        std::exp(Complex(0, -K * (x.x() * std::cos(beta) + x.y() * std::sin(beta))));
-      const Vec3 grad_re_k(-K * std::cos(beta), -K * std::sin(beta), 0);  // grad = (i grad_re_k + K e_z) phi0
-      phi0[i] = e;
-      dphi0[i] = e * (Complex(0, 1) * grad_re_k.dot(panels[i].normal) + K * panels[i].normal.z());
-    }
-    const Eigen::VectorXcd phi7 = potentials(Eigen::VectorXcd(-dphi0));
-    const Complex iwr(0, omega * o.water_density);
-    Vec6c fk, fd, fh;
-    for (int k = 0; k < 6; ++k) {
-      Complex a = 0, b = 0, h = 0;
-      for (int i = 0; i < N; ++i) {
-        const Complex nk = normals(i, k);
-        a += phi0[i] * nk * areas[i];
-        b += phi7[i] * nk * areas[i];
-        // Haskind: F_k = i omega rho Int (phi0 dphi_k/dn - phi_k dphi0/dn) dS.
-        h += (phi0[i] * nk - out.radiation_potential(i, k) * dphi0[i]) * areas[i];
+  long long evaluations = 0;
+#pragma omp parallel for schedule(dynamic, 4) reduction(+ : evaluations)
+  for (int i = 0; i < n; ++i) {
+    const Collocation x = m.collocation(i);
+    for (int g = 0; g < G; ++g)
+      for (int j = 0; j < n; ++j) {
+        const Influence<Complex> w = wave_influence(x, m.source(g, j), K, o.formulation, g == 0 && i == j, evaluations);
+        for (int s = 0; s < G; ++s) {
+          S[s](i, j) += m.chi[s][g] * w.source;
+          L[s](i, j) += m.chi[s][g] * w.normal;
+        }
       }
-      fk[k] = iwr * a;
-      fd[k] = iwr * b;
-      fh[k] = iwr * h;
-    }
-    out.froude_krylov.push_back(fk);
-    out.diffraction.push_back(fd);
-    out.excitation.push_back(fk + fd);
-    out.haskind.push_back(fh);
   }
+  out.timing.wave_term = seconds_since(t0);
+  out.timing.green_evaluations = evaluations;
+  t0 = std::chrono::steady_clock::now();
+  for (int s = 0; s < G; ++s) m.add_diagonal(L[s]);
+  out.timing.assembly = seconds_since(t0);
+  t0 = std::chrono::steady_clock::now();
+  std::vector<Eigen::PartialPivLU<Eigen::Ref<Eigen::MatrixXcd>>> lu;
+  lu.reserve(G);
+  for (int s = 0; s < G; ++s) lu.emplace_back(L[s]);  // in place
+  out.timing.factorization = seconds_since(t0);
+  t0 = std::chrono::steady_clock::now();
+
+  // Incident wave phi0 = (i g / omega) e^{Kz} e^{-iK(x cos b + y sin b)} per unit amplitude, and its normal derivative.
+  const int H = static_cast<int>(o.headings_rad.size()), D = static_cast<int>(m.dof_normals.cols());
+  out.incident_potential.resize(F, H);
+  Eigen::MatrixXcd incident_normal(F, H);
+  for (int h = 0; h < H; ++h) {
+    const Real cb = std::cos(o.headings_rad[h]), sb = std::sin(o.headings_rad[h]);
+    for (int i = 0; i < F; ++i) {
+      const Vec3& x = m.centroids[i];
+      const Vec3& nn = m.normals[i];
+      const Complex e = Complex(0, o.gravity / omega) * std::exp(K * x.z()) * std::exp(Complex(0, -K * (x.x() * cb + x.y() * sb)));
+      out.incident_potential(i, h) = e;
+      incident_normal(i, h) = e * (Complex(0, -K * (cb * nn.x() + sb * nn.y())) + K * nn.z());
+    }
+  }
+  // All right-hand sides at once: radiation (n_j) and diffraction (-dphi0/dn).
+  Eigen::MatrixXcd v(F, D + H);
+  v.leftCols(D) = m.dof_normals.cast<Complex>();
+  v.rightCols(H) = -incident_normal;
+  const Eigen::MatrixXcd phi = m.potentials(v, S, lu);
+  out.radiation_potential = phi.leftCols(D);
+  out.diffraction_potential = phi.rightCols(H);
+  // Forces on mode k: -Int p n_k dS with p = -i omega rho phi (n into the fluid).
+  const Eigen::VectorXd area = Eigen::Map<const Eigen::VectorXd>(m.areas.data(), F);
+  const Eigen::MatrixXcd weighted = (m.dof_normals.transpose() * area.asDiagonal()).cast<Complex>();  // dofs x panels
+  // Radiation: F_k = i omega rho Int phi_j n_k dS = -(i omega A_kj + B_kj) per unit velocity.
+  const Eigen::MatrixXcd force = weighted * out.radiation_potential;
+  out.added_mass = -o.water_density * force.real();
+  out.radiation_damping = o.water_density * omega * force.imag();
+  const Complex iwr(0, omega * o.water_density);
+  const Eigen::MatrixXcd fk = iwr * (weighted * out.incident_potential), fd = iwr * (weighted * out.diffraction_potential);
+  // Haskind: F_k = i omega rho Int (phi0 dphi_k/dn - phi_k dphi0/dn) dS.
+  const Eigen::MatrixXcd fh = fk - iwr * (out.radiation_potential.transpose() * area.asDiagonal() * incident_normal);
+  for (int h = 0; h < H; ++h) {
+    out.froude_krylov.push_back(fk.col(h));
+    out.diffraction.push_back(fd.col(h));
+    out.excitation.push_back(fk.col(h) + fd.col(h));
+    out.haskind.push_back(fh.col(h));
+  }
+  out.timing.post_processing = seconds_since(t0);
   return out;
+}
+
+Eigen::MatrixXd BemSolver::zero_frequency_added_mass() const { return impl_->added_mass_limit(1.0); }
+Eigen::MatrixXd BemSolver::infinite_frequency_added_mass() const { return impl_->added_mass_limit(-1.0); }
+
+Eigen::MatrixXd BemSolver::far_field_damping(const FrequencyResult& r) const {
+  const Impl& m = *impl_;
+  const Real K = r.omega * r.omega / m.o.gravity;
+  const int F = m.full(), D = static_cast<int>(m.dof_normals.cols());
+  const int directions = 360;  // the trapezoidal rule is spectrally accurate for the periodic integrand
+  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(D, D);
+  for (int t = 0; t < directions; ++t) {
+    const Real th = 2 * pi * t / directions, c = std::cos(th), s = std::sin(th);
+    Eigen::VectorXcd H = Eigen::VectorXcd::Zero(D);
+    for (int i = 0; i < F; ++i) {
+      const Vec3& x = m.centroids[i];
+      const Vec3& nn = m.normals[i];
+      const Complex psi = std::exp(K * x.z()) * std::exp(Complex(0, K * (x.x() * c + x.y() * s)));
+      const Complex dpsi = psi * (K * nn.z() + Complex(0, K * (nn.x() * c + nn.y() * s)));
+      H += m.areas[i] * (r.radiation_potential.row(i).transpose() * dpsi - psi * m.dof_normals.row(i).transpose().cast<Complex>());
+    }
+    B += (H * H.adjoint()).real() * (2 * pi / directions);
+  }
+  return m.o.water_density * r.omega * K / (4 * pi) * B;
+}
+
+const std::vector<std::string>& BemSolver::dof_names() const { return impl_->names; }
+const std::vector<Vec3>& BemSolver::panel_centroids() const { return impl_->centroids; }
+const std::vector<Vec3>& BemSolver::panel_normals() const { return impl_->normals; }
+const std::vector<Real>& BemSolver::panel_areas() const { return impl_->areas; }
+int BemSolver::lid_panel_count() const { return impl_->nl * impl_->groups(); }
+int BemSolver::symmetry_subproblems() const { return impl_->groups(); }
+double BemSolver::memory_estimate_bytes() const { return bem_memory_estimate(impl_->n, impl_->groups()); }
+
+FrequencyResult solve_frequency(const Mesh& mesh, Real omega, const BemOptions& options) {
+  return BemSolver(mesh, options).solve(omega);
 }
 
 }  // namespace seaload

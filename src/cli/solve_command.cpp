@@ -50,14 +50,13 @@ std::vector<Real> frequencies(const std::string& omega, const std::string& perio
   return w;
 }
 
-const char* dof_names[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
-
 }  // namespace
 
 void add_solve_command(CLI::App& app) {
   struct Options {
     std::string mesh, omega, periods, headings = "180", ref = "0,0,0", depth = "inf", out, formulation = "potential";
-    double rho = default_water_density, g = default_gravity;
+    double rho = default_water_density, g = default_gravity, max_memory_gib = 0;
+    bool no_lid = false, no_symmetry = false;
   };
   auto o = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("solve", "Radiation and diffraction: added mass, damping and exciting forces");
@@ -72,6 +71,10 @@ void add_solve_command(CLI::App& app) {
   cmd->add_option("--formulation", o->formulation, "potential (default) or source")
       ->check(CLI::IsMember({"potential", "source"}))
       ->capture_default_str();
+  cmd->add_flag("--no-lid", o->no_lid, "Keep the irregular frequencies (no interior free-surface lid)");
+  cmd->add_flag("--no-symmetry", o->no_symmetry, "Solve a symmetric full mesh without its symmetry");
+  cmd->add_option("--max-memory", o->max_memory_gib, "Refuse meshes needing more memory than this, GiB (default: the available RAM)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("-o,--output", o->out, "Output folder")->required();
   cmd->callback([o] {
     if (o->depth != "inf") throw InputError("--depth: only infinite depth (inf) is supported yet, found '" + o->depth + "'");
@@ -83,31 +86,37 @@ void add_solve_command(CLI::App& app) {
     b.gravity = o->g;
     b.reference_point = parse_vec3(o->ref, "--ref");
     b.formulation = o->formulation == "source" ? BemFormulation::source : BemFormulation::potential;
+    b.remove_irregular_frequencies = !o->no_lid;
+    b.use_symmetry = !o->no_symmetry;
+    b.max_memory_bytes = o->max_memory_gib * 1024.0 * 1024 * 1024;
     for (Real h : headings_deg) b.headings_rad.push_back(h * pi / 180);
     std::error_code ec;
     fs::create_directories(o->out, ec);
     if (ec) throw InputError("cannot create the output folder '" + o->out + "': " + ec.message());
+    const BemSolver solver(mesh, b);
+    const std::vector<std::string>& dofs = solver.dof_names();
+    const int D = static_cast<int>(dofs.size());
     std::vector<FrequencyResult> results;
     Progress progress("frequencies solved", static_cast<int>(omegas.size()));
     for (Real w : omegas) {
-      results.push_back(solve_frequency(mesh, w, b));
+      results.push_back(solver.solve(w));
       progress.step();
     }
     progress.finish();
     write_file_atomically(fs::path(o->out) / "radiation.csv", [&](std::ostream& os) {
       os << "omega,radiating_dof,influenced_dof,added_mass,radiation_damping\n" << std::setprecision(10);
       for (const auto& r : results)
-        for (int j = 0; j < 6; ++j)
-          for (int k = 0; k < 6; ++k)
-            os << r.omega << "," << dof_names[j] << "," << dof_names[k] << "," << r.added_mass(k, j) << "," << r.radiation_damping(k, j) << "\n";
+        for (int j = 0; j < D; ++j)
+          for (int k = 0; k < D; ++k)
+            os << r.omega << "," << dofs[j] << "," << dofs[k] << "," << r.added_mass(k, j) << "," << r.radiation_damping(k, j) << "\n";
     });
     write_file_atomically(fs::path(o->out) / "excitation.csv", [&](std::ostream& os) {
       os << "omega,heading_deg,dof,froude_krylov_re,froude_krylov_im,diffraction_re,diffraction_im,excitation_re,excitation_im\n"
          << std::setprecision(10);
       for (const auto& r : results)
         for (size_t h = 0; h < headings_deg.size(); ++h)
-          for (int k = 0; k < 6; ++k)
-            os << r.omega << "," << headings_deg[h] << "," << dof_names[k] << "," << r.froude_krylov[h][k].real() << ","
+          for (int k = 0; k < D; ++k)
+            os << r.omega << "," << headings_deg[h] << "," << dofs[k] << "," << r.froude_krylov[h][k].real() << ","
                << r.froude_krylov[h][k].imag() << "," << r.diffraction[h][k].real() << "," << r.diffraction[h][k].imag() << ","
                << r.excitation[h][k].real() << "," << r.excitation[h][k].imag() << "\n";
     });

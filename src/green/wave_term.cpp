@@ -29,6 +29,8 @@ WaveTerm wave_term_reference(Real X, Real V) {
   if (!(V < 0) || X < 0) throw NumericalError("wave_term_reference: needs X >= 0 and V < 0");
   WaveTerm w;
   w.value = principal_value([&](Real u) { return std::exp(u * V) * std::cyl_bessel_j(0.0, u * X); }, X, V);
+  w.ev_j0 = std::exp(V) * std::cyl_bessel_j(0.0, X);
+  w.ev_j1 = std::exp(V) * std::cyl_bessel_j(1.0, X);
   // dI/dV = PV Int u e^{uV} J0 / (u-1) = I + Int_0^inf e^{uV} J0(uX) du = I + 1/sqrt(X^2 + V^2).
   const Real rho = std::hypot(X, V);
   w.d_dv = w.value + 1 / rho;
@@ -104,15 +106,16 @@ Real struve_h1(Real x) {
   return 2 / pi * sum;
 }
 
-WaveTerm wave_term(Real X, Real V) {
-  if (V > 0 || X < 0) throw NumericalError("wave_term: needs X >= 0 and V <= 0");
+WaveTerm wave_term_closed_form(Real X, Real V) {
+  if (V > 0 || X < 0) throw NumericalError("wave_term_closed_form: needs X >= 0 and V <= 0");
   const Real a = -V, rho = std::hypot(X, V);
-  if (rho == 0) throw NumericalError("wave_term: singular at X = V = 0");
+  if (rho == 0) throw NumericalError("wave_term_closed_form: singular at X = V = 0");
   WaveTerm w;
   if (X < 1e-5 * a) {
     // On the axis: I = -e^V Ei(-V); dI/dX = 0 by symmetry (the error is O(X^2)).
     w.value = -std::exp(V) * std::expint(a);
     w.d_dv = w.value + 1 / rho;
+    w.ev_j0 = std::exp(V);
     return w;
   }
   // T = Int_0^a e^{-(a-s)} / sqrt(X^2 + s^2) ds and dT/dX = -X Int_0^a e^{-(a-s)} / (X^2 + s^2)^(3/2) ds,
@@ -138,6 +141,8 @@ WaveTerm wave_term(Real X, Real V) {
   w.d_dv = w.value + 1 / rho;  // the free-surface condition
   // d/dX (H0 + Y0) = 2/pi - H1 - Y1 (A&S 12.1.7, 9.1.28).
   w.d_dx = -pi / 2 * ev * (2 / pi - struve_h1(X) - y1) - dT;
+  w.ev_j0 = ev * std::cyl_bessel_j(0.0, X);
+  w.ev_j1 = ev * std::cyl_bessel_j(1.0, X);
   return w;
 }
 

@@ -1,5 +1,5 @@
 // The floating hemisphere in deep water against Hulme (1982), the Haskind relation and
-// reciprocity. 200 and 800 panels here (the fast suite); the refinement shows the error falling.
+// reciprocity. 250 and 1000 panels here (the fast suite); the refinement shows the error falling.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -54,11 +54,11 @@ NonDimensional solve_hemisphere(int panels, Real ka, FrequencyResult* full = nul
 TEST(Hemisphere, AgreesWithHulmeAndTheErrorFallsUnderRefinement) {
   const auto heave = hulme("hulme1982_hemisphere_heave.csv"), surge = hulme("hulme1982_hemisphere_surge.csv");
   for (Real ka : {0.3, 1.0}) {
-    const NonDimensional coarse = solve_hemisphere(200, ka), fine = solve_hemisphere(800, ka);
+    const NonDimensional coarse = solve_hemisphere(250, ka), fine = solve_hemisphere(1000, ka);
     const auto& h = heave.at(ka);
     const auto& s = surge.at(ka);
     auto err = [](Real v, Real ref) { return std::abs(v / ref - 1); };
-    // Potential formulation: within 1 % at 800 panels, and closer than at 200.
+    // Potential formulation with the lid: within 1 % at 1000 panels, and closer than at 250.
     EXPECT_LT(err(fine.a33, h[1]), 0.01) << "ka " << ka;
     EXPECT_LT(err(fine.b33, h[2]), 0.01) << "ka " << ka;
     EXPECT_LT(err(fine.a11, s[1]), 0.01) << "ka " << ka;

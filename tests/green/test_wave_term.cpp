@@ -55,13 +55,13 @@ TEST(WaveTerm, StruveFunctionsAgainstTheirIntegralRepresentations) {
   }
 }
 
-TEST(WaveTerm, ProductionEvaluatorMatchesTheReference) {
+TEST(WaveTerm, ClosedFormMatchesTheReference) {
   // Over the (X, V) domain the free-surface Green function meets: value and gradient to 1e-8
   // absolute (the functions are of order 1 here).
   Real worst = 0;
   for (Real X : {0.0, 0.01, 0.2, 1.0, 2.5, 7.0, 9.0, 17.0})
     for (Real V : {-0.2, -0.5, -1.5, -4.0, -10.0, -25.0}) {
-      const WaveTerm r = wave_term_reference(X, V), f = wave_term(X, V);
+      const WaveTerm r = wave_term_reference(X, V), f = wave_term_closed_form(X, V);
       worst = std::max({worst, std::abs(r.value - f.value), std::abs(r.d_dv - f.d_dv), std::abs(r.d_dx - f.d_dx)});
       EXPECT_NEAR(f.value, r.value, 1e-8) << X << " " << V;
       EXPECT_NEAR(f.d_dv, r.d_dv, 1e-8) << X << " " << V;
@@ -69,5 +69,45 @@ TEST(WaveTerm, ProductionEvaluatorMatchesTheReference) {
     }
   RecordProperty("worst_difference", std::to_string(worst));
   // On the free surface itself (V = 0) the integral term vanishes: I = -pi/2 (H0 + Y0).
-  EXPECT_NEAR(wave_term(2.0, 0.0).value, -pi / 2 * (struve_h0(2.0) + std::cyl_neumann(0.0, 2.0)), 1e-14);
+  EXPECT_NEAR(wave_term_closed_form(2.0, 0.0).value, -pi / 2 * (struve_h0(2.0) + std::cyl_neumann(0.0, 2.0)), 1e-14);
+}
+
+namespace {
+
+// |a - b| relative to |b|, or absolute where |b| < 1.
+Real scaled_difference(Real a, Real b) { return std::abs(a - b) / std::max(1.0, std::abs(b)); }
+
+}  // namespace
+
+TEST(WaveTerm, TabulatedEvaluatorMatchesTheClosedFormOverTheWholeDomain) {
+  // Points between the table nodes (an irrational stride) over the polar table near the origin,
+  // the Cartesian table, the switch radii 1 and 20 and the far-field expansion, the free surface
+  // V = 0 and the vertical axis X = 0 included: value, both derivatives and the e^V J0, e^V J1 parts.
+  Real worst = 0, worst_x = 0, worst_v = 0;
+  auto check = [&](Real X, Real V) {
+    if (std::hypot(X, V) < 1e-6) return;
+    const WaveTerm f = wave_term(X, V), r = wave_term_closed_form(X, V);
+    for (Real d : {scaled_difference(f.value, r.value), scaled_difference(f.d_dx, r.d_dx), scaled_difference(f.d_dv, r.d_dv),
+                   std::abs(f.ev_j0 - r.ev_j0), std::abs(f.ev_j1 - r.ev_j1)})
+      if (d > worst) worst = d, worst_x = X, worst_v = V;
+  };
+  for (Real X = 0; X < 60; X += X < 3 ? 0.0173 : 0.0871)
+    for (Real V = 0; V > -45; V -= -V < 3 ? 0.0191 : 0.0937) check(X, V);
+  // Near the origin on a logarithmic ring of radii, every direction.
+  for (Real lr = -9; lr < 1; lr += 0.037)
+    for (Real th = 0; th <= pi / 2 + 1e-12; th += pi / 2 / 37) check(std::exp(lr) * std::sin(th), std::min(0.0, -std::exp(lr) * std::cos(th)));
+  RecordProperty("worst_scaled_difference", std::to_string(worst));
+  EXPECT_LT(worst, 1e-5) << "at X = " << worst_x << ", V = " << worst_v;
+}
+
+TEST(WaveTerm, TabulatedEvaluatorMatchesTheReference) {
+  // The same against the independent quadrature (V < 0), closing the chain reference -> closed
+  // form -> table.
+  for (Real X : {0.0, 0.05, 0.7, 1.3, 6.2, 19.7, 23.0, 41.0})
+    for (Real V : {-0.2, -0.95, -3.3, -14.0, -30.0}) {
+      const WaveTerm f = wave_term(X, V), r = wave_term_reference(X, V);
+      EXPECT_LT(scaled_difference(f.value, r.value), 1e-5) << X << " " << V;
+      EXPECT_LT(scaled_difference(f.d_dx, r.d_dx), 1e-5) << X << " " << V;
+      EXPECT_LT(scaled_difference(f.d_dv, r.d_dv), 1e-5) << X << " " << V;
+    }
 }

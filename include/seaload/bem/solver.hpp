@@ -1,16 +1,16 @@
-// Frequency-domain radiation and diffraction by constant-strength source panels (Hess & Smith
-// 1964) with the infinite-depth free-surface Green function, zero forward speed, time factor
-// e^{+i omega t}. One LU factorisation per frequency serves all right-hand sides.
+// Frequency-domain radiation and diffraction by constant-strength panels with the infinite-depth
+// free-surface Green function, zero forward speed, time factor e^{+i omega t}. One LU
+// factorisation per frequency (per symmetry sub-problem) serves all right-hand sides.
 #pragma once
 #include <complex>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "seaload/core/types.hpp"
 #include "seaload/mesh/mesh.hpp"
 
 namespace seaload {
-
-using Vec6c = Eigen::Matrix<Complex, 6, 1>;
 
 // Source formulation: phi = sum sigma_j Int_j G, solved for the source densities from the normal
 // velocities (Hess & Smith 1964). Potential formulation: Green's second identity,
@@ -24,22 +24,87 @@ struct BemOptions {
   BemFormulation formulation = BemFormulation::potential;
   Real water_density = default_water_density;
   Real gravity = default_gravity;
-  Vec3 reference_point = Vec3::Zero();   // rotation centre of modes 4-6
-  std::vector<Real> headings_rad;        // diffraction problems (wave direction, DESIGN.md)
+  Vec3 reference_point = Vec3::Zero();  // rotation centre of modes 4-6
+  std::vector<Real> headings_rad;       // diffraction problems (wave direction, DESIGN.md)
+  // Irregular frequencies removed by the extended boundary integral equation with an interior
+  // free-surface lid (the mesh's lid panels, or made from the waterline when it has none).
+  // Potential formulation only (the source formulation refuses it).
+  bool remove_irregular_frequencies = true;
+  // Solve a mesh symmetric about y = 0 and/or x = 0 as symmetric/antisymmetric sub-problems
+  // (always for a half/quarter mesh; detected on a full mesh when true).
+  bool use_symmetry = true;
+  // Refuse to start when the estimated memory exceeds this many bytes (0: the available RAM).
+  double max_memory_bytes = 0;
+};
+
+// A generalised (flexible) mode: the displacement per unit modal amplitude at each body panel
+// centroid, in the order of BemSolver::panel_centroids().
+struct GeneralizedMode {
+  std::string name;
+  std::vector<Vec3> displacement;
+};
+
+// Where the time of one frequency went (seconds).
+struct SolveTiming {
+  double wave_term = 0, assembly = 0, factorization = 0, post_processing = 0;
+  long long green_evaluations = 0;  // wave-term evaluations
 };
 
 struct FrequencyResult {
   Real omega = 0;
-  Mat6 added_mass = Mat6::Zero();        // A_kj, force k per unit acceleration of mode j
-  Mat6 radiation_damping = Mat6::Zero(); // B_kj
-  std::vector<Vec6c> froude_krylov;      // per heading, per unit wave amplitude
-  std::vector<Vec6c> diffraction;
-  std::vector<Vec6c> excitation;         // Froude-Krylov + diffraction
-  std::vector<Vec6c> haskind;            // excitation from the radiation potentials (Haskind relation)
-  Eigen::MatrixXcd radiation_potential;  // panels x 6, per unit velocity
+  Eigen::MatrixXd added_mass;         // dofs x dofs: A(k, j), force k per unit acceleration of mode j
+  Eigen::MatrixXd radiation_damping;  // B(k, j)
+  std::vector<Eigen::VectorXcd> froude_krylov;  // per heading, per unit wave amplitude, per dof
+  std::vector<Eigen::VectorXcd> diffraction;
+  std::vector<Eigen::VectorXcd> excitation;     // Froude-Krylov + diffraction
+  std::vector<Eigen::VectorXcd> haskind;        // excitation from the radiation potentials (Haskind relation)
+  Eigen::MatrixXcd radiation_potential;   // body panels x dofs, per unit velocity
+  Eigen::MatrixXcd diffraction_potential; // body panels x headings: the scattered potential
+  Eigen::MatrixXcd incident_potential;    // body panels x headings
+  SolveTiming timing;
 };
 
-// The wetted mesh must be a full mesh (symmetry flags expanded).
+class BemSolver {
+ public:
+  // The wetted mesh (a full mesh, or a half/quarter mesh with its symmetry flags), in metres.
+  // The frequency-independent Rankine influence matrices are computed here, once.
+  BemSolver(const Mesh& wetted, const BemOptions& options, std::vector<GeneralizedMode> modes = {});
+  ~BemSolver();
+  BemSolver(const BemSolver&) = delete;
+  BemSolver& operator=(const BemSolver&) = delete;
+
+  FrequencyResult solve(Real omega) const;
+
+  // Added mass in the limits omega -> 0 (rigid free surface, dphi/dz = 0) and omega -> infinity
+  // (phi = 0 on the free surface).
+  Eigen::MatrixXd zero_frequency_added_mass() const;
+  Eigen::MatrixXd infinite_frequency_added_mass() const;
+
+  // Radiation damping from the far field: B(k, j) = rho omega K / (4 pi) Re Int_0^2pi H_k conj(H_j) dtheta
+  // with the Kochin functions H_j(theta) = Int_S (phi_j dpsi/dn - psi n_j) dS,
+  // psi = e^{K z} e^{i K (x cos theta + y sin theta)} (deep water).
+  Eigen::MatrixXd far_field_damping(const FrequencyResult& result) const;
+
+  // dof names: surge, sway, heave, roll, pitch, yaw, then the generalised modes.
+  const std::vector<std::string>& dof_names() const;
+  // The full body surface the results refer to: panel centroids, unit normals (into the fluid), areas.
+  const std::vector<Vec3>& panel_centroids() const;
+  const std::vector<Vec3>& panel_normals() const;
+  const std::vector<Real>& panel_areas() const;
+  int lid_panel_count() const;       // on the full surface
+  int symmetry_subproblems() const;  // 1, 2 or 4
+  double memory_estimate_bytes() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Estimated peak memory of a solve with `base_unknowns` unknowns per sub-problem (body + lid
+// panels of the stored part) and `subproblems` symmetry sub-problems.
+double bem_memory_estimate(long long base_unknowns, int subproblems);
+
+// One frequency on a mesh: BemSolver(mesh, options).solve(omega).
 FrequencyResult solve_frequency(const Mesh& mesh, Real omega, const BemOptions& options);
 
 }  // namespace seaload

@@ -1,6 +1,7 @@
 // Rankine (1/r) panel integrals: the potential and velocity of a unit source density on a flat
 // panel, exact near the panel (Newman 1986; Hess & Smith 1964), by Gauss points far away.
 #pragma once
+#include <functional>
 #include <vector>
 
 #include "seaload/core/types.hpp"
@@ -22,6 +23,13 @@ struct FlatPanel {
   Real diameter = 0;
 };
 FlatPanel make_flat_panel(const std::vector<Vec3>& corners);
+
+// Quadrature over a flat panel, the same for any corner order (so mirror-image panels get
+// mirror-image rules): a triangle split into 4^levels similar triangles with the symmetric
+// 4-point rule of Strang & Fix each; a quad mapped bilinearly from the unit square, split into
+// 4^levels squares with 2 x 2 Gauss points each. Calls visit(point, weight), weights summing to
+// the area.
+void for_each_quadrature_point(const FlatPanel& panel, int levels, const std::function<void(const Vec3&, Real)>& visit);
 
 // Exact integral over the flat panel, for any field point (the potential is continuous across the
 // panel; on it the normal gradient is the limit from the side the normal points to, -2 pi... see

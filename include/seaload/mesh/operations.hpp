@@ -34,6 +34,11 @@ Mesh keep_symmetric_part(const Mesh& mesh, Symmetry planes);
 // Appends the mirror images implied by the symmetry flags and clears them (a full mesh).
 Mesh expand_symmetry(const Mesh& mesh);
 
+// Adds interior free-surface (lid) panels inside each waterline loop of a full wetted mesh that
+// has none: rings scaled from the waterplane's centroid through the waterline vertices,
+// twice the waterline spacing apart, normals up. InputError when a waterplane is not star-shaped about its centroid.
+void add_waterline_lid(Mesh& mesh);
+
 // Edges used by one panel only, away from the waterline and the stored symmetry planes: holes
 // in the wetted surface closed by the waterplane. Empty when watertight.
 struct OpenEdge {

@@ -1,0 +1,173 @@
+// The panel solver's symmetry sub-problems, irregular-frequency lid, frequency limits, far-field
+// energy check and generalised modes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "seaload/bem/solver.hpp"
+#include "seaload/core/errors.hpp"
+#include "seaload/mesh/generators.hpp"
+#include "seaload/mesh/operations.hpp"
+
+using namespace seaload;
+
+namespace {
+
+Mesh hemisphere(int panels) {
+  MeshDensity d;
+  d.target_panels = panels;
+  return generate_sphere({}, d);
+}
+
+const Real hemisphere_scale = default_water_density * 2 * pi / 3;  // rho 2/3 pi a^3, a = 1
+
+Real largest(const Eigen::MatrixXd& m) { return m.cwiseAbs().maxCoeff(); }
+
+}  // namespace
+
+TEST(BemSymmetry, SubProblemsReproduceTheFullMeshSolve) {
+  // A hemisphere is symmetric about x = 0 and y = 0: four sub-problems of a quarter of the size.
+  // Headings off the axes make every sub-problem carry part of the diffraction problem.
+  const Mesh full = hemisphere(400);
+  BemOptions o;
+  o.headings_rad = {0.0, 0.7, 2.0};
+  o.use_symmetry = false;
+  const FrequencyResult a = BemSolver(full, o).solve(2.5);
+  o.use_symmetry = true;
+  const BemSolver detected(full, o);
+  EXPECT_EQ(detected.symmetry_subproblems(), 4);
+  const FrequencyResult b = detected.solve(2.5);
+  // The same from a half mesh stored with its GDF-style flag.
+  const BemSolver half(keep_symmetric_part(full, {false, true}), o);
+  EXPECT_EQ(half.symmetry_subproblems(), 2);
+  const FrequencyResult c = half.solve(2.5);
+  for (const FrequencyResult* r : {&b, &c}) {
+    EXPECT_LT(largest(r->added_mass - a.added_mass), 1e-8 * largest(a.added_mass));
+    EXPECT_LT(largest(r->radiation_damping - a.radiation_damping), 1e-8 * largest(a.radiation_damping));
+    for (size_t h = 0; h < o.headings_rad.size(); ++h) {
+      const Real scale = a.excitation[h].cwiseAbs().maxCoeff();
+      EXPECT_LT((r->excitation[h] - a.excitation[h]).cwiseAbs().maxCoeff(), 1e-8 * scale) << h;
+      EXPECT_LT((r->diffraction[h] - a.diffraction[h]).cwiseAbs().maxCoeff(), 1e-8 * scale) << h;
+    }
+  }
+}
+
+namespace {
+
+// Largest second difference of the heave damping over an evenly spaced K grid, relative to the
+// largest value, and the K where it occurs.
+struct Roughness {
+  Real value = 0, where = 0;
+};
+Roughness heave_damping_roughness(const BemSolver& solver, const std::vector<Real>& K) {
+  std::vector<Real> b;
+  for (Real k : K) b.push_back(solver.solve(std::sqrt(k * default_gravity)).radiation_damping(2, 2));
+  Roughness r;
+  Real top = 0;
+  for (Real v : b) top = std::max(top, std::abs(v));
+  for (size_t i = 1; i + 1 < b.size(); ++i) {
+    const Real d = std::abs(b[i + 1] - 2 * b[i] + b[i - 1]) / top;
+    if (d > r.value) r = {d, K[i]};
+  }
+  return r;
+}
+
+}  // namespace
+
+TEST(BemLid, RemovesTheIrregularFrequencyOfATruncatedCylinder) {
+  // Radius 1 m, draft 1 m: the first irregular frequency is where the interior Dirichlet problem
+  // J0(j01 r) sinh(j01 (z + T)) meets the free-surface condition, K = j01 coth(j01 T) = 2.445 m^-1.
+  CylinderParameters p;
+  MeshDensity d;
+  d.target_panels = 600;
+  const Mesh m = generate_cylinder(p, d);
+  std::vector<Real> K;
+  for (Real k = 2.30; k < 2.605; k += 0.02) K.push_back(k);
+  BemOptions o;
+  o.remove_irregular_frequencies = false;
+  const Roughness without = heave_damping_roughness(BemSolver(m, o), K);
+  o.remove_irregular_frequencies = true;
+  const BemSolver with_lid(m, o);
+  EXPECT_GT(with_lid.lid_panel_count(), 0);
+  const Roughness with = heave_damping_roughness(with_lid, K);
+  RecordProperty("roughness_without_lid", std::to_string(without.value));
+  RecordProperty("roughness_with_lid", std::to_string(with.value));
+  // Without the lid B33 jumps (even negative) near K = 2.44; with it the curve is smooth there.
+  EXPECT_GT(without.value, 0.5);
+  EXPECT_NEAR(without.where, 2.445, 0.05);
+  EXPECT_LT(with.value, 0.01);
+}
+
+TEST(BemLid, SourceFormulationRefusesTheLid) {
+  BemOptions o;
+  o.formulation = BemFormulation::source;
+  EXPECT_THROW(BemSolver(hemisphere(100), o), InputError);
+  o.remove_irregular_frequencies = false;
+  EXPECT_NO_THROW(BemSolver(hemisphere(100), o));
+}
+
+TEST(BemLimits, HemisphereAddedMassAtZeroAndInfiniteFrequency) {
+  // omega -> 0: rigid free surface, the hemisphere and its image a sphere: surge 0.5 (a sphere's
+  // added mass, half of it per half), heave 0.8310 (Hulme 1982, ka = 0).
+  // omega -> inf: phi = 0 on the free surface: heave 0.5 (the sphere again), surge 0.2732 (Hulme).
+  const BemSolver solver(hemisphere(1600), BemOptions{});
+  const Eigen::MatrixXd a0 = solver.zero_frequency_added_mass() / hemisphere_scale;
+  const Eigen::MatrixXd ainf = solver.infinite_frequency_added_mass() / hemisphere_scale;
+  EXPECT_NEAR(a0(0, 0) / 0.5, 1.0, 0.01);
+  EXPECT_NEAR(a0(2, 2) / 0.8310, 1.0, 0.01);
+  EXPECT_NEAR(ainf(2, 2) / 0.5, 1.0, 0.01);
+  EXPECT_NEAR(ainf(0, 0) / 0.2732, 1.0, 0.01);
+}
+
+TEST(BemEnergy, FarFieldDampingEqualsPressureDamping) {
+  // The power radiated to infinity (Kochin functions) equals the work of the damping force.
+  const BemSolver solver(hemisphere(800), BemOptions{});
+  for (Real ka : {0.4, 1.0, 2.0}) {
+    const FrequencyResult r = solver.solve(std::sqrt(ka * default_gravity));
+    const Eigen::MatrixXd far = solver.far_field_damping(r);
+    for (int k : {0, 1, 2, 4}) EXPECT_NEAR(far(k, k) / r.radiation_damping(k, k), 1.0, 0.01) << "ka " << ka << " dof " << k;
+    EXPECT_NEAR(far(0, 4), r.radiation_damping(0, 4), 0.01 * std::abs(r.radiation_damping(0, 0))) << "ka " << ka;
+  }
+}
+
+TEST(BemModes, GeneralisedModesGivenAsRigidMotionsReproduceTheRigidModes) {
+  // A displacement field equal to heave (0, 0, 1) and one equal to a pitch rotation about the
+  // reference point, theta e_y x (x - r), must give the heave and pitch rows and columns.
+  const Mesh m = keep_symmetric_part(hemisphere(400), {false, true});
+  BemOptions o;
+  o.headings_rad = {0.3};
+  o.reference_point = Vec3(0.2, 0, -0.1);
+  const BemSolver rigid(m, o);
+  std::vector<GeneralizedMode> modes(2);
+  modes[0].name = "heave_copy";
+  modes[1].name = "pitch_copy";
+  for (const Vec3& c : rigid.panel_centroids()) {
+    modes[0].displacement.push_back(Vec3(0, 0, 1));
+    modes[1].displacement.push_back(Vec3(0, 1, 0).cross(c - o.reference_point));
+  }
+  const BemSolver flexible(m, o, modes);
+  ASSERT_EQ(flexible.dof_names().size(), 8u);
+  EXPECT_EQ(flexible.dof_names()[7], "pitch_copy");
+  const FrequencyResult r = flexible.solve(2.0);
+  const Real amax = largest(r.added_mass), bmax = largest(r.radiation_damping);
+  for (int k = 0; k < 8; ++k) {
+    EXPECT_NEAR(r.added_mass(k, 6), r.added_mass(k, 2), 1e-9 * amax) << k;
+    EXPECT_NEAR(r.added_mass(7, k), r.added_mass(4, k), 1e-9 * amax) << k;
+    EXPECT_NEAR(r.radiation_damping(6, k), r.radiation_damping(2, k), 1e-9 * bmax) << k;
+  }
+  EXPECT_LT(std::abs(r.excitation[0][7] - r.excitation[0][4]), 1e-9 * std::abs(r.excitation[0][4]));
+  // A displacement list of the wrong length is refused.
+  modes[1].displacement.pop_back();
+  EXPECT_THROW(BemSolver(m, o, modes), InputError);
+}
+
+TEST(BemMemory, AnEstimateAboveTheLimitIsAClearError) {
+  BemOptions o;
+  o.max_memory_bytes = 1e5;
+  try {
+    BemSolver(hemisphere(400), o);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--max-memory"), std::string::npos) << e.what();
+  }
+}
