@@ -23,6 +23,7 @@ pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++ plplot)
 pkg_check_modules(CRYPTO REQUIRED IMPORTED_TARGET libcrypto)
 pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt_cxx)
+pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET netcdf)
 
 # Warnings apply to our code only.
 set(SEALOAD_WARNINGS -Wall -Wextra -Wpedantic)
@@ -62,6 +63,9 @@ seaload_module(green
 seaload_module(bem
   SOURCES src/bem/solver.cpp src/bem/influence.cpp
   DEPS seaload_green seaload_mesh OpenMP::OpenMP_CXX)
+seaload_module(hydrodb
+  SOURCES src/hydrodb/hydrodb_netcdf.cpp
+  DEPS seaload_core PkgConfig::NETCDF)
 seaload_module(hydrostatics
   SOURCES src/hydrostatics/hydrostatics.cpp src/hydrostatics/mass.cpp
   DEPS seaload_mesh)
@@ -83,7 +87,7 @@ add_executable(seaload src/cli/main.cpp src/cli/mesh_commands.cpp src/cli/hydros
                        src/cli/environment_commands.cpp src/cli/longterm_command.cpp src/cli/solve_command.cpp)
 target_include_directories(seaload PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_compile_options(seaload PRIVATE ${SEALOAD_WARNINGS})
-target_link_libraries(seaload PRIVATE seaload_study seaload_bem nlohmann_json::nlohmann_json)
+target_link_libraries(seaload PRIVATE seaload_study seaload_bem seaload_hydrodb nlohmann_json::nlohmann_json)
 if(TARGET CLI11::CLI11)
   target_link_libraries(seaload PRIVATE CLI11::CLI11)
 endif()

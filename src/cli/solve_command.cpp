@@ -1,4 +1,5 @@
 // seaload solve MESH --omega FROM:TO:N (or --periods T,...) [--headings DEG,...] -o DIR
+#include <algorithm>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -11,6 +12,7 @@
 #include "seaload/core/files.hpp"
 #include "seaload/core/parse.hpp"
 #include "seaload/core/progress.hpp"
+#include "seaload/hydrodb/hydrodb.hpp"
 #include "seaload/mesh/io.hpp"
 #include "seaload/mesh/operations.hpp"
 
@@ -47,6 +49,8 @@ std::vector<Real> frequencies(const std::string& omega, const std::string& perio
   }
   for (Real x : w)
     if (!(x > 0)) throw InputError("wave frequencies must be positive");
+  std::sort(w.begin(), w.end());  // the database holds increasing frequencies
+  w.erase(std::unique(w.begin(), w.end()), w.end());
   return w;
 }
 
@@ -120,7 +124,26 @@ void add_solve_command(CLI::App& app) {
                << r.froude_krylov[h][k].imag() << "," << r.diffraction[h][k].real() << "," << r.diffraction[h][k].imag() << ","
                << r.excitation[h][k].real() << "," << r.excitation[h][k].imag() << "\n";
     });
-    std::cout << "wrote " << (fs::path(o->out) / "radiation.csv").string() << " and excitation.csv (" << omegas.size()
+    HydroDatabase db;
+    db.water_density = b.water_density;
+    db.gravity = b.gravity;
+    db.rotation_center = b.reference_point;
+    db.wave_direction = b.headings_rad;
+    db.dofs = dofs;
+    for (const FrequencyResult& r : results) {
+      db.omega.push_back(r.omega);
+      db.added_mass.push_back(r.added_mass);
+      db.radiation_damping.push_back(r.radiation_damping);
+      Eigen::MatrixXcd fk(headings_deg.size(), D), fd(headings_deg.size(), D);
+      for (size_t h = 0; h < headings_deg.size(); ++h) {
+        fk.row(h) = r.froude_krylov[h].transpose();
+        fd.row(h) = r.diffraction[h].transpose();
+      }
+      db.froude_krylov.push_back(fk);
+      db.diffraction.push_back(fd);
+    }
+    write_hydrodb_netcdf(fs::path(o->out) / "hydrodb.nc", db);
+    std::cout << "wrote " << (fs::path(o->out) / "hydrodb.nc").string() << ", radiation.csv and excitation.csv (" << omegas.size()
               << " frequencies, " << mesh.faces.size() << " panels)\n";
   });
 }

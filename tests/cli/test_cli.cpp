@@ -202,6 +202,9 @@ TEST(Cli, SolveWritesRadiationAndExcitationTables) {
   EXPECT_EQ(exc.rfind("omega,heading_deg,dof,froude_krylov_re,froude_krylov_im,diffraction_re,diffraction_im,excitation_re,excitation_im\n", 0), 0u);
   EXPECT_EQ(std::count(rad.begin(), rad.end(), '\n'), 1 + 2 * 36);
   EXPECT_EQ(std::count(exc.begin(), exc.end(), '\n'), 1 + 2 * 2 * 6);
+  EXPECT_TRUE(std::filesystem::exists(dir / "solved" / "hydrodb.nc"));
+  // Periods in any order, the lid off.
+  EXPECT_EQ(run_seaload("solve " + (dir / "box.gdf").string() + " --periods 3,6 --no-lid -o " + out).status, 0);
   EXPECT_EQ(run_seaload("solve " + (dir / "box.gdf").string() + " --omega 1 --depth 20 -o " + out).status, 2);
 }
 

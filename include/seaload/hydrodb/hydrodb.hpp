@@ -1,0 +1,46 @@
+// The hydrodynamic database: added mass, damping and exciting forces over frequency and wave
+// direction, and its NetCDF-4 file in Capytaine's dataset layout. Time factor e^{+i omega t}.
+#pragma once
+#include <filesystem>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "seaload/core/types.hpp"
+
+namespace seaload {
+
+struct HydroDatabase {
+  Real water_density = default_water_density;  // kg/m^3
+  Real gravity = default_gravity;              // m/s^2
+  Real water_depth = std::numeric_limits<Real>::infinity();  // m
+  Vec3 rotation_center = Vec3::Zero();         // m, reference point of the rotational modes
+  std::vector<Real> omega;                     // rad/s
+  std::vector<Real> wave_direction;            // rad (DESIGN.md convention)
+  std::vector<std::string> dofs;               // surge, sway, heave, roll, pitch, yaw, then generalised modes
+  // Per frequency, dofs x dofs: (k, j) = force on dof k per unit acceleration / velocity of dof j.
+  std::vector<Eigen::MatrixXd> added_mass, radiation_damping;
+  // Per frequency, wave directions x dofs, per unit wave amplitude.
+  std::vector<Eigen::MatrixXcd> froude_krylov, diffraction;
+  // dofs x dofs when known (empty otherwise).
+  Eigen::MatrixXd hydrostatic_stiffness, inertia_matrix;
+
+  Eigen::MatrixXcd excitation(size_t frequency) const { return froude_krylov[frequency] + diffraction[frequency]; }
+  // InputError naming what does not fit (sizes, sorting).
+  void check(const std::string& source) const;
+};
+
+// Writes NetCDF-4 (atomically): dimensions omega, wave_direction, radiating_dof, influenced_dof,
+// complex (re, im); variables added_mass and radiation_damping (omega, radiating_dof,
+// influenced_dof), Froude_Krylov_force, diffraction_force and excitation_force (complex, omega,
+// wave_direction, influenced_dof), hydrostatic_stiffness and inertia_matrix (influenced_dof,
+// radiating_dof) when known; attributes rho, g, water_depth, rotation_center and
+// time_convention = "exp(+i omega t)".
+void write_hydrodb_netcdf(const std::filesystem::path& path, const HydroDatabase& db);
+
+// Reads our files and Capytaine's (whose forces are exp(-i omega t): conjugated here; rho, g and
+// water_depth may be scalar variables there). InputError naming the file and the missing or
+// malformed variable.
+HydroDatabase read_hydrodb_netcdf(const std::filesystem::path& path);
+
+}  // namespace seaload

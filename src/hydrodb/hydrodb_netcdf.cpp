@@ -1,0 +1,305 @@
+// NetCDF-4 files of the hydrodynamic database, in the layout of Capytaine's datasets
+// (capytaine.io.xarray: complex values split along a "complex" dimension with labels re, im).
+#include <netcdf.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "seaload/core/errors.hpp"
+#include "seaload/hydrodb/hydrodb.hpp"
+
+namespace fs = std::filesystem;
+
+namespace seaload {
+
+void HydroDatabase::check(const std::string& source) const {
+  const size_t F = omega.size(), H = wave_direction.size(), D = dofs.size();
+  auto fail = [&](const std::string& what) { throw InputError(source + ": " + what); };
+  if (added_mass.size() != F || radiation_damping.size() != F) fail("added_mass / radiation_damping: one matrix per frequency expected");
+  if (froude_krylov.size() != F || diffraction.size() != F) fail("Froude_Krylov / diffraction forces: one table per frequency expected");
+  for (size_t f = 0; f < F; ++f) {
+    if (!(omega[f] > 0)) fail("frequencies must be positive");
+    if (f > 0 && !(omega[f] > omega[f - 1])) fail("frequencies must increase");
+    if (added_mass[f].rows() != static_cast<long>(D) || added_mass[f].cols() != static_cast<long>(D) ||
+        radiation_damping[f].rows() != static_cast<long>(D) || radiation_damping[f].cols() != static_cast<long>(D))
+      fail("added_mass / radiation_damping: " + std::to_string(D) + " x " + std::to_string(D) + " expected");
+    if (froude_krylov[f].rows() != static_cast<long>(H) || froude_krylov[f].cols() != static_cast<long>(D) ||
+        diffraction[f].rows() != static_cast<long>(H) || diffraction[f].cols() != static_cast<long>(D))
+      fail("forces: wave directions x dofs expected");
+  }
+}
+
+namespace {
+
+// Throws with the file and the netCDF message when a call fails.
+struct Checked {
+  std::string file;
+  void operator()(int status, const std::string& what) const {
+    if (status != NC_NOERR) throw InputError(file + ": " + what + ": " + nc_strerror(status));
+  }
+};
+
+// Closes the file (and removes a half-written temporary) on every path out.
+struct OpenFile {
+  int id = -1;
+  fs::path remove_on_failure;
+  bool done = false;
+  ~OpenFile() {
+    if (id >= 0) nc_close(id);
+    if (!done && !remove_on_failure.empty()) {
+      std::error_code ec;
+      fs::remove(remove_on_failure, ec);
+    }
+  }
+};
+
+}  // namespace
+
+void write_hydrodb_netcdf(const fs::path& path, const HydroDatabase& db) {
+  db.check(path.string());
+  const fs::path tmp = path.string() + ".tmp-" + std::to_string(::getpid());
+  Checked ok{path.string()};
+  OpenFile file;
+  file.remove_on_failure = tmp;
+  ok(nc_create(tmp.c_str(), NC_NETCDF4 | NC_CLOBBER, &file.id), "cannot create");
+  const int nc = file.id;
+  const size_t F = db.omega.size(), H = db.wave_direction.size(), D = db.dofs.size();
+  int d_omega, d_dir, d_rad, d_inf, d_complex;
+  ok(nc_def_dim(nc, "omega", F, &d_omega), "omega");
+  ok(nc_def_dim(nc, "wave_direction", H, &d_dir), "wave_direction");
+  ok(nc_def_dim(nc, "radiating_dof", D, &d_rad), "radiating_dof");
+  ok(nc_def_dim(nc, "influenced_dof", D, &d_inf), "influenced_dof");
+  ok(nc_def_dim(nc, "complex", 2, &d_complex), "complex");
+  auto text_attribute = [&](int var, const char* name, const std::string& value) {
+    ok(nc_put_att_text(nc, var, name, value.size(), value.c_str()), name);
+  };
+  auto define = [&](const char* name, nc_type type, std::vector<int> dims, const char* units) {
+    int v;
+    ok(nc_def_var(nc, name, type, static_cast<int>(dims.size()), dims.data(), &v), name);
+    if (units) text_attribute(v, "units", units);
+    return v;
+  };
+  const int v_omega = define("omega", NC_DOUBLE, {d_omega}, "rad/s");
+  const int v_period = define("period", NC_DOUBLE, {d_omega}, "s");
+  const int v_wavenumber = define("wavenumber", NC_DOUBLE, {d_omega}, "rad/m");
+  const int v_dir = define("wave_direction", NC_DOUBLE, {d_dir}, "rad");
+  const int v_rad = define("radiating_dof", NC_STRING, {d_rad}, nullptr);
+  const int v_inf = define("influenced_dof", NC_STRING, {d_inf}, nullptr);
+  const int v_complex = define("complex", NC_STRING, {d_complex}, nullptr);
+  const int v_a = define("added_mass", NC_DOUBLE, {d_omega, d_rad, d_inf}, nullptr);
+  const int v_b = define("radiation_damping", NC_DOUBLE, {d_omega, d_rad, d_inf}, nullptr);
+  const int v_fk = define("Froude_Krylov_force", NC_DOUBLE, {d_complex, d_omega, d_dir, d_inf}, "N/m");
+  const int v_fd = define("diffraction_force", NC_DOUBLE, {d_complex, d_omega, d_dir, d_inf}, "N/m");
+  const int v_fx = define("excitation_force", NC_DOUBLE, {d_complex, d_omega, d_dir, d_inf}, "N/m");
+  const bool stiffness = db.hydrostatic_stiffness.size() > 0, inertia = db.inertia_matrix.size() > 0;
+  const int v_c = stiffness ? define("hydrostatic_stiffness", NC_DOUBLE, {d_inf, d_rad}, nullptr) : -1;
+  const int v_m = inertia ? define("inertia_matrix", NC_DOUBLE, {d_inf, d_rad}, nullptr) : -1;
+  ok(nc_put_att_double(nc, NC_GLOBAL, "rho", NC_DOUBLE, 1, &db.water_density), "rho");
+  ok(nc_put_att_double(nc, NC_GLOBAL, "g", NC_DOUBLE, 1, &db.gravity), "g");
+  ok(nc_put_att_double(nc, NC_GLOBAL, "water_depth", NC_DOUBLE, 1, &db.water_depth), "water_depth");
+  ok(nc_put_att_double(nc, NC_GLOBAL, "rotation_center", NC_DOUBLE, 3, db.rotation_center.data()), "rotation_center");
+  text_attribute(NC_GLOBAL, "time_convention", "exp(+i omega t)");
+  text_attribute(NC_GLOBAL, "source", "seaload panel solver");
+  ok(nc_enddef(nc), "enddef");
+
+  std::vector<double> period, wavenumber;
+  for (Real w : db.omega) {
+    period.push_back(2 * pi / w);
+    wavenumber.push_back(std::isinf(db.water_depth) ? w * w / db.gravity : NAN);  // deep water only for now
+  }
+  ok(nc_put_var_double(nc, v_omega, db.omega.data()), "omega");
+  ok(nc_put_var_double(nc, v_period, period.data()), "period");
+  ok(nc_put_var_double(nc, v_wavenumber, wavenumber.data()), "wavenumber");
+  ok(nc_put_var_double(nc, v_dir, db.wave_direction.data()), "wave_direction");
+  std::vector<const char*> names;
+  for (const std::string& s : db.dofs) names.push_back(s.c_str());
+  ok(nc_put_var_string(nc, v_rad, names.data()), "radiating_dof");
+  ok(nc_put_var_string(nc, v_inf, names.data()), "influenced_dof");
+  const char* parts[2] = {"re", "im"};
+  ok(nc_put_var_string(nc, v_complex, parts), "complex");
+  // (omega, radiating j, influenced k) = matrix(k, j).
+  std::vector<double> a, b;
+  for (size_t f = 0; f < F; ++f)
+    for (size_t j = 0; j < D; ++j)
+      for (size_t k = 0; k < D; ++k) {
+        a.push_back(db.added_mass[f](k, j));
+        b.push_back(db.radiation_damping[f](k, j));
+      }
+  ok(nc_put_var_double(nc, v_a, a.data()), "added_mass");
+  ok(nc_put_var_double(nc, v_b, b.data()), "radiation_damping");
+  auto put_forces = [&](int var, auto&& value) {
+    std::vector<double> v;
+    for (int part = 0; part < 2; ++part)
+      for (size_t f = 0; f < F; ++f)
+        for (size_t h = 0; h < H; ++h)
+          for (size_t k = 0; k < D; ++k) {
+            const Complex c = value(f)(h, k);
+            v.push_back(part == 0 ? c.real() : c.imag());
+          }
+    ok(nc_put_var_double(nc, var, v.data()), "forces");
+  };
+  put_forces(v_fk, [&](size_t f) { return db.froude_krylov[f]; });
+  put_forces(v_fd, [&](size_t f) { return db.diffraction[f]; });
+  put_forces(v_fx, [&](size_t f) { return db.excitation(f); });
+  // (influenced k, radiating j) = matrix(k, j): row-major.
+  auto put_matrix = [&](int var, const Eigen::MatrixXd& m) {
+    const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> r = m;
+    ok(nc_put_var_double(nc, var, r.data()), "matrix");
+  };
+  if (stiffness) put_matrix(v_c, db.hydrostatic_stiffness);
+  if (inertia) put_matrix(v_m, db.inertia_matrix);
+  ok(nc_close(nc), "close");
+  file.id = -1;
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) throw InputError(path.string() + ": cannot write: " + ec.message());
+  file.done = true;
+}
+
+namespace {
+
+// A variable read whole, with its dimension names, for indexing by name.
+struct Variable {
+  std::vector<std::string> dims;
+  std::vector<size_t> shape;
+  std::vector<double> data;
+  double at(const std::map<std::string, size_t>& index) const {
+    size_t offset = 0;
+    for (size_t d = 0; d < dims.size(); ++d) {
+      const auto it = index.find(dims[d]);
+      offset = offset * shape[d] + (it == index.end() ? 0 : it->second);
+    }
+    return data[offset];
+  }
+};
+
+struct Reader {
+  int nc;
+  std::string file;
+  Checked ok;
+  bool has(const char* name) const {
+    int v;
+    return nc_inq_varid(nc, name, &v) == NC_NOERR;
+  }
+  int var(const char* name) const {
+    int v;
+    if (nc_inq_varid(nc, name, &v) != NC_NOERR) throw InputError(file + ": no variable '" + name + "' (not a hydrodynamic database?)");
+    return v;
+  }
+  Variable read(const char* name) const {
+    const int v = var(name);
+    int ndims;
+    ok(nc_inq_varndims(nc, v, &ndims), name);
+    std::vector<int> dimids(ndims);
+    ok(nc_inq_vardimid(nc, v, dimids.data()), name);
+    Variable out;
+    size_t total = 1;
+    for (int id : dimids) {
+      char dname[NC_MAX_NAME + 1];
+      size_t len;
+      ok(nc_inq_dim(nc, id, dname, &len), name);
+      out.dims.push_back(dname);
+      out.shape.push_back(len);
+      total *= len;
+    }
+    out.data.resize(total);
+    ok(nc_get_var_double(nc, v, out.data.data()), std::string("reading ") + name);
+    return out;
+  }
+  std::vector<std::string> strings(const char* name) const {
+    const int v = var(name);
+    int dimid;
+    size_t len;
+    ok(nc_inq_vardimid(nc, v, &dimid), name);
+    ok(nc_inq_dimlen(nc, dimid, &len), name);
+    std::vector<char*> raw(len);
+    ok(nc_get_var_string(nc, v, raw.data()), std::string("reading ") + name + " (expected strings)");
+    std::vector<std::string> out(raw.begin(), raw.end());
+    nc_free_string(len, raw.data());
+    return out;
+  }
+  // A global attribute, or a scalar variable of that name (Capytaine stores rho, g, water_depth so).
+  bool scalar(const char* name, Real& value) const {
+    double x;
+    if (nc_get_att_double(nc, NC_GLOBAL, name, &x) == NC_NOERR) return value = x, true;
+    int v;
+    if (nc_inq_varid(nc, name, &v) == NC_NOERR && nc_get_var_double(nc, v, &x) == NC_NOERR) return value = x, true;
+    return false;
+  }
+};
+
+}  // namespace
+
+HydroDatabase read_hydrodb_netcdf(const fs::path& path) {
+  Checked ok{path.string()};
+  OpenFile file;
+  ok(nc_open(path.c_str(), NC_NOWRITE, &file.id), "cannot open as NetCDF");
+  const Reader r{file.id, path.string(), ok};
+  HydroDatabase db;
+  r.scalar("rho", db.water_density);
+  r.scalar("g", db.gravity);
+  r.scalar("water_depth", db.water_depth);
+  double centre[3];
+  if (nc_get_att_double(file.id, NC_GLOBAL, "rotation_center", centre) == NC_NOERR) db.rotation_center = Vec3(centre[0], centre[1], centre[2]);
+  // exp(+i omega t) only when the file says so; Capytaine's are exp(-i omega t).
+  bool conjugate = true;
+  size_t len = 0;
+  if (nc_inq_attlen(file.id, NC_GLOBAL, "time_convention", &len) == NC_NOERR) {
+    std::string convention(len, ' ');
+    ok(nc_get_att_text(file.id, NC_GLOBAL, "time_convention", convention.data()), "time_convention");
+    conjugate = convention.find("+i") == std::string::npos;
+  }
+  const Variable omega = r.read("omega"), direction = r.read("wave_direction");
+  db.omega = omega.data;
+  db.wave_direction = direction.data;
+  db.dofs = r.strings("radiating_dof");
+  const std::vector<std::string> influenced = r.strings("influenced_dof");
+  if (influenced != db.dofs) throw InputError(path.string() + ": influenced_dof and radiating_dof differ; expected the same dofs");
+  const size_t F = db.omega.size(), H = db.wave_direction.size(), D = db.dofs.size();
+  const Variable a = r.read("added_mass"), b = r.read("radiation_damping");
+  for (size_t f = 0; f < F; ++f) {
+    Eigen::MatrixXd am(D, D), bm(D, D);
+    for (size_t j = 0; j < D; ++j)
+      for (size_t k = 0; k < D; ++k) {
+        const std::map<std::string, size_t> at{{"omega", f}, {"radiating_dof", j}, {"influenced_dof", k}};
+        am(k, j) = a.at(at);
+        bm(k, j) = b.at(at);
+      }
+    db.added_mass.push_back(am);
+    db.radiation_damping.push_back(bm);
+  }
+  const Variable fk = r.read("Froude_Krylov_force"), fd = r.read("diffraction_force");
+  for (const Variable* v : {&fk, &fd})
+    if (std::find(v->dims.begin(), v->dims.end(), "complex") == v->dims.end())
+      throw InputError(path.string() + ": the forces lack the 'complex' (re, im) dimension");
+  for (size_t f = 0; f < F; ++f) {
+    Eigen::MatrixXcd k1(H, D), k2(H, D);
+    for (size_t h = 0; h < H; ++h)
+      for (size_t k = 0; k < D; ++k) {
+        std::map<std::string, size_t> at{{"omega", f}, {"wave_direction", h}, {"influenced_dof", k}, {"complex", 0}};
+        const Real fk_re = fk.at(at), fd_re = fd.at(at);
+        at["complex"] = 1;
+        const Real sign = conjugate ? -1 : 1;
+        k1(h, k) = Complex(fk_re, sign * fk.at(at));
+        k2(h, k) = Complex(fd_re, sign * fd.at(at));
+      }
+    db.froude_krylov.push_back(k1);
+    db.diffraction.push_back(k2);
+  }
+  auto matrix = [&](const char* name, Eigen::MatrixXd& out) {
+    if (!r.has(name)) return;
+    const Variable m = r.read(name);
+    if (m.data.size() != D * D) return;  // per-body or otherwise shaped: left out
+    out.resize(D, D);
+    for (size_t k = 0; k < D; ++k)
+      for (size_t j = 0; j < D; ++j) out(k, j) = m.at({{"influenced_dof", k}, {"radiating_dof", j}});
+  };
+  matrix("hydrostatic_stiffness", db.hydrostatic_stiffness);
+  matrix("inertia_matrix", db.inertia_matrix);
+  db.check(path.string());
+  return db;
+}
+
+}  // namespace seaload

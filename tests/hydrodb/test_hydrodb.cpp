@@ -1,0 +1,159 @@
+// The NetCDF hydrodynamic database: our files round-trip, Capytaine's layout and time convention
+// are read, bad files give clear errors.
+#include <gtest/gtest.h>
+#include <netcdf.h>
+
+#include <fstream>
+
+#include "seaload/core/errors.hpp"
+#include "seaload/hydrodb/hydrodb.hpp"
+#include "test_util.hpp"
+
+using namespace seaload;
+
+namespace {
+
+HydroDatabase sample() {
+  HydroDatabase db;
+  db.water_density = 1000;
+  db.gravity = 9.8;
+  db.rotation_center = Vec3(1, 0, -0.5);
+  db.omega = {0.5, 1.0, 1.5};
+  db.wave_direction = {0.0, pi / 2};
+  db.dofs = {"surge", "sway", "heave", "roll", "pitch", "yaw", "bending"};
+  const int D = 7;
+  for (size_t f = 0; f < db.omega.size(); ++f) {
+    Eigen::MatrixXd a(D, D), b(D, D);
+    Eigen::MatrixXcd fk(2, D), fd(2, D);
+    for (int k = 0; k < D; ++k) {
+      for (int j = 0; j < D; ++j) {
+        a(k, j) = 100 * f + 10 * k + j;  // deliberately not symmetric: the index order is checked
+        b(k, j) = -(100 * f + 10 * k + j) / 7.0;
+      }
+      for (int h = 0; h < 2; ++h) {
+        fk(h, k) = Complex(f + k + h, 0.5 * k - h);
+        fd(h, k) = Complex(-1.0 * k, f + 0.25 * h);
+      }
+    }
+    db.added_mass.push_back(a);
+    db.radiation_damping.push_back(b);
+    db.froude_krylov.push_back(fk);
+    db.diffraction.push_back(fd);
+  }
+  db.hydrostatic_stiffness = Eigen::MatrixXd::Identity(D, D) * 3;
+  db.hydrostatic_stiffness(2, 4) = 5;
+  return db;
+}
+
+void expect_same(const HydroDatabase& a, const HydroDatabase& b) {
+  EXPECT_EQ(a.dofs, b.dofs);
+  EXPECT_EQ(a.omega, b.omega);
+  EXPECT_EQ(a.wave_direction, b.wave_direction);
+  for (size_t f = 0; f < a.omega.size(); ++f) {
+    EXPECT_EQ(a.added_mass[f], b.added_mass[f]);
+    EXPECT_EQ(a.radiation_damping[f], b.radiation_damping[f]);
+    EXPECT_EQ(a.froude_krylov[f], b.froude_krylov[f]);
+    EXPECT_EQ(a.diffraction[f], b.diffraction[f]);
+  }
+}
+
+void check(int status) { ASSERT_EQ(status, NC_NOERR) << nc_strerror(status); }
+
+}  // namespace
+
+TEST(HydroDb, OurFileRoundTrips) {
+  test::TempDir dir;
+  const HydroDatabase db = sample();
+  write_hydrodb_netcdf(dir / "hydrodb.nc", db);
+  EXPECT_FALSE(std::filesystem::exists(dir / ("hydrodb.nc.tmp-" + std::to_string(::getpid()))));
+  const HydroDatabase back = read_hydrodb_netcdf(dir / "hydrodb.nc");
+  expect_same(db, back);
+  EXPECT_EQ(back.water_density, 1000);
+  EXPECT_EQ(back.gravity, 9.8);
+  EXPECT_TRUE(std::isinf(back.water_depth));
+  EXPECT_EQ(back.rotation_center, db.rotation_center);
+  EXPECT_EQ(back.hydrostatic_stiffness, db.hydrostatic_stiffness);
+  EXPECT_EQ(back.inertia_matrix.size(), 0);
+}
+
+TEST(HydroDb, ReadsCapytainesLayoutAndConjugatesItsTimeConvention) {
+  // Written as capytaine.io.xarray lays a dataset out: forces (complex, omega, wave_direction,
+  // influenced_dof), rho / g / water_depth as scalar variables, no time_convention attribute
+  // (Capytaine uses exp(-i omega t)). Dimensions declared in another order than ours.
+  test::TempDir dir;
+  const std::string file = (dir / "capytaine.nc").string();
+  int nc, d_c, d_w, d_h, d_r, d_i;
+  check(nc_create(file.c_str(), NC_NETCDF4, &nc));
+  check(nc_def_dim(nc, "complex", 2, &d_c));
+  check(nc_def_dim(nc, "influenced_dof", 1, &d_i));
+  check(nc_def_dim(nc, "radiating_dof", 1, &d_r));
+  check(nc_def_dim(nc, "wave_direction", 2, &d_h));
+  check(nc_def_dim(nc, "omega", 2, &d_w));
+  int v_w, v_h, v_r, v_i, v_a, v_b, v_fk, v_fd, v_rho, v_g, v_depth;
+  check(nc_def_var(nc, "omega", NC_DOUBLE, 1, &d_w, &v_w));
+  check(nc_def_var(nc, "wave_direction", NC_DOUBLE, 1, &d_h, &v_h));
+  check(nc_def_var(nc, "radiating_dof", NC_STRING, 1, &d_r, &v_r));
+  check(nc_def_var(nc, "influenced_dof", NC_STRING, 1, &d_i, &v_i));
+  const int rad[3] = {d_w, d_r, d_i}, force[4] = {d_c, d_w, d_h, d_i};
+  check(nc_def_var(nc, "added_mass", NC_DOUBLE, 3, rad, &v_a));
+  check(nc_def_var(nc, "radiation_damping", NC_DOUBLE, 3, rad, &v_b));
+  check(nc_def_var(nc, "Froude_Krylov_force", NC_DOUBLE, 4, force, &v_fk));
+  check(nc_def_var(nc, "diffraction_force", NC_DOUBLE, 4, force, &v_fd));
+  check(nc_def_var(nc, "rho", NC_DOUBLE, 0, nullptr, &v_rho));
+  check(nc_def_var(nc, "g", NC_DOUBLE, 0, nullptr, &v_g));
+  check(nc_def_var(nc, "water_depth", NC_DOUBLE, 0, nullptr, &v_depth));
+  check(nc_enddef(nc));
+  const double w[2] = {1, 2}, h[2] = {0, pi}, a[2] = {10, 20}, b[2] = {1, 2};
+  // (complex, omega, direction): re then im.
+  const double fk[8] = {1, 2, 3, 4, 0.1, 0.2, 0.3, 0.4}, fd[8] = {5, 6, 7, 8, -1, -2, -3, -4};
+  const double rho = 1023, g = 9.81, depth = 30;
+  const char* heave[1] = {"Heave"};
+  check(nc_put_var_double(nc, v_w, w));
+  check(nc_put_var_double(nc, v_h, h));
+  check(nc_put_var_string(nc, v_r, heave));
+  check(nc_put_var_string(nc, v_i, heave));
+  check(nc_put_var_double(nc, v_a, a));
+  check(nc_put_var_double(nc, v_b, b));
+  check(nc_put_var_double(nc, v_fk, fk));
+  check(nc_put_var_double(nc, v_fd, fd));
+  check(nc_put_var_double(nc, v_rho, &rho));
+  check(nc_put_var_double(nc, v_g, &g));
+  check(nc_put_var_double(nc, v_depth, &depth));
+  check(nc_close(nc));
+  const HydroDatabase db = read_hydrodb_netcdf(file);
+  EXPECT_EQ(db.water_density, 1023);
+  EXPECT_EQ(db.gravity, 9.81);
+  EXPECT_EQ(db.water_depth, 30);
+  ASSERT_EQ(db.dofs, std::vector<std::string>{"Heave"});
+  EXPECT_EQ(db.added_mass[1](0, 0), 20);
+  EXPECT_EQ(db.radiation_damping[0](0, 0), 1);
+  // omega index 1, direction index 0: re = 3, im = 0.3 in exp(-i omega t) -> 3 - 0.3 i.
+  EXPECT_EQ(db.froude_krylov[1](0, 0), Complex(3, -0.3));
+  EXPECT_EQ(db.diffraction[0](1, 0), Complex(6, 2));
+}
+
+TEST(HydroDb, BadFilesGiveClearErrors) {
+  test::TempDir dir;
+  std::ofstream(dir / "not.nc") << "hello";
+  try {
+    read_hydrodb_netcdf(dir / "not.nc");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("not.nc"), std::string::npos) << e.what();
+  }
+  // A NetCDF file without the database's variables names the first one missing.
+  int nc;
+  check(nc_create((dir / "empty.nc").c_str(), NC_NETCDF4, &nc));
+  check(nc_close(nc));
+  try {
+    read_hydrodb_netcdf(dir / "empty.nc");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'omega'"), std::string::npos) << e.what();
+  }
+  // Inconsistent sizes are refused before anything is written.
+  HydroDatabase db = sample();
+  db.added_mass.pop_back();
+  EXPECT_THROW(write_hydrodb_netcdf(dir / "bad.nc", db), InputError);
+  EXPECT_FALSE(std::filesystem::exists(dir / "bad.nc"));
+}
