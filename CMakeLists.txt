@@ -24,6 +24,7 @@ pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++ plplot)
 pkg_check_modules(CRYPTO REQUIRED IMPORTED_TARGET libcrypto)
 pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt_cxx)
 pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET netcdf)
+pkg_check_modules(OPENBLAS REQUIRED IMPORTED_TARGET openblas)
 
 # Warnings apply to our code only.
 set(SEALOAD_WARNINGS -Wall -Wextra -Wpedantic)
@@ -59,10 +60,10 @@ seaload_module(mesh
   DEPS seaload_core)
 seaload_module(green
   SOURCES src/green/rankine.cpp src/green/wave_term.cpp src/green/wave_table.cpp
-  DEPS seaload_core)
+  DEPS seaload_core OpenMP::OpenMP_CXX)
 seaload_module(bem
-  SOURCES src/bem/solver.cpp src/bem/influence.cpp
-  DEPS seaload_green seaload_mesh OpenMP::OpenMP_CXX)
+  SOURCES src/bem/solver.cpp src/bem/influence.cpp src/bem/dense_lu.cpp
+  DEPS seaload_green seaload_mesh OpenMP::OpenMP_CXX PkgConfig::OPENBLAS)
 seaload_module(hydrodb
   SOURCES src/hydrodb/hydrodb_netcdf.cpp
   DEPS seaload_core PkgConfig::NETCDF)

@@ -8,4 +8,4 @@ target_compile_definitions(bench_statistics PRIVATE SEALOAD_SCATTER_DIR="${CMAKE
 target_link_libraries(bench_statistics PRIVATE seaload_stats benchmark::benchmark)
 add_executable(bench_bem bench_bem.cpp)
 target_compile_options(bench_bem PRIVATE ${SEALOAD_WARNINGS})
-target_link_libraries(bench_bem PRIVATE seaload_bem)
+target_link_libraries(bench_bem PRIVATE seaload_bem PkgConfig::OPENBLAS)

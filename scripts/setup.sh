@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev libnlopt-cxx-dev libtomlplusplus-dev libcli11-dev
   libfmt-dev libspdlog-dev nlohmann-json3-dev libssl-dev
   libplplot-dev plplot-driver-cairo fonts-dejavu-core
-  libnetcdf-dev libnetcdf-c++4-dev
+  libnetcdf-dev libnetcdf-c++4-dev libopenblas-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 

@@ -3,10 +3,13 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 
+#include "bem/dense_lu.hpp"
 #include "bem/influence.hpp"
 #include "seaload/core/errors.hpp"
+#include "seaload/green/wave_term.hpp"
 #include "seaload/mesh/operations.hpp"
 
 namespace seaload {
@@ -58,11 +61,14 @@ struct BemSolver::Impl {
   std::vector<Real> areas;
   Eigen::MatrixXd dof_normals;  // full body panels x dofs: the normal velocity of each mode
   std::vector<std::string> names;
+  // Per-frequency source and system matrices, reused (one solve at a time).
+  mutable std::mutex workspace_mutex;
+  mutable std::vector<Eigen::MatrixXcd> workspace_source, workspace_system;
 
   int groups() const { return static_cast<int>(group.size()); }
   int full() const { return groups() * nb; }
 
-  Collocation collocation(int i) const { return {panels[0][i].centroid, panels[0][i].normal}; }
+  std::vector<Collocation> collocations;  // the stored panels' centroids and normals
   SourcePanel source(int g, int j) const { return {&panels[g][j], &images[g][j], j >= nb}; }
 
   // Rankine matrices of every sub-problem for image sign +1 (the free-surface Green function's
@@ -70,20 +76,25 @@ struct BemSolver::Impl {
   // unknowns (n, or nb without the lid).
   void rankine_matrices(Real image_sign, int count, std::vector<Eigen::MatrixXd>& S, std::vector<Eigen::MatrixXd>& L) const {
     const int G = groups();
-    S.assign(G, Eigen::MatrixXd::Zero(count, count));
-    L.assign(G, Eigen::MatrixXd::Zero(count, count));
+    S.resize(G);
+    L.resize(G);
+    for (int s = 0; s < G; ++s) {
+      S[s].setZero(count, count);
+      L[s].setZero(count, count);
+    }
+    // One thread per block of source panels: the inner loop runs down a column (column-major storage).
 #pragma omp parallel for schedule(dynamic, 4)
-    for (int i = 0; i < count; ++i) {
-      const Collocation x = collocation(i);
-      for (int g = 0; g < G; ++g)
-        for (int j = 0; j < count; ++j) {
-          const Influence<Real> r = rankine_influence(x, source(g, j), image_sign, o.formulation, g == 0 && i == j);
+    for (int j = 0; j < count; ++j)
+      for (int g = 0; g < G; ++g) {
+        const SourcePanel p = source(g, j);
+        for (int i = 0; i < count; ++i) {
+          const Influence<Real> r = rankine_influence(collocations[i], p, image_sign, o.formulation, g == 0 && i == j);
           for (int s = 0; s < G; ++s) {
             S[s](i, j) += chi[s][g] * r.source;
             L[s](i, j) += chi[s][g] * r.normal;
           }
         }
-    }
+      }
   }
 
   // Projection of full-surface values on sub-problem s (rows of the stored body panels), and back.
@@ -131,12 +142,13 @@ struct BemSolver::Impl {
     std::vector<Eigen::MatrixXd> Sr, Lr;
     rankine_matrices(image_sign, nb, Sr, Lr);
     std::vector<Eigen::MatrixXcd> S(groups());
-    std::vector<Eigen::PartialPivLU<Eigen::MatrixXcd>> lu;
+    std::vector<Eigen::MatrixXcd> L(groups());
+    std::vector<DenseLU> lu;
     for (int s = 0; s < groups(); ++s) {
       S[s] = Sr[s].cast<Complex>();
-      Eigen::MatrixXcd L = Lr[s].cast<Complex>();
-      add_diagonal(L);
-      lu.emplace_back(L);
+      L[s] = Lr[s].cast<Complex>();
+      add_diagonal(L[s]);
+      lu.emplace_back(L[s]);
     }
     const Eigen::MatrixXcd phi = potentials(dof_normals.cast<Complex>(), S, lu);
     // A_kj = -rho Int phi_j n_k dS (the potentials are real in both limits).
@@ -210,6 +222,7 @@ BemSolver::BemSolver(const Mesh& wetted, const BemOptions& options, std::vector<
     m.panels.push_back(std::move(p));
     m.images.push_back(std::move(im));
   }
+  for (const FlatPanel& p : m.panels[0]) m.collocations.push_back({p.centroid, p.normal});
   for (int g = 0; g < G; ++g)
     for (int j = 0; j < m.nb; ++j) {
       m.centroids.push_back(m.panels[g][j].centroid);
@@ -232,6 +245,7 @@ BemSolver::BemSolver(const Mesh& wetted, const BemOptions& options, std::vector<
     m.names.push_back(modes[k].name);
   }
   m.rankine_matrices(1.0, m.n, m.rankine_source, m.rankine_normal);
+  wave_term(1.0, -1.0);  // builds the wave-term tables here, in parallel, not inside a parallel loop
 }
 
 BemSolver::~BemSolver() = default;
@@ -247,31 +261,42 @@ FrequencyResult BemSolver::solve(Real omega) const {
   auto t0 = std::chrono::steady_clock::now();
   // Wave parts of every (collocation point, image panel) pair, summed into each sub-problem with
   // its characters; rows are independent (one thread per block of collocation points).
-  std::vector<Eigen::MatrixXcd> S(G), L(G);
+  // Written once per entry, Rankine part included, by the thread that owns the column (the
+  // matrices' pages are first touched there too).
+  // The matrices are kept between frequencies: fresh ones cost a page fault per 4 KiB.
+  const std::lock_guard<std::mutex> lock(m.workspace_mutex);
+  std::vector<Eigen::MatrixXcd>& S = m.workspace_source;
+  std::vector<Eigen::MatrixXcd>& L = m.workspace_system;
+  S.resize(G);
+  L.resize(G);
   for (int s = 0; s < G; ++s) {
-    S[s] = m.rankine_source[s].cast<Complex>();
-    L[s] = m.rankine_normal[s].cast<Complex>();
+    S[s].resize(n, n);
+    L[s].resize(n, n);
   }
   long long evaluations = 0;
 #pragma omp parallel for schedule(dynamic, 4) reduction(+ : evaluations)
-  for (int i = 0; i < n; ++i) {
-    const Collocation x = m.collocation(i);
-    for (int g = 0; g < G; ++g)
-      for (int j = 0; j < n; ++j) {
-        const Influence<Complex> w = wave_influence(x, m.source(g, j), K, o.formulation, g == 0 && i == j, evaluations);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      Complex s_sum[4] = {}, l_sum[4] = {};
+      for (int g = 0; g < G; ++g) {
+        const Influence<Complex> w = wave_influence(m.collocations[i], m.source(g, j), K, o.formulation, g == 0 && i == j, evaluations);
         for (int s = 0; s < G; ++s) {
-          S[s](i, j) += m.chi[s][g] * w.source;
-          L[s](i, j) += m.chi[s][g] * w.normal;
+          s_sum[s] += m.chi[s][g] * w.source;
+          l_sum[s] += m.chi[s][g] * w.normal;
         }
       }
-  }
+      for (int s = 0; s < G; ++s) {
+        S[s](i, j) = m.rankine_source[s](i, j) + s_sum[s];
+        L[s](i, j) = m.rankine_normal[s](i, j) + l_sum[s];
+      }
+    }
   out.timing.wave_term = seconds_since(t0);
   out.timing.green_evaluations = evaluations;
   t0 = std::chrono::steady_clock::now();
   for (int s = 0; s < G; ++s) m.add_diagonal(L[s]);
   out.timing.assembly = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
-  std::vector<Eigen::PartialPivLU<Eigen::Ref<Eigen::MatrixXcd>>> lu;
+  std::vector<DenseLU> lu;
   lu.reserve(G);
   for (int s = 0; s < G; ++s) lu.emplace_back(L[s]);  // in place
   out.timing.factorization = seconds_since(t0);

@@ -80,42 +80,6 @@ PanelIntegral rankine_exact(const FlatPanel& s, const Vec3& P) {
   return out;
 }
 
-namespace {
-
-void triangle_points(const Vec3& a, const Vec3& b, const Vec3& c, int level, const std::function<void(const Vec3&, Real)>& visit) {
-  if (level > 0) {
-    const Vec3 ab = (a + b) / 2, bc = (b + c) / 2, ca = (c + a) / 2;
-    triangle_points(a, ab, ca, level - 1, visit);
-    triangle_points(ab, b, bc, level - 1, visit);
-    triangle_points(ca, bc, c, level - 1, visit);
-    triangle_points(ab, bc, ca, level - 1, visit);
-    return;
-  }
-  static const Real w[4] = {-27.0 / 48, 25.0 / 48, 25.0 / 48, 25.0 / 48};
-  static const Real bary[4][3] = {{1.0 / 3, 1.0 / 3, 1.0 / 3}, {0.6, 0.2, 0.2}, {0.2, 0.6, 0.2}, {0.2, 0.2, 0.6}};
-  const Real area = 0.5 * (b - a).cross(c - a).norm();
-  for (int k = 0; k < 4; ++k) visit(bary[k][0] * a + bary[k][1] * b + bary[k][2] * c, w[k] * area);
-}
-
-}  // namespace
-
-void for_each_quadrature_point(const FlatPanel& s, int levels, const std::function<void(const Vec3&, Real)>& visit) {
-  if (s.corners.size() == 3) return triangle_points(s.corners[0], s.corners[1], s.corners[2], levels, visit);
-  // Q(u, v) = (1-u)(1-v) c0 + u (1-v) c1 + u v c2 + (1-u) v c3; dS = |Q_u x Q_v| du dv.
-  const Vec3 &c0 = s.corners[0], &c1 = s.corners[1], &c2 = s.corners[2], &c3 = s.corners[3];
-  const int m = 1 << levels;
-  const Real g = 0.5 / std::sqrt(3.0);  // 2-point Gauss abscissae 1/2 -+ g on [0, 1]
-  for (int i = 0; i < m; ++i)
-    for (int j = 0; j < m; ++j)
-      for (Real du : {0.5 - g, 0.5 + g})
-        for (Real dv : {0.5 - g, 0.5 + g}) {
-          const Real u = (i + du) / m, v = (j + dv) / m;
-          const Vec3 q = (1 - u) * (1 - v) * c0 + u * (1 - v) * c1 + u * v * c2 + (1 - u) * v * c3;
-          const Vec3 qu = (1 - v) * (c1 - c0) + v * (c2 - c3), qv = (1 - u) * (c3 - c0) + u * (c2 - c1);
-          visit(q, qu.cross(qv).norm() / (4.0 * m * m));
-        }
-}
-
 PanelIntegral rankine(const FlatPanel& s, const Vec3& P, Real far_ratio) {
   const Real dist = (P - s.centroid).norm();
   if (dist < far_ratio * s.diameter) return rankine_exact(s, P);

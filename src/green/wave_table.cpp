@@ -1,9 +1,10 @@
 // The production evaluator of the wave term I(X, V): three regions in rho = sqrt(X^2 + V^2).
-//  - rho < 2: a table in polar variables (ln rho, theta = atan2(X, -V)) of the remainder after
+//  - rho < 1: a table in polar variables (ln rho, theta = atan2(X, -V)) of the remainder after
 //    the singular part S = -e^V [ln(rho - V) + rho] is taken off. S follows from the free-surface
 //    identity dI/dV = I + 1/rho: with I = e^V f, df/dV = e^{-V}/rho = (1 - V + ...)/rho, and
 //    d/dV[-ln(rho - V)] = 1/rho, d/dV[-rho] = -V/rho. What is left is O(rho^2 ln rho), smooth in ln rho.
-//  - 2 <= rho <= 20: a table in (X, V) with spacing 0.1 (the functions are smooth there).
+//  - 1 <= rho < 4: a table in (X, V) with spacing 0.05, 4 <= rho <= 20 one with spacing 0.1 (the
+//    functions are smooth there; the fine table keeps the cubic error of ln rho below 1e-5).
 //  - rho > 20: the far-field expansion I = -pi e^V Y0(X) - sum_m m! P_m(-V/rho) / rho^{m+1}
 //    (1/(u - 1) = -sum u^m away from the pole, with Int_0^inf u^m e^{-ua} J0(uX) du =
 //    m! P_m(a/rho) / rho^{m+1}; the pole gives the Y0 standing wave).
@@ -20,7 +21,8 @@ namespace seaload {
 
 namespace {
 
-constexpr Real near_radius = 2.0;  // below: the polar table
+constexpr Real near_radius = 1.0;  // below: the polar table
+constexpr Real fine_radius = 4.0;  // below: the fine Cartesian table
 constexpr Real far_radius = 20.0;  // beyond: the far-field expansion
 constexpr Real tiny_radius = 1e-4; // below: the closed form (only where panels touch the free surface at very low frequency)
 
@@ -73,11 +75,11 @@ struct Table {
 };
 
 struct WaveTables {
-  Table polar;      // (ln rho, theta)
-  Table cartesian;  // (X, V)
+  Table polar;         // (ln rho, theta)
+  Table fine, coarse;  // (X, V)
   WaveTables() {
     polar.a = {std::log(tiny_radius), 0.05, 0};
-    polar.a.n = static_cast<int>(std::ceil((std::log(2.25) - polar.a.lo) / polar.a.step)) + 1;
+    polar.a.n = static_cast<int>(std::ceil((std::log(1.25) - polar.a.lo) / polar.a.step)) + 1;
     polar.b = {0.0, pi / 2 / 60, 61};
     polar.nodes.resize(static_cast<size_t>(polar.a.n) * polar.b.n);
     for (int i = 0; i < polar.a.n; ++i)
@@ -88,24 +90,32 @@ struct WaveTables {
         const Singular s = singular_part(X, V, rho);
         polar.nodes[i * polar.b.n + j] = {w.value - s.value, w.d_dx - s.d_dx, w.ev_j0, w.ev_j1};
       }
-    const Real top = far_radius + 0.5;
-    cartesian.a = {0.0, 0.1, static_cast<int>(std::ceil(top / 0.1)) + 1};
-    cartesian.b = {-cartesian.a.node(cartesian.a.n - 1), 0.1, cartesian.a.n};
-    cartesian.nodes.assign(static_cast<size_t>(cartesian.a.n) * cartesian.b.n, Quantities{0, 0, 0, 0});
-    for (int i = 0; i < cartesian.a.n; ++i)
-      for (int j = 0; j < cartesian.b.n; ++j) {
-        const Real X = cartesian.a.node(i), V = std::min(0.0, cartesian.b.node(j));
+    fine = cartesian_table(0.05, near_radius, fine_radius);
+    coarse = cartesian_table(0.1, fine_radius, far_radius);
+  }
+  // Nodes with spacing h over [0, top] x [-top, 0], filled where a stencil of a point with
+  // lo <= rho <= hi can reach.
+  static Table cartesian_table(Real h, Real lo, Real hi) {
+    Table t;
+    const Real top = hi + 4 * h;
+    t.a = {0.0, h, static_cast<int>(std::ceil(top / h)) + 1};
+    t.b = {-t.a.node(t.a.n - 1), h, t.a.n};
+    t.nodes.assign(static_cast<size_t>(t.a.n) * t.b.n, Quantities{0, 0, 0, 0});
+#pragma omp parallel for schedule(dynamic)
+    for (int i = 0; i < t.a.n; ++i)
+      for (int j = 0; j < t.b.n; ++j) {
+        const Real X = t.a.node(i), V = std::min(0.0, t.b.node(j));
         const Real rho = std::hypot(X, V);
-        // Only nodes some stencil of a point with near_radius <= rho <= far_radius can reach.
-        if (rho < near_radius - 0.35 || rho > far_radius + 0.5) continue;
+        if (rho < lo - 3 * h || rho > hi + 3 * h) continue;
         const WaveTerm w = wave_term_closed_form(X, V);
-        cartesian.nodes[i * cartesian.b.n + j] = {w.value, w.d_dx, w.ev_j0, w.ev_j1};
+        t.nodes[i * t.b.n + j] = {w.value, w.d_dx, w.ev_j0, w.ev_j1};
       }
+    return t;
   }
 };
 
 const WaveTables& tables() {
-  static const WaveTables t;  // built on first use (about 40 ms), thread-safe
+  static const WaveTables t;  // built on first use (about 0.1 s), thread-safe
   return t;
 }
 
@@ -176,7 +186,7 @@ WaveTerm wave_term(Real X, Real V) {
     w.ev_j0 = q[2];
     w.ev_j1 = q[3];
   } else {
-    const Quantities q = tables().cartesian.interpolate(X, V);
+    const Quantities q = (rho < fine_radius ? tables().fine : tables().coarse).interpolate(X, V);
     w.value = q[0];
     w.d_dx = q[1];
     w.ev_j0 = q[2];

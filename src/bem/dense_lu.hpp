@@ -1,0 +1,21 @@
+// Dense complex LU factorisation in place by LAPACK's zgetrf (OpenBLAS: blocked and threaded,
+// about 80 % of the machine's complex matrix-multiply rate; bench/bench_bem), solves by zgetrs.
+#pragma once
+#include <vector>
+
+#include "seaload/core/types.hpp"
+
+namespace seaload::bem_detail {
+
+class DenseLU {
+ public:
+  // Factorises `matrix` in place (it must outlive this object). NumericalError when singular.
+  explicit DenseLU(Eigen::MatrixXcd& matrix);
+  Eigen::MatrixXcd solve(const Eigen::MatrixXcd& rhs) const;
+
+ private:
+  Eigen::MatrixXcd* lu_;
+  std::vector<int> pivots_;
+};
+
+}  // namespace seaload::bem_detail
