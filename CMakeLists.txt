@@ -61,12 +61,12 @@ seaload_module(mesh
 seaload_module(green
   SOURCES src/green/rankine.cpp src/green/wave_term.cpp src/green/wave_table.cpp
   DEPS seaload_core OpenMP::OpenMP_CXX)
+seaload_module(hydrodb
+  SOURCES src/hydrodb/hydrodb_netcdf.cpp src/hydrodb/hydrodb_csv.cpp
+  DEPS seaload_core PkgConfig::NETCDF)
 seaload_module(bem
   SOURCES src/bem/solver.cpp src/bem/influence.cpp src/bem/dense_lu.cpp
-  DEPS seaload_green seaload_mesh OpenMP::OpenMP_CXX PkgConfig::OPENBLAS)
-seaload_module(hydrodb
-  SOURCES src/hydrodb/hydrodb_netcdf.cpp
-  DEPS seaload_core PkgConfig::NETCDF)
+  DEPS seaload_green seaload_mesh seaload_hydrodb OpenMP::OpenMP_CXX PkgConfig::OPENBLAS)
 seaload_module(hydrostatics
   SOURCES src/hydrostatics/hydrostatics.cpp src/hydrostatics/mass.cpp
   DEPS seaload_mesh)

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <mutex>
 #include <sstream>
 
@@ -39,7 +40,90 @@ std::string gib(double bytes) {
   return s.str();
 }
 
+// The displacement of the mode's point at each centroid (within 1e-6 of the body's size).
+std::vector<Vec3> displacement_at_panels(const GeneralizedMode& mode, const std::vector<Vec3>& centroids) {
+  if (mode.points.size() != mode.displacement.size())
+    throw InputError("generalised mode '" + mode.name + "': " + std::to_string(mode.points.size()) + " points but " +
+                     std::to_string(mode.displacement.size()) + " displacements");
+  Real size = 0;
+  for (const Vec3& c : centroids) size = std::max(size, c.norm());
+  const Real tol = 1e-6 * std::max(size, 1.0);
+  std::vector<Vec3> out;
+  for (const Vec3& c : centroids) {
+    size_t best = 0;
+    Real dist = std::numeric_limits<Real>::infinity();
+    for (size_t p = 0; p < mode.points.size(); ++p) {
+      const Real d = (mode.points[p] - c).squaredNorm();
+      if (d < dist) dist = d, best = p;
+    }
+    if (!(std::sqrt(dist) <= tol)) {
+      std::ostringstream s;
+      s << "generalised mode '" << mode.name << "' has no displacement at the panel centroid (" << c.x() << ", " << c.y() << ", "
+        << c.z() << ")";
+      throw InputError(s.str());
+    }
+    out.push_back(mode.displacement[best]);
+  }
+  return out;
+}
+
 }  // namespace
+
+std::vector<GeneralizedMode> read_mode_shapes_csv(const std::filesystem::path& file) {
+  const std::string source = file.string();
+  std::ifstream in(file);
+  if (!in) throw InputError("cannot read the mode-shape file", {source});
+  std::string line;
+  int number = 0;
+  std::vector<GeneralizedMode> modes;
+  auto cells = [](const std::string& l) {
+    std::vector<std::string> out;
+    std::stringstream ss(l);
+    for (std::string c; std::getline(ss, c, ',');) {
+      c.erase(0, c.find_first_not_of(" \t\r"));
+      c.erase(c.find_last_not_of(" \t\r") + 1);
+      out.push_back(c);
+    }
+    return out;
+  };
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty() || line[0] == '#') continue;
+    const std::vector<std::string> c = cells(line);
+    if (modes.empty()) {
+      // Header.
+      if (c.size() < 6 || (c.size() - 3) % 3 != 0 || c[0] != "x" || c[1] != "y" || c[2] != "z")
+        throw InputError("expected the header x,y,z,NAME_ux,NAME_uy,NAME_uz,..., found '" + line + "'", {source, number});
+      for (size_t k = 3; k < c.size(); k += 3) {
+        const std::string name = c[k].size() > 3 ? c[k].substr(0, c[k].size() - 3) : "";
+        if (name.empty() || c[k] != name + "_ux" || c[k + 1] != name + "_uy" || c[k + 2] != name + "_uz")
+          throw InputError("expected columns NAME_ux,NAME_uy,NAME_uz, found '" + c[k] + "," + c[k + 1] + "," + c[k + 2] + "'", {source, number});
+        modes.push_back({name, {}, {}});
+      }
+      continue;
+    }
+    if (c.size() != 3 + 3 * modes.size())
+      throw InputError("expected " + std::to_string(3 + 3 * modes.size()) + " numbers, found " + std::to_string(c.size()), {source, number});
+    std::vector<Real> v;
+    for (const std::string& x : c) {
+      size_t used = 0;
+      Real value = 0;
+      try {
+        value = std::stod(x, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != x.size() || x.empty() || !std::isfinite(value)) throw InputError("expected a number, found '" + x + "'", {source, number});
+      v.push_back(value);
+    }
+    for (size_t k = 0; k < modes.size(); ++k) {
+      modes[k].points.emplace_back(v[0], v[1], v[2]);
+      modes[k].displacement.emplace_back(v[3 + 3 * k], v[4 + 3 * k], v[5 + 3 * k]);
+    }
+  }
+  if (modes.empty() || modes[0].points.empty()) throw InputError("no mode shapes found (a header and one row per panel centroid)", {source});
+  return modes;
+}
 
 double bem_memory_estimate(long long n, int subproblems) {
   // Per sub-problem: the Rankine source and dipole matrices (real), the per-frequency source and
@@ -238,6 +322,7 @@ BemSolver::BemSolver(const Mesh& wetted, const BemOptions& options, std::vector<
     m.dof_normals.block<1, 3>(i, 3) = (m.centroids[i] - options.reference_point).cross(m.normals[i]).transpose();
   }
   for (size_t k = 0; k < modes.size(); ++k) {
+    if (!modes[k].points.empty()) modes[k].displacement = displacement_at_panels(modes[k], m.centroids);
     if (static_cast<int>(modes[k].displacement.size()) != F)
       throw InputError("generalised mode '" + modes[k].name + "' has " + std::to_string(modes[k].displacement.size()) +
                        " panel displacements, the body has " + std::to_string(F) + " panels");
@@ -375,6 +460,29 @@ const std::vector<Real>& BemSolver::panel_areas() const { return impl_->areas; }
 int BemSolver::lid_panel_count() const { return impl_->nl * impl_->groups(); }
 int BemSolver::symmetry_subproblems() const { return impl_->groups(); }
 double BemSolver::memory_estimate_bytes() const { return bem_memory_estimate(impl_->n, impl_->groups()); }
+
+HydroDatabase make_hydro_database(const BemSolver& solver, const BemOptions& o, const std::vector<FrequencyResult>& results) {
+  HydroDatabase db;
+  db.water_density = o.water_density;
+  db.gravity = o.gravity;
+  db.rotation_center = o.reference_point;
+  db.wave_direction = o.headings_rad;
+  db.dofs = solver.dof_names();
+  const int H = static_cast<int>(o.headings_rad.size()), D = static_cast<int>(db.dofs.size());
+  for (const FrequencyResult& r : results) {
+    db.omega.push_back(r.omega);
+    db.added_mass.push_back(r.added_mass);
+    db.radiation_damping.push_back(r.radiation_damping);
+    Eigen::MatrixXcd fk(H, D), fd(H, D);
+    for (int h = 0; h < H; ++h) {
+      fk.row(h) = r.froude_krylov[h].transpose();
+      fd.row(h) = r.diffraction[h].transpose();
+    }
+    db.froude_krylov.push_back(fk);
+    db.diffraction.push_back(fd);
+  }
+  return db;
+}
 
 FrequencyResult solve_frequency(const Mesh& mesh, Real omega, const BemOptions& options) {
   return BemSolver(mesh, options).solve(omega);

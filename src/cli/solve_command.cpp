@@ -1,4 +1,4 @@
-// seaload solve MESH --omega FROM:TO:N (or --periods T,...) [--headings DEG,...] -o DIR
+// seaload solve MESH --omega FROM:TO:N (or --periods T,...) [--headings DEG,...] [--modes FILE] -o DIR
 #include <algorithm>
 #include <filesystem>
 #include <iomanip>
@@ -58,7 +58,7 @@ std::vector<Real> frequencies(const std::string& omega, const std::string& perio
 
 void add_solve_command(CLI::App& app) {
   struct Options {
-    std::string mesh, omega, periods, headings = "180", ref = "0,0,0", depth = "inf", out, formulation = "potential";
+    std::string mesh, modes, omega, periods, headings = "180", ref = "0,0,0", depth = "inf", out, formulation = "potential";
     double rho = default_water_density, g = default_gravity, max_memory_gib = 0;
     bool no_lid = false, no_symmetry = false;
   };
@@ -75,6 +75,7 @@ void add_solve_command(CLI::App& app) {
   cmd->add_option("--formulation", o->formulation, "potential (default) or source")
       ->check(CLI::IsMember({"potential", "source"}))
       ->capture_default_str();
+  cmd->add_option("--modes", o->modes, "Generalised modes: CSV x,y,z,NAME_ux,NAME_uy,NAME_uz,... at the panel centroids");
   cmd->add_flag("--no-lid", o->no_lid, "Keep the irregular frequencies (no interior free-surface lid)");
   cmd->add_flag("--no-symmetry", o->no_symmetry, "Solve a symmetric full mesh without its symmetry");
   cmd->add_option("--max-memory", o->max_memory_gib, "Refuse meshes needing more memory than this, GiB (default: the available RAM)")
@@ -97,9 +98,7 @@ void add_solve_command(CLI::App& app) {
     std::error_code ec;
     fs::create_directories(o->out, ec);
     if (ec) throw InputError("cannot create the output folder '" + o->out + "': " + ec.message());
-    const BemSolver solver(mesh, b);
-    const std::vector<std::string>& dofs = solver.dof_names();
-    const int D = static_cast<int>(dofs.size());
+    const BemSolver solver(mesh, b, o->modes.empty() ? std::vector<GeneralizedMode>{} : read_mode_shapes_csv(o->modes));
     std::vector<FrequencyResult> results;
     Progress progress("frequencies solved", static_cast<int>(omegas.size()));
     for (Real w : omegas) {
@@ -107,41 +106,9 @@ void add_solve_command(CLI::App& app) {
       progress.step();
     }
     progress.finish();
-    write_file_atomically(fs::path(o->out) / "radiation.csv", [&](std::ostream& os) {
-      os << "omega,radiating_dof,influenced_dof,added_mass,radiation_damping\n" << std::setprecision(10);
-      for (const auto& r : results)
-        for (int j = 0; j < D; ++j)
-          for (int k = 0; k < D; ++k)
-            os << r.omega << "," << dofs[j] << "," << dofs[k] << "," << r.added_mass(k, j) << "," << r.radiation_damping(k, j) << "\n";
-    });
-    write_file_atomically(fs::path(o->out) / "excitation.csv", [&](std::ostream& os) {
-      os << "omega,heading_deg,dof,froude_krylov_re,froude_krylov_im,diffraction_re,diffraction_im,excitation_re,excitation_im\n"
-         << std::setprecision(10);
-      for (const auto& r : results)
-        for (size_t h = 0; h < headings_deg.size(); ++h)
-          for (int k = 0; k < D; ++k)
-            os << r.omega << "," << headings_deg[h] << "," << dofs[k] << "," << r.froude_krylov[h][k].real() << ","
-               << r.froude_krylov[h][k].imag() << "," << r.diffraction[h][k].real() << "," << r.diffraction[h][k].imag() << ","
-               << r.excitation[h][k].real() << "," << r.excitation[h][k].imag() << "\n";
-    });
-    HydroDatabase db;
-    db.water_density = b.water_density;
-    db.gravity = b.gravity;
-    db.rotation_center = b.reference_point;
-    db.wave_direction = b.headings_rad;
-    db.dofs = dofs;
-    for (const FrequencyResult& r : results) {
-      db.omega.push_back(r.omega);
-      db.added_mass.push_back(r.added_mass);
-      db.radiation_damping.push_back(r.radiation_damping);
-      Eigen::MatrixXcd fk(headings_deg.size(), D), fd(headings_deg.size(), D);
-      for (size_t h = 0; h < headings_deg.size(); ++h) {
-        fk.row(h) = r.froude_krylov[h].transpose();
-        fd.row(h) = r.diffraction[h].transpose();
-      }
-      db.froude_krylov.push_back(fk);
-      db.diffraction.push_back(fd);
-    }
+    const HydroDatabase db = make_hydro_database(solver, b, results);
+    write_radiation_csv(fs::path(o->out) / "radiation.csv", db);
+    write_excitation_csv(fs::path(o->out) / "excitation.csv", db);
     write_hydrodb_netcdf(fs::path(o->out) / "hydrodb.nc", db);
     std::cout << "wrote " << (fs::path(o->out) / "hydrodb.nc").string() << ", radiation.csv and excitation.csv (" << omegas.size()
               << " frequencies, " << mesh.faces.size() << " panels)\n";

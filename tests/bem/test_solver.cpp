@@ -3,11 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 
 #include "seaload/bem/solver.hpp"
 #include "seaload/core/errors.hpp"
 #include "seaload/mesh/generators.hpp"
 #include "seaload/mesh/operations.hpp"
+#include "test_util.hpp"
 
 using namespace seaload;
 
@@ -170,4 +173,34 @@ TEST(BemMemory, AnEstimateAboveTheLimitIsAClearError) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("--max-memory"), std::string::npos) << e.what();
   }
+}
+
+TEST(BemModes, ModeShapesFromACsvFileAreMatchedToThePanels) {
+  // Rows in reverse panel order (the file need not follow the solver's order).
+  const Mesh m = hemisphere(200);
+  BemOptions o;
+  o.use_symmetry = false;
+  const BemSolver rigid(m, o);
+  test::TempDir dir;
+  std::ostringstream csv;
+  csv << "# heave written as a generalised mode\nx,y,z,lift_ux,lift_uy,lift_uz\n" << std::setprecision(17);
+  const auto& c = rigid.panel_centroids();
+  for (size_t i = c.size(); i-- > 0;) csv << c[i].x() << "," << c[i].y() << "," << c[i].z() << ",0,0,1\n";
+  test::write_text(dir / "modes.csv", csv.str());
+  const std::vector<GeneralizedMode> modes = read_mode_shapes_csv(dir / "modes.csv");
+  ASSERT_EQ(modes.size(), 1u);
+  EXPECT_EQ(modes[0].name, "lift");
+  const FrequencyResult r = BemSolver(m, o, modes).solve(2.0);
+  EXPECT_NEAR(r.added_mass(6, 6), r.added_mass(2, 2), 1e-9 * r.added_mass(2, 2));
+  // Bad files name the line.
+  test::write_text(dir / "bad.csv", "x,y,z,a_ux,a_uy,a_uz\n0,0,-1,0,0\n");
+  try {
+    read_mode_shapes_csv(dir / "bad.csv");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.csv:2"), std::string::npos) << e.what();
+  }
+  // A panel without a displacement is refused.
+  test::write_text(dir / "few.csv", "x,y,z,a_ux,a_uy,a_uz\n0,0,-1,0,0,1\n");
+  EXPECT_THROW(BemSolver(m, o, read_mode_shapes_csv(dir / "few.csv")), InputError);
 }

@@ -3,11 +3,13 @@
 // factorisation per frequency (per symmetry sub-problem) serves all right-hand sides.
 #pragma once
 #include <complex>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "seaload/core/types.hpp"
+#include "seaload/hydrodb/hydrodb.hpp"
 #include "seaload/mesh/mesh.hpp"
 
 namespace seaload {
@@ -37,12 +39,19 @@ struct BemOptions {
   double max_memory_bytes = 0;
 };
 
-// A generalised (flexible) mode: the displacement per unit modal amplitude at each body panel
-// centroid, in the order of BemSolver::panel_centroids().
+// A generalised (flexible) mode: the displacement per unit modal amplitude at the body panel
+// centroids, either in the order of BemSolver::panel_centroids() (points empty) or at the given
+// points, each panel taking the displacement of the point at its centroid.
 struct GeneralizedMode {
   std::string name;
+  std::vector<Vec3> points;
   std::vector<Vec3> displacement;
 };
+
+// Mode shapes from a CSV file: a header x,y,z,NAME_ux,NAME_uy,NAME_uz[,NAME2_ux,...] and one row
+// per panel centroid of the full wetted mesh (m, m per unit modal amplitude). InputError naming
+// the file and line for anything else.
+std::vector<GeneralizedMode> read_mode_shapes_csv(const std::filesystem::path& file);
 
 // Where the time of one frequency went (seconds).
 struct SolveTiming {
@@ -103,6 +112,10 @@ class BemSolver {
 // Estimated peak memory of a solve with `base_unknowns` unknowns per sub-problem (body + lid
 // panels of the stored part) and `subproblems` symmetry sub-problems.
 double bem_memory_estimate(long long base_unknowns, int subproblems);
+
+// The database of a run: the results of increasing frequencies, with the solver's dof names,
+// headings, density, gravity and reference point.
+HydroDatabase make_hydro_database(const BemSolver& solver, const BemOptions& options, const std::vector<FrequencyResult>& results);
 
 // One frequency on a mesh: BemSolver(mesh, options).solve(omega).
 FrequencyResult solve_frequency(const Mesh& mesh, Real omega, const BemOptions& options);

@@ -43,4 +43,10 @@ void write_hydrodb_netcdf(const std::filesystem::path& path, const HydroDatabase
 // malformed variable.
 HydroDatabase read_hydrodb_netcdf(const std::filesystem::path& path);
 
+// The same database as CSV tables (atomically): radiation.csv with columns
+// omega,radiating_dof,influenced_dof,added_mass,radiation_damping and excitation.csv with
+// omega,heading_deg,dof,froude_krylov_re,froude_krylov_im,diffraction_re,diffraction_im,excitation_re,excitation_im.
+void write_radiation_csv(const std::filesystem::path& path, const HydroDatabase& db);
+void write_excitation_csv(const std::filesystem::path& path, const HydroDatabase& db);
+
 }  // namespace seaload
