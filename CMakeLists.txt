@@ -82,7 +82,9 @@ seaload_module(report
   DEPS seaload_core PkgConfig::PLPLOT)
 seaload_module(study
   SOURCES src/study/study.cpp src/study/schema.cpp src/study/runner.cpp src/study/results_json.cpp src/study/environment_stage.cpp
-  DEPS seaload_hydrostatics seaload_mesh seaload_stats seaload_report PkgConfig::TOMLPP nlohmann_json::nlohmann_json)
+          src/study/hydrodynamics_stage.cpp
+  DEPS seaload_hydrostatics seaload_mesh seaload_bem seaload_hydrodb seaload_stats seaload_report PkgConfig::TOMLPP
+       nlohmann_json::nlohmann_json)
 
 add_executable(seaload src/cli/main.cpp src/cli/mesh_commands.cpp src/cli/hydrostatics_command.cpp src/cli/run_command.cpp
                        src/cli/environment_commands.cpp src/cli/longterm_command.cpp src/cli/solve_command.cpp)

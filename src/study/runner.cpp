@@ -110,10 +110,9 @@ std::vector<Row> hydrostatics_rows(const Hydrostatics& h, const std::optional<St
 
 namespace detail {
 
-StageOutput run_vessel_stage(const Study& st, ReportDirectory& report, RunSummary& summary) {
+StageOutput run_vessel_stage(const Study& st, const Mesh& mesh, ReportDirectory& report, RunSummary& summary) {
   StageOutput out;
   const VesselDefinition& vessel = *st.vessel;
-  const Mesh mesh = build_vessel_mesh(vessel);
   const MeshQuality q = mesh_quality(mesh);
   summary.panels = q.panels;
   const Hydrostatics h = compute_hydrostatics(mesh, st.hydrostatics);
@@ -158,14 +157,19 @@ StageOutput run_vessel_stage(const Study& st, ReportDirectory& report, RunSummar
 
 RunSummary run_study(const Study& st, const RunOptions& options) {
   RunSummary summary;
-  const int stages = (st.vessel ? 1 : 0) + (st.environment ? 1 : 0) + 1;
+  const int stages = (st.vessel ? 1 : 0) + (st.hydrodynamics ? 1 : 0) + (st.environment ? 1 : 0) + 1;
   Progress progress("study stages done", stages);
   summary.report_dir = options.output_dir.empty() ? fs::path("reports") / st.name : options.output_dir;
   ReportDirectory report(summary.report_dir);
   std::vector<detail::StageOutput> parts;
   if (st.vessel) {
-    parts.push_back(detail::run_vessel_stage(st, report, summary));
+    const Mesh mesh = build_vessel_mesh(*st.vessel);
+    parts.push_back(detail::run_vessel_stage(st, mesh, report, summary));
     progress.step();
+    if (st.hydrodynamics) {
+      parts.push_back(detail::run_hydrodynamics_stage(st, mesh, report, summary, options));
+      progress.step();
+    }
   }
   if (st.environment) {
     parts.push_back(detail::run_environment_stage(st, report));

@@ -19,7 +19,9 @@ struct StageOutput {
   std::string html;
 };
 
-StageOutput run_vessel_stage(const Study& study, ReportDirectory& report, RunSummary& summary);
+StageOutput run_vessel_stage(const Study& study, const Mesh& mesh, ReportDirectory& report, RunSummary& summary);
+StageOutput run_hydrodynamics_stage(const Study& study, const Mesh& mesh, ReportDirectory& report, const RunSummary& summary,
+                                    const RunOptions& options);
 StageOutput run_environment_stage(const Study& study, ReportDirectory& report);
 
 inline std::string format_number(double v, int digits = 6) {

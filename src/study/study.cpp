@@ -1,6 +1,7 @@
 #include "seaload/study/study.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "seaload/core/errors.hpp"
 #include "seaload/core/version.hpp"
@@ -16,7 +17,7 @@ using detail::Range;
 using detail::Section;
 
 // Stages that later versions add; a study naming them is rejected rather than half-run.
-const std::vector<std::string> future_sections = {"hydrodynamics", "responses", "design", "operability"};
+const std::vector<std::string> future_sections = {"responses", "design", "operability"};
 
 nlohmann::json vec_json(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
@@ -222,6 +223,42 @@ StatisticsSettings read_statistics(Section& s, const fs::path& base, nlohmann::j
   return st;
 }
 
+HydrodynamicsSettings read_hydrodynamics(Section& s, nlohmann::json& out) {
+  HydrodynamicsSettings h;
+  const int given = s.has("omega") + s.has("omega_range") + s.has("periods");
+  if (given != 1)
+    throw InputError("[hydrodynamics] needs exactly one of 'omega = [rad/s, ...]', 'omega_range = [from, to, count]' "
+                     "or 'periods = [s, ...]'", s.where());
+  if (s.has("omega")) h.omega = s.number_array("omega", Range::positive());
+  if (s.has("periods"))
+    for (Real t : s.number_array("periods", Range::positive())) h.omega.push_back(2 * pi / t);
+  if (s.has("omega_range")) {
+    const std::vector<Real> r = s.number_array("omega_range", Range::positive());
+    if (r.size() != 3 || !(r[1] >= r[0]) || r[2] != std::floor(r[2]))
+      s.fail("omega_range", "must be [from, to, count] with 0 < from <= to and a whole count >= 1");
+    const int n = static_cast<int>(r[2]);
+    for (int i = 0; i < n; ++i) h.omega.push_back(n == 1 ? r[0] : r[0] + (r[1] - r[0]) * i / (n - 1));
+  }
+  if (h.omega.empty()) throw InputError("[hydrodynamics]: no frequencies given", s.where());
+  std::sort(h.omega.begin(), h.omega.end());
+  h.omega.erase(std::unique(h.omega.begin(), h.omega.end()), h.omega.end());
+  if (s.has("headings_deg")) h.headings_deg = s.number_array("headings_deg");
+  if (h.headings_deg.empty()) s.fail("headings_deg", "must list at least one wave heading (deg, 180 = head seas)");
+  if (auto depth = s.optional_string("depth"))
+    if (*depth != "inf") s.fail("depth", "only infinite depth (\"inf\") is supported yet, found '" + *depth + "'");
+  h.lid = s.boolean_or("lid", h.lid);
+  h.symmetry = s.boolean_or("symmetry", h.symmetry);
+  const std::string formulation = s.string_or("formulation", "potential", {"potential", "source"});
+  h.formulation = formulation == "source" ? BemFormulation::source : BemFormulation::potential;
+  if (h.formulation == BemFormulation::source && h.lid)
+    s.fail("formulation", "'source' works without the lid only: add 'lid = false' (or use the potential formulation)");
+  h.max_memory_gib = s.number_or("max_memory_gib", 0.0, Range::non_negative());
+  s.finish();
+  out = {{"omega", h.omega}, {"headings_deg", h.headings_deg}, {"depth", "inf"}, {"lid", h.lid}, {"symmetry", h.symmetry},
+         {"formulation", formulation}, {"max_memory_gib", h.max_memory_gib}};
+  return h;
+}
+
 }  // namespace
 
 Study load_study(const fs::path& file) {
@@ -266,8 +303,10 @@ Study load_study(const fs::path& file) {
   if (!vessel && !st.environment) throw InputError("a study needs a [vessel] or an [environment] section", {source, 1, 1});
   if (!vessel) {
     HydrostaticsOptions& h = st.hydrostatics;
-    if (top.has("hydrostatics")) throw InputError("[hydrostatics] needs a [vessel] to apply to", top.where("hydrostatics"));
-    top.accept("hydrostatics");
+    for (const char* section : {"hydrostatics", "hydrodynamics"}) {
+      if (top.has(section)) throw InputError("[" + std::string(section) + "] needs a [vessel] to apply to", top.where(section));
+      top.accept(section);
+    }
     settings["hydrostatics"] = {{"rho", h.water_density}, {"g", h.gravity}};
     top.finish();
     return st;
@@ -289,6 +328,7 @@ Study load_study(const fs::path& file) {
   if (auto mass = vessel->optional_table("mass")) v.mass = read_mass(*mass, settings["vessel"]["mass"]);
   vessel->finish();
 
+  if (auto hd = top.optional_table("hydrodynamics")) st.hydrodynamics = read_hydrodynamics(*hd, settings["hydrodynamics"]);
   HydrostaticsOptions& h = st.hydrostatics;
   if (auto hs = top.optional_table("hydrostatics")) {
     h.water_density = hs->number_or("rho", h.water_density, Range::positive());

@@ -36,7 +36,7 @@ TEST(EnvironmentStudy, ReportHoldsSpectraScatterContoursAndLongTermValues) {
                                        "[statistics]\nraos = [\"heave.csv\"]\nheadings = \"headings.csv\"\nreturn_period_years = 20\n");
   const Study s = load_study(dir / "s.toml");
   EXPECT_FALSE(s.vessel.has_value());
-  run_study(s, {dir / "out"});
+  run_study(s, {dir / "out", {}});
   for (const char* f : {"summary.json", "index.html", "spectra.png", "spectra.csv", "scatter.png", "contours.csv", "joint_model.toml", "longterm.csv"})
     EXPECT_TRUE(std::filesystem::is_regular_file(dir / "out" / f)) << f;
   const auto j = nlohmann::json::parse(read_file(dir / "out" / "summary.json"));

@@ -25,7 +25,7 @@ lid = true
 cog = [0.0, 0.0, -6.0]
 )");
   const Study s = load_study(dir / "cyl.toml");
-  const RunSummary r = run_study(s, {dir / "out"});
+  const RunSummary r = run_study(s, {dir / "out", {}});
   for (const char* f : {"summary.json", "hydrostatics.csv", "mesh.png", "mesh.vtk", "index.html"})
     EXPECT_TRUE(std::filesystem::is_regular_file(dir / "out" / f)) << f;
   EXPECT_EQ(dir.entries(), 2);  // the study and the report: no temporary folder left
@@ -56,6 +56,6 @@ target_displacement = 1e6
 panels = 800
 )");
   const Study s = load_study(dir / "bad.toml");
-  test::expect_input_error([&] { run_study(s, {dir / "out"}); }, {"cannot be met"});
+  test::expect_input_error([&] { run_study(s, {dir / "out", {}}); }, {"cannot be met"});
   EXPECT_EQ(dir.entries(), 1);
 }

@@ -1,4 +1,5 @@
-// Runs a study's stages (today: mesh and hydrostatics) and writes its report folder atomically.
+// Runs a study's stages (mesh and hydrostatics, hydrodynamics, environment and statistics) and
+// writes its report folder atomically.
 #pragma once
 #include <filesystem>
 #include <optional>
@@ -9,6 +10,7 @@ namespace seaload {
 
 struct RunOptions {
   std::filesystem::path output_dir;  // empty: reports/<study name> under the current folder
+  std::filesystem::path cache_dir;   // solved hydrodynamic databases by content hash; empty: no cache
 };
 
 struct RunSummary {

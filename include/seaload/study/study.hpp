@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "seaload/bem/solver.hpp"
 #include "seaload/environment/contour.hpp"
 #include "seaload/environment/spectrum.hpp"
 #include "seaload/environment/spreading.hpp"
@@ -71,6 +72,17 @@ struct StatisticsSettings {
   std::optional<Real> return_period_years;
 };
 
+// [hydrodynamics]: the panel solver's frequencies, headings and options (rho, g and the
+// reference point come from [hydrostatics]).
+struct HydrodynamicsSettings {
+  std::vector<Real> omega;                  // rad/s, increasing
+  std::vector<Real> headings_deg = {180.0};
+  bool lid = true;                          // irregular-frequency removal
+  bool symmetry = true;                     // symmetric sub-problems when the mesh allows
+  BemFormulation formulation = BemFormulation::potential;
+  Real max_memory_gib = 0;                  // 0: the available memory
+};
+
 struct Study {
   std::filesystem::path file;
   std::string name;
@@ -78,6 +90,7 @@ struct Study {
   std::optional<VesselDefinition> vessel;
   std::optional<EnvironmentSettings> environment;
   std::optional<StatisticsSettings> statistics;
+  std::optional<HydrodynamicsSettings> hydrodynamics;
   HydrostaticsOptions hydrostatics;
   bool reference_point_given = false;  // otherwise the CoG (or the origin without a mass model)
   nlohmann::json settings;             // every setting as resolved, defaults included
