@@ -31,6 +31,7 @@ Real resolve_panel_size(const MeshDensity& d, Real body_size, const std::functio
 
 void finish_generated(Mesh& m) {
   merge_duplicate_vertices(m);
+  require_distinct_panels(m, "generated mesh");  // a generator defect, never the user's input
   orient_normals(m);
   for (Face& f : m.lid_faces)  // lid normals point up, out of the interior free surface
     if (panel_geometry(m, f).normal.z() < 0) f = flipped(f);

@@ -392,6 +392,21 @@ void require_valid_panels(const Mesh& m, const std::string& source) {
   check(m.lid_faces, "lid panel");
 }
 
+void require_distinct_panels(const Mesh& m, const std::string& source) {
+  // Two panels on the same corners (in any order) are one surface counted twice: the influence
+  // matrix of the panel solver would be singular.
+  std::map<std::vector<int>, size_t> seen;
+  for (size_t i = 0; i < m.faces.size(); ++i) {
+    std::vector<int> corners(m.faces[i].begin(), m.faces[i].begin() + corner_count(m.faces[i]));
+    std::sort(corners.begin(), corners.end());
+    const auto [it, fresh] = seen.emplace(corners, i);
+    if (!fresh)
+      throw InputError("panels " + std::to_string(it->second + 1) + " and " + std::to_string(i + 1) + " at " +
+                           point_str(panel_geometry(m, m.faces[i]).centroid) + " have the same corners (a duplicate panel)",
+                       {source});
+  }
+}
+
 MeshQuality mesh_quality(const Mesh& m) {
   MeshQuality q;
   const auto geo = panel_geometries(m, m.faces);
@@ -419,6 +434,7 @@ PreparationReport prepare_wetted_mesh(Mesh& m, const std::string& source, bool r
   PreparationReport report;
   require_valid_panels(m, source);
   merge_duplicate_vertices(m);
+  require_distinct_panels(m, source);
   report.panels_clipped = clip_at_waterline(m);
   if (m.faces.empty()) throw InputError("no panel lies below the free surface z = 0", {source});
   report.normals_flipped = orient_normals(m);

@@ -98,7 +98,9 @@ Mesh swath_mesh(const SwathParameters& p, Real R, Real h) {
   std::vector<detail::Ring> rings;
   for (Real x : xs) {
     const Real r = g.radius(x);
-    detail::Ring ring{x, r, 0.0, pi, detail::arc_segments(r * pi, h)};
+    // At least two segments per half section: one would put all its nodes on the hull's
+    // centreplane, and the mirrored half would repeat the same flat panel.
+    detail::Ring ring{x, r, 0.0, pi, std::max(2, detail::arc_segments(r * pi, h))};
     if (g.in_strut(x)) {
       const Real t = g.thickness(x);
       if (t / 2 >= r) {

@@ -105,21 +105,22 @@ StageOutput run_hydrodynamics_stage(const Study& st, const Mesh& mesh, ReportDir
   r["frequencies"] = db.omega.size();
   r["headings_deg"] = hs.headings_deg;
 
-  // Diagonal translational terms in tonnes and tonnes per second; heave excitation per heading.
-  std::vector<Curve> a, bb, fx;
-  const char* names[3] = {"surge", "sway", "heave"};
-  for (int k = 0; k < 3; ++k) {
-    a.push_back(curve(std::string("A") + char('1' + k) + char('1' + k) + " " + names[k], db,
-                      [&](size_t f) { return db.added_mass[f](k, k) / 1e3; }));
-    bb.push_back(curve(std::string("B") + char('1' + k) + char('1' + k) + " " + names[k], db,
-                       [&](size_t f) { return db.radiation_damping[f](k, k) / 1e3; }));
+  // Surge and heave added mass and damping in tonnes and tonnes per second; sway on its own (a
+  // twin hull's gap resonance makes it much larger); heave excitation per heading.
+  std::vector<Curve> a, bb, sway, fx;
+  for (int k : {0, 2}) {
+    const std::string dof = k == 0 ? "11 surge" : "33 heave";
+    a.push_back(curve("A" + dof, db, [&](size_t f) { return db.added_mass[f](k, k) / 1e3; }));
+    bb.push_back(curve("B" + dof, db, [&](size_t f) { return db.radiation_damping[f](k, k) / 1e3; }));
   }
+  sway.push_back(curve("A22 sway", db, [&](size_t f) { return db.added_mass[f](1, 1) / 1e3; }));
   for (size_t h = 0; h < db.wave_direction.size(); ++h)
     fx.push_back(curve("heading " + format_number(hs.headings_deg[h], 4) + " deg", db,
                        [&](size_t f) { return std::abs(db.excitation(f)(h, 2)) / 1e3; }));
   const std::string vessel = st.vessel->name;
   plot_curves(a, {vessel + ": added mass", "wave frequency omega (rad/s)", "added mass (t)"}, report.file("added_mass.png"));
   plot_curves(bb, {vessel + ": radiation damping", "wave frequency omega (rad/s)", "damping (t/s)"}, report.file("damping.png"));
+  plot_curves(sway, {vessel + ": sway added mass", "wave frequency omega (rad/s)", "added mass (t)"}, report.file("sway_added_mass.png"));
   plot_curves(fx, {vessel + ": heave exciting force", "wave frequency omega (rad/s)", "|F3| per metre of wave amplitude (kN/m)"},
               report.file("heave_excitation.png"));
 
@@ -133,6 +134,7 @@ StageOutput run_hydrodynamics_stage(const Study& st, const Mesh& mesh, ReportDir
           "<a href=\"excitation.csv\">excitation.csv</a>.</p>\n"
           "<img src=\"added_mass.png\" alt=\"added mass against frequency\">\n"
           "<img src=\"damping.png\" alt=\"radiation damping against frequency\">\n"
+          "<img src=\"sway_added_mass.png\" alt=\"sway added mass against frequency\">\n"
           "<img src=\"heave_excitation.png\" alt=\"heave exciting force against frequency\">\n";
   out.html = html.str();
   return out;

@@ -82,3 +82,11 @@ TEST(BadMeshInput, UnknownExtensionAndMissingFile) {
   test::expect_input_error([&] { read_mesh_file(dir / "x.obj"); }, {"unknown mesh format '.obj'"});
   test::expect_input_error([&] { read_mesh_file(dir / "missing.gdf"); }, {"missing.gdf", "not found"});
 }
+
+TEST(BadMeshInput, DuplicatePanelIsNamed) {
+  // The same panel twice (corners in another order): one surface counted twice, which would make
+  // the panel solver's influence matrix singular.
+  test::TempDir dir;
+  test::write_text(dir / "dup.gdf", std::string(two_panel_header) + one_panel + "1 0 -1\n1 1 -1\n0 1 -1\n0 0 -1\n");
+  test::expect_input_error([&] { read_mesh_file(dir / "dup.gdf"); }, {"dup.gdf", "panels 1 and 2", "same corners"});
+}

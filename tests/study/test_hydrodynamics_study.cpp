@@ -36,7 +36,7 @@ TEST(HydrodynamicsStudy, WritesTheDatabaseAndReusesTheCache) {
   ASSERT_TRUE(s.hydrodynamics);
   EXPECT_EQ(s.hydrodynamics->omega, (std::vector<Real>{1.5, 2.21435, 3.0}));  // sorted
   run_study(s, {dir / "first", dir / "cache"});
-  for (const char* f : {"hydrodb.nc", "radiation.csv", "excitation.csv", "added_mass.png", "damping.png", "heave_excitation.png"})
+  for (const char* f : {"hydrodb.nc", "radiation.csv", "excitation.csv", "added_mass.png", "damping.png", "sway_added_mass.png", "heave_excitation.png"})
     EXPECT_TRUE(std::filesystem::is_regular_file(dir / "first" / f)) << f;
   const auto first = nlohmann::json::parse(read_file(dir / "first" / "summary.json"));
   EXPECT_FALSE(first["results"]["hydrodynamics"]["from_cache"].get<bool>());

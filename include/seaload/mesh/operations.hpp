@@ -35,8 +35,9 @@ Mesh keep_symmetric_part(const Mesh& mesh, Symmetry planes);
 Mesh expand_symmetry(const Mesh& mesh);
 
 // Adds interior free-surface (lid) panels inside each waterline loop of a full wetted mesh that
-// has none: rings scaled from the waterplane's centroid through the waterline vertices,
-// twice the waterline spacing apart, normals up. InputError when a waterplane is not star-shaped about its centroid.
+// has none: rings from each waterline vertex to its projection on the waterplane's core (its
+// centroid, or a segment along the long axis of an elongated waterplane), twice the waterline
+// spacing apart, normals up. InputError when a waterplane is not convex enough for that.
 void add_waterline_lid(Mesh& mesh);
 
 // Edges used by one panel only, away from the waterline and the stored symmetry planes: holes
@@ -51,6 +52,9 @@ void require_watertight(const Mesh& mesh, const std::string& source);
 
 // Non-finite coordinates or degenerate (zero-area) panels: InputError naming `source`.
 void require_valid_panels(const Mesh& mesh, const std::string& source);
+
+// Two panels on the same corners (after merging vertices): InputError naming `source` and both.
+void require_distinct_panels(const Mesh& mesh, const std::string& source);
 
 struct MeshQuality {
   int panels = 0, triangles = 0, quads = 0, lid_panels = 0;
