@@ -103,8 +103,10 @@ TEST(WaveTerm, TabulatedEvaluatorMatchesTheClosedFormOverTheWholeDomain) {
 TEST(WaveTerm, TabulatedEvaluatorMatchesTheReference) {
   // The same against the independent quadrature (V < 0), closing the chain reference -> closed
   // form -> table.
-  for (Real X : {0.0, 0.05, 0.7, 1.3, 6.2, 19.7, 23.0, 41.0})
-    for (Real V : {-0.2, -0.95, -3.3, -14.0, -30.0}) {
+  // (The reference is slow near the free surface at large X: a few points suffice, the closed
+  // form's test covers the rest.)
+  for (Real X : {0.0, 0.05, 0.7, 1.3, 6.2, 23.0})
+    for (Real V : {-0.95, -3.3, -14.0, -30.0}) {
       const WaveTerm f = wave_term(X, V), r = wave_term_reference(X, V);
       EXPECT_LT(scaled_difference(f.value, r.value), 1e-5) << X << " " << V;
       EXPECT_LT(scaled_difference(f.d_dx, r.d_dx), 1e-5) << X << " " << V;
