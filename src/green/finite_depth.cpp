@@ -6,6 +6,7 @@
 
 #include "seaload/core/errors.hpp"
 #include "seaload/core/numerics.hpp"
+#include "green/lagrange_table.hpp"
 #include "seaload/green/wave_term.hpp"
 
 namespace seaload {
@@ -155,70 +156,140 @@ FiniteDepthWave deep_wave(Real R, Real V, Real nu) {
 
 }  // namespace
 
-FiniteDepthWave finite_depth_correction(Real R, Real z, Real zeta, Real nu, Real h) {
-  z = std::min(0.0, std::max(-h, z));
-  zeta = std::min(0.0, std::max(-h, zeta));
-  const Real V = z + zeta;
-  if (R >= h / 2) {
-    // John's series less the deep-water part; e^{-m_n R} with m_n > (n - 1/2) pi / h is below
-    // 1e-10 after this many terms.
-    const int terms = static_cast<int>(std::ceil(23.0 * h / (pi * R))) + 2;
-    FiniteDepthWave w = finite_depth_wave_series(R, z, zeta, nu, h, terms);
-    const FiniteDepthWave d = deep_wave(R, V, nu);
-    w.value -= d.value, w.d_dr -= d.d_dr, w.d_dz -= d.d_dz, w.d_dzeta -= d.d_dzeta;
-    return w;
-  }
-  // W - W_deep = PV Int (g_h - g_deep) J0 dk - i pi (res_h J0(k0 R) - 2 nu e^{nu V} J0(nu R)), with the
-  // deep-water integrand g_deep = (k + nu) e^{kV} / (k - nu): the difference decays like
-  // e^{-k (2h - |z - zeta|)}; poles at k0 (residue res_h) and nu (-2 nu e^{nu V}), subtracted on [0, 2p].
-  const Depth dep{z, zeta, nu, h};
-  const Real k0 = dispersion_roots(nu, h, 0).k0;
-  const Integrand res = dep.residue(k0);
-  const Real rd = 2 * nu * std::exp(nu * V);  // deep residue; its z and zeta derivatives are nu rd
+namespace {
+
+// The depth correction for R < h/2 in two parts, by what they depend on (u = z - zeta):
+//   surface part S(R, V): PV Int [(k+nu) e^{kV} (1/Dd - 1/(k-nu)) + (k+nu) e^{-k(V+4h)} / Dd] J0 dk
+//                         - i pi (res_S J0(k0 R) - 2 nu e^{nu V} J0(nu R)),
+//   separation part U(R, u): PV Int (k+nu) 2 e^{-2kh} cosh(ku) / Dd J0 dk - i pi res_U J0(k0 R),
+// W - nu F = S + U (the deep-water integrand g_deep = (k+nu) e^{kV} / (k-nu) taken off, with its
+// pole at nu; the finite-depth pole at k0 has residues res_S, res_U). Each part: value, d/dR and
+// d/dV (resp. d/du).
+struct Part {
+  Complex value{0}, d_dr{0}, d_dx{0};
+};
+
+template <class Integrand>
+Part integrate_part(Real R, Real nu, Real k0, Real slow, Real fast, const Integrand& g, Real res, Real res_x, Real deep,
+                    Real deep_x) {
   const Real j0k = std::cyl_bessel_j(0.0, k0 * R), j1k = std::cyl_bessel_j(1.0, k0 * R);
   const Real j0n = std::cyl_bessel_j(0.0, nu * R), j1n = std::cyl_bessel_j(1.0, nu * R);
-  Real s = 0, s_r = 0, s_z = 0, s_zeta = 0;
+  Real s = 0, s_r = 0, s_x = 0;
   auto add = [&](Real k, Real w, bool near) {
-    // (g_h - g_deep) with the e^{kV} parts combined: (k+nu) e^{kV} [1/Dd - 1/(k-nu)] + (k+nu)(b+c+d)/Dd.
-    const Integrand fh = dep.finite(k, false);
-    const Real dd = (k - nu) - (k + nu) * std::exp(-2 * k * h);
-    const Real f_surface = (k + nu) * std::exp(k * V) * (1 / dd - 1 / (k - nu));
-    const Real g = fh.value + f_surface, gz = fh.d_dz + k * f_surface, gzeta = fh.d_dzeta + k * f_surface;
+    const auto [v0, vx0] = g(k);
     const Real j0 = std::cyl_bessel_j(0.0, k * R), j1 = std::cyl_bessel_j(1.0, k * R);
-    Real v = g * j0, vr = -k * g * j1, vz = gz * j0, vzeta = gzeta * j0;
+    Real v = v0 * j0, vr = -k * v0 * j1, vx = vx0 * j0;
     if (near) {
-      // PV Int_0^{2p} dk / (k - p) = 0.
-      if (k < 2 * k0) {
-        v -= res.value * j0k / (k - k0), vr -= -k0 * res.value * j1k / (k - k0);
-        vz -= res.d_dz * j0k / (k - k0), vzeta -= res.d_dzeta * j0k / (k - k0);
-      }
-      if (k < 2 * nu) {
-        v += rd * j0n / (k - nu), vr += -nu * rd * j1n / (k - nu);
-        vz += nu * rd * j0n / (k - nu), vzeta += nu * rd * j0n / (k - nu);
-      }
+      // The poles' singular parts, subtracted on [0, 2 pole]: PV Int_0^{2p} dk / (k - p) = 0.
+      if (k < 2 * k0) v -= res * j0k / (k - k0), vr += k0 * res * j1k / (k - k0), vx -= res_x * j0k / (k - k0);
+      if (k < 2 * nu) v -= deep * j0n / (k - nu), vr += nu * deep * j1n / (k - nu), vx -= deep_x * j0n / (k - nu);
     }
-    s += w * v, s_r += w * vr, s_z += w * vz, s_zeta += w * vzeta;
+    s += w * v, s_r += w * vr, s_x += w * vx;
   };
-  // Up to p = 2 max(k0, nu): breaks at the ends of the subtracted pole terms (2 nu, 2 k0) and at
-  // 1, 2, 4, ... e-folds of the fastest-falling term from k = 0, where points deep under the
-  // surface give sharp exponentials.
+  // Up to p = 2 max(k0, nu): breaks at the ends of the subtracted terms and at 1, 2, 4, ...
+  // e-folds of the fastest-falling exponential from k = 0; beyond p, pieces of 1, 2, 4, 8, 8, ...
+  // e-folds of the slowest, to 38.
   const Real b1 = 2 * std::min(k0, nu), p = 2 * std::max(k0, nu);
-  const Real fastest = std::max({-V, 2 * h + std::abs(z - zeta), V + 4 * h});
   std::vector<Real> breaks = {0.0, b1, p};
-  for (Real k = 1 / fastest; k < p; k *= 2) breaks.push_back(k);
+  for (Real k = 1 / fast; k < p; k *= 2) breaks.push_back(k);
   std::sort(breaks.begin(), breaks.end());
   for (size_t i = 0; i + 1 < breaks.size(); ++i)
     if (breaks[i + 1] > breaks[i]) gauss16(breaks[i], breaks[i + 1], [&](Real k, Real w) { add(k, w, true); });
-  // Beyond, the integrand falls like e^{-rate k}: pieces of 1, 2, 4, 8, 8, ... e-folds.
-  const Real rate = 2 * h - std::abs(z - zeta);
   for (Real folds = 0, width = 1; folds < 38; folds += width, width = std::min(2 * width, 8.0))
-    gauss16(p + folds / rate, p + std::min(38.0, folds + width) / rate, [&](Real k, Real w) { add(k, w, false); });
-  FiniteDepthWave w;
-  w.value = Complex(s, -pi * (res.value * j0k - rd * j0n));
-  w.d_dr = Complex(s_r, pi * (k0 * res.value * j1k - nu * rd * j1n));
-  w.d_dz = Complex(s_z, -pi * (res.d_dz * j0k - nu * rd * j0n));
-  w.d_dzeta = Complex(s_zeta, -pi * (res.d_dzeta * j0k - nu * rd * j0n));
+    gauss16(p + folds / slow, p + std::min(38.0, folds + width) / slow, [&](Real k, Real w) { add(k, w, false); });
+  Part out;
+  out.value = Complex(s, -pi * (res * j0k + deep * j0n));
+  out.d_dr = Complex(s_r, pi * (k0 * res * j1k + nu * deep * j1n));
+  out.d_dx = Complex(s_x, -pi * (res_x * j0k + deep_x * j0n));
+  return out;
+}
+
+Real dd(Real k, Real nu, Real h) { return (k - nu) - (k + nu) * std::exp(-2 * k * h); }
+Real dd_prime(Real k, Real nu, Real h) { return 1 - std::exp(-2 * k * h) + 2 * h * (k + nu) * std::exp(-2 * k * h); }
+
+Part surface_part(Real R, Real V, Real nu, Real h, Real k0) {
+  auto g = [&](Real k) {
+    const Real f = (k + nu) * std::exp(k * V) * (1 / dd(k, nu, h) - 1 / (k - nu)), d = (k + nu) * std::exp(-k * (V + 4 * h)) / dd(k, nu, h);
+    return std::pair{f + d, k * (f - d)};
+  };
+  const Real a0 = std::exp(k0 * V), d0 = std::exp(-k0 * (V + 4 * h)), c = (k0 + nu) / dd_prime(k0, nu, h);
+  const Real rd = 2 * nu * std::exp(nu * V);  // residue of g_deep at nu, taken off: -rd
+  return integrate_part(R, nu, k0, std::min(2 * h - V, V + 4 * h), std::max(2 * h - V, V + 4 * h), g, c * (a0 + d0),
+                        c * k0 * (a0 - d0), -rd, -nu * rd);
+}
+
+Part separation_part(Real R, Real u, Real nu, Real h, Real k0) {
+  auto g = [&](Real k) {
+    const Real e = 2 * (k + nu) * std::exp(-2 * k * h) / dd(k, nu, h);
+    return std::pair{e * std::cosh(k * u), e * k * std::sinh(k * u)};
+  };
+  const Real e0 = 2 * (k0 + nu) * std::exp(-2 * k0 * h) / dd_prime(k0, nu, h);
+  return integrate_part(R, nu, k0, 2 * h - std::abs(u), 2 * h + std::abs(u), g, e0 * std::cosh(k0 * u), e0 * k0 * std::sinh(k0 * u),
+                        0.0, 0.0);
+}
+
+FiniteDepthWave combine(const Part& s, const Part& u) {
+  return {s.value + u.value, s.d_dr + u.d_dr, s.d_dx + u.d_dx, s.d_dx - u.d_dx};
+}
+
+// John's series less nu F, for R >= h/2: e^{-m_n R} with m_n > (n - 1/2) pi / h is below 1e-10
+// after this many terms.
+FiniteDepthWave series_correction(Real R, Real z, Real zeta, Real nu, Real h) {
+  const int terms = static_cast<int>(std::ceil(23.0 * h / (pi * R))) + 2;
+  FiniteDepthWave w = finite_depth_wave_series(R, z, zeta, nu, h, terms);
+  const FiniteDepthWave d = deep_wave(R, z + zeta, nu);
+  w.value -= d.value, w.d_dr -= d.d_dr, w.d_dz -= d.d_dz, w.d_dzeta -= d.d_dzeta;
   return w;
+}
+
+}  // namespace
+
+FiniteDepthWave finite_depth_correction(Real R, Real z, Real zeta, Real nu, Real h) {
+  z = std::min(0.0, std::max(-h, z));
+  zeta = std::min(0.0, std::max(-h, zeta));
+  if (R >= h / 2) return series_correction(R, z, zeta, nu, h);
+  const Real k0 = dispersion_roots(nu, h, 0).k0;
+  return combine(surface_part(R, z + zeta, nu, h, k0), separation_part(R, z - zeta, nu, h, k0));
+}
+
+struct FiniteDepthCorrection::Tables {
+  detail::LagrangeTable<Complex, 3> surface, separation;
+};
+
+FiniteDepthCorrection::FiniteDepthCorrection(Real nu, Real h) : nu_(nu), h_(h), k0_(dispersion_roots(nu, h, 0).k0) {
+  auto t = std::make_shared<Tables>();
+  auto& surface_ = t->surface;
+  auto& separation_ = t->separation;
+  // Smooth on the scale of h: 41 nodes over R < 0.55 h, V in [-2h, 0], u in [0, h] (even in u).
+  surface_.a = separation_.a = {0.0, 0.55 * h / 40, 41};
+  surface_.b = {-2 * h, 2 * h / 40, 41};
+  separation_.b = {0.0, h / 20, 21};
+  surface_.resize();
+  separation_.resize();
+#pragma omp parallel for schedule(dynamic)
+  for (int i = 0; i < surface_.a.n; ++i) {
+    const Real R = surface_.a.node(i);
+    for (int j = 0; j < surface_.b.n; ++j) {
+      const Part p = surface_part(R, std::min(0.0, surface_.b.node(j)), nu, h, k0_);
+      surface_.at(i, j) = {p.value, p.d_dr, p.d_dx};
+    }
+    for (int j = 0; j < separation_.b.n; ++j) {
+      const Part p = separation_part(R, std::min(h, separation_.b.node(j)), nu, h, k0_);
+      separation_.at(i, j) = {p.value, p.d_dr, p.d_dx};
+    }
+  }
+  tables_ = t;
+}
+
+FiniteDepthWave FiniteDepthCorrection::operator()(Real R, Real z, Real zeta) const {
+  z = std::min(0.0, std::max(-h_, z));
+  zeta = std::min(0.0, std::max(-h_, zeta));
+  if (R >= h_ / 2) return series_correction(R, z, zeta, nu_, h_);
+  const auto s = tables_->surface.interpolate(R, z + zeta);
+  const Real u = z - zeta;
+  auto v = tables_->separation.interpolate(R, std::abs(u));
+  if (u < 0) v[2] = -v[2];  // U is even in u, its u-derivative odd
+  return combine({s[0], s[1], s[2]}, {v[0], v[1], v[2]});
 }
 
 FiniteDepthWave finite_depth_wave(Real R, Real z, Real zeta, Real nu, Real h) {

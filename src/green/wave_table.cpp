@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "seaload/core/errors.hpp"
+#include "green/lagrange_table.hpp"
 #include "seaload/green/wave_term.hpp"
 
 namespace seaload {
@@ -35,44 +36,10 @@ Singular singular_part(Real X, Real V, Real rho) {
   return {-ev * (std::log(rho - V) + rho), -ev * (X / (rho * (rho - V)) + X / rho)};
 }
 
-// Uniform nodes lo + k step, k = 0..n-1, and the 4-point Lagrange stencil around a coordinate.
-struct Axis {
-  Real lo, step;
-  int n;
-  // First node of the stencil and the four weights.
-  int stencil(Real x, std::array<Real, 4>& w) const {
-    const Real s = (x - lo) / step;
-    int first = static_cast<int>(std::floor(s)) - 1;
-    first = std::max(0, std::min(n - 4, first));
-    const Real t = s - first;
-    w[0] = -(t - 1) * (t - 2) * (t - 3) / 6;
-    w[1] = t * (t - 2) * (t - 3) / 2;
-    w[2] = -t * (t - 1) * (t - 3) / 2;
-    w[3] = t * (t - 1) * (t - 2) / 6;
-    return first;
-  }
-  Real node(int k) const { return lo + k * step; }
-};
-
+using detail::Axis;
 // Four tabulated quantities per node: I (or its remainder), dI/dX (or its remainder), e^V J0, e^V J1.
-using Quantities = std::array<Real, 4>;
-
-struct Table {
-  Axis a, b;
-  std::vector<Quantities> nodes;  // index ia * b.n + ib
-  Quantities interpolate(Real x, Real y) const {
-    std::array<Real, 4> wa, wb;
-    const int ia = a.stencil(x, wa), ib = b.stencil(y, wb);
-    Quantities out{0, 0, 0, 0};
-    for (int p = 0; p < 4; ++p)
-      for (int q = 0; q < 4; ++q) {
-        const Quantities& v = nodes[(ia + p) * b.n + ib + q];
-        const Real w = wa[p] * wb[q];
-        for (int k = 0; k < 4; ++k) out[k] += w * v[k];
-      }
-    return out;
-  }
-};
+using Table = detail::LagrangeTable<Real, 4>;
+using Quantities = Table::Quantities;
 
 struct WaveTables {
   Table polar;         // (ln rho, theta)

@@ -67,3 +67,16 @@ TEST(FiniteDepth, DeepWaterIsTheLimit) {
     EXPECT_NEAR(w.value.imag(), -2 * pi * d.ev_j0, 1e-6) << R;
   }
 }
+
+TEST(FiniteDepth, TabulatedCorrectionMatchesTheDirectOne) {
+  for (Real h : {2.0, 10.0})
+    for (Real nu : {0.1, 1.0, 3.0}) {
+      const FiniteDepthCorrection table(nu, h);
+      EXPECT_NEAR(table.wavenumber() * std::tanh(table.wavenumber() * h), nu, 1e-12);
+      for (Real R : {0.0, 0.013 * h, 0.21 * h, 0.49 * h, 0.8 * h})
+        for (auto [z, zeta] : {std::pair{-0.01 * h, -0.03 * h}, {-0.37 * h, -0.11 * h}, {-0.93 * h, -0.6 * h}}) {
+          EXPECT_LT(worst_difference(table(R, z, zeta), finite_depth_correction(R, z, zeta, nu, h)), 1e-5)
+              << h << " " << nu << " " << R << " " << z << " " << zeta;
+        }
+    }
+}

@@ -14,6 +14,8 @@
 #include <complex>
 #include <vector>
 
+#include <memory>
+
 #include "seaload/core/types.hpp"
 
 namespace seaload {
@@ -39,6 +41,21 @@ FiniteDepthWave finite_depth_wave(Real R, Real z, Real zeta, Real nu, Real h);
 // W - nu F: by the integral of the difference of the two integrands (32 + 16 n Gauss points)
 // for R < h/2, John's series less nu F beyond. Smooth wherever the points are off the sea bed.
 FiniteDepthWave finite_depth_correction(Real R, Real z, Real zeta, Real nu, Real h);
+
+// The same correction tabulated for one frequency and depth (R < h/2; John's series beyond, per
+// call): the part depending on (R, z + zeta) and the part depending on (R, z - zeta), each on a
+// 41 x 41 (21) grid, built in about 0.1 s. Within 1e-5 of finite_depth_correction (tests).
+class FiniteDepthCorrection {
+ public:
+  FiniteDepthCorrection(Real nu, Real h);
+  FiniteDepthWave operator()(Real R, Real z, Real zeta) const;
+  Real wavenumber() const { return k0_; }
+
+ private:
+  struct Tables;
+  Real nu_, h_, k0_;
+  std::shared_ptr<const Tables> tables_;
+};
 
 // Reference: the integral form alone by adaptive quadrature (slow; for tests).
 FiniteDepthWave finite_depth_wave_integral(Real R, Real z, Real zeta, Real nu, Real h);
