@@ -19,20 +19,29 @@ FlatPanel reflected(const FlatPanel& p, const Vec3& signs) {
   return make_flat_panel(c);
 }
 
+FlatPanel reflected_in_horizontal_plane(const FlatPanel& p, Real z0) {
+  std::vector<Vec3> c(p.corners.rbegin(), p.corners.rend());
+  for (Vec3& v : c) v.z() = 2 * z0 - v.z();
+  return make_flat_panel(c);
+}
+
 Influence<Real> rankine_influence(const Collocation& x, const SourcePanel& p, Real image_sign, BemFormulation f, bool self) {
   const PanelIntegral direct = rankine(*p.panel, x.point), image = rankine(*p.image, x.point);
+  const PanelIntegral bottom = p.bottom ? rankine(*p.bottom, x.point) : PanelIntegral{};
   Influence<Real> out;
-  out.source = direct.potential + image_sign * image.potential;
+  out.source = direct.potential + image_sign * image.potential + bottom.potential;
   if (f == BemFormulation::source) {
-    out.normal = (direct.gradient + image_sign * image.gradient).dot(x.normal);
+    out.normal = (direct.gradient + image_sign * image.gradient + bottom.gradient).dot(x.normal);
     return out;
   }
-  // Int_j n_xi . grad_xi (1/r) dS = -n_j . grad_x Int_j 1/r dS (a solid angle); the image is the
-  // dipole of the mirrored panel with its mirrored normal.
-  if (p.lid && image_sign > 0) return out;
-  const Real direct_dipole = self ? 0.0 : -direct.gradient.dot(p.panel->normal);
-  const Real image_dipole = -image.gradient.dot(p.image->normal);
-  out.normal = -(direct_dipole + image_sign * image_dipole);
+  // Int_j n_xi . grad_xi (1/r) dS = -n_j . grad_x Int_j 1/r dS (a solid angle); an image is the
+  // dipole of the mirrored panel with its mirrored normal. On a lid panel the direct and
+  // free-surface image dipoles cancel.
+  const bool cancel = p.lid && image_sign > 0;
+  const Real direct_dipole = cancel || self ? 0.0 : -direct.gradient.dot(p.panel->normal);
+  const Real image_dipole = cancel ? 0.0 : -image_sign * image.gradient.dot(p.image->normal);
+  const Real bottom_dipole = p.bottom ? -bottom.gradient.dot(p.bottom->normal) : 0.0;
+  out.normal = -(direct_dipole + image_dipole + bottom_dipole);
   return out;
 }
 
@@ -69,7 +78,7 @@ void add_point(const Vec3& x, const Vec3& xi, Real weight, Real K, WaveSum& out,
 }  // namespace
 
 Influence<Complex> wave_influence(const Collocation& x, const SourcePanel& p, Real K, BemFormulation f, bool self,
-                                  long long& evaluations) {
+                                  const FiniteDepthCorrection* depth, long long& evaluations) {
   const FlatPanel& s = *p.panel;
   WaveSum sum;
   const size_t n = s.corners.size();
@@ -97,12 +106,23 @@ Influence<Complex> wave_influence(const Collocation& x, const SourcePanel& p, Re
   }
   Influence<Complex> out;
   out.source = sum.value;
+  const Vec3& m = s.normal;
   if (f == BemFormulation::source) {
     out.normal = x.normal.x() * sum.gradient[0] + x.normal.y() * sum.gradient[1] + x.normal.z() * sum.gradient[2];
   } else {
     // grad_xi of the wave part is (-gx, -gy, gz) of grad_x (it depends on x - xi and z + zeta).
-    const Vec3& m = s.normal;
     out.normal = -(-m.x() * sum.gradient[0] - m.y() * sum.gradient[1] + m.z() * sum.gradient[2]);
+  }
+  if (depth) {
+    // The depth correction is smooth: one point at the centroid.
+    const Real dx = x.point.x() - s.centroid.x(), dy = x.point.y() - s.centroid.y(), R = std::hypot(dx, dy);
+    const FiniteDepthWave c = (*depth)(R, x.point.z(), s.centroid.z());
+    const Real cx = R > 0 ? dx / R : 0, cy = R > 0 ? dy / R : 0;
+    out.source += s.area * c.value;
+    if (f == BemFormulation::source)
+      out.normal += s.area * (c.d_dr * (x.normal.x() * cx + x.normal.y() * cy) + c.d_dz * x.normal.z());
+    else  // grad_xi = (-dW/dR (dx, dy)/R, dW/dzeta)
+      out.normal -= s.area * (-c.d_dr * (m.x() * cx + m.y() * cy) + c.d_dzeta * m.z());
   }
   return out;
 }

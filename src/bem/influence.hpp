@@ -5,6 +5,7 @@
 #include <complex>
 
 #include "seaload/bem/solver.hpp"
+#include "seaload/green/finite_depth.hpp"
 #include "seaload/green/rankine.hpp"
 
 namespace seaload::bem_detail {
@@ -13,12 +14,15 @@ FlatPanel panel_of(const Mesh& mesh, const Face& face);
 // Mirror image in the planes whose entry of `signs` is -1 (x -> -x, y -> -y, z -> -z), corners
 // reversed when the number of reflections is odd so the normal stays the mirror of the original.
 FlatPanel reflected(const FlatPanel& panel, const Vec3& signs);
+// Mirror image in the horizontal plane z = z0 (corners reversed).
+FlatPanel reflected_in_horizontal_plane(const FlatPanel& panel, Real z0);
 
 // The panel, its image in the free surface, and whether it lies in the free surface (a lid panel).
 struct SourcePanel {
   const FlatPanel* panel;
-  const FlatPanel* image;
+  const FlatPanel* image;   // in the free surface
   bool lid;
+  const FlatPanel* bottom;  // image in the sea bed (finite depth), else nullptr
 };
 
 // A collocation point: the centroid and normal of a panel.
@@ -35,15 +39,16 @@ struct Influence {
   T source{}, normal{};
 };
 
-// Rankine parts 1/r + image_sign / r1. `self`: the collocation point is this panel's centroid
+// Rankine parts 1/r + image_sign / r1 (+ 1/r2, the sea-bed image, in finite depth). `self`: the collocation point is this panel's centroid
 // (the direct dipole is then the principal value, 0). For lid panels the direct and image
 // dipoles cancel (d/dzeta (1/r + 1/r1) = 0 at zeta = 0).
 Influence<Real> rankine_influence(const Collocation& x, const SourcePanel& p, Real image_sign, BemFormulation f, bool self);
 
 // Wave part K F of the infinite-depth Green function at K = omega^2/g. `self` on a lid panel:
 // the logarithmic singularity at the collocation point is integrated in polar coordinates.
+// In finite depth `depth` adds the smooth depth correction at the panel's centroid.
 // `evaluations` counts wave-term calls.
 Influence<Complex> wave_influence(const Collocation& x, const SourcePanel& p, Real K, BemFormulation f, bool self,
-                                  long long& evaluations);
+                                  const FiniteDepthCorrection* depth, long long& evaluations);
 
 }  // namespace seaload::bem_detail

@@ -139,6 +139,8 @@ struct BemSolver::Impl {
   std::vector<Vec3> group;
   std::vector<std::vector<Real>> chi;
   std::vector<std::vector<FlatPanel>> panels, images;  // [g][j], j over body then lid panels
+  std::vector<std::vector<FlatPanel>> bottom_images;   // [g][j] in finite depth: images in the sea bed
+  bool finite_depth() const { return std::isfinite(o.water_depth); }
   std::vector<Eigen::MatrixXd> rankine_source, rankine_normal;  // per sub-problem, n x n
   // Full body surface, index g * nb + j.
   std::vector<Vec3> centroids, normals;
@@ -153,7 +155,9 @@ struct BemSolver::Impl {
   int full() const { return groups() * nb; }
 
   std::vector<Collocation> collocations;  // the stored panels' centroids and normals
-  SourcePanel source(int g, int j) const { return {&panels[g][j], &images[g][j], j >= nb}; }
+  SourcePanel source(int g, int j) const {
+    return {&panels[g][j], &images[g][j], j >= nb, finite_depth() ? &bottom_images[g][j] : nullptr};
+  }
 
   // Rankine matrices of every sub-problem for image sign +1 (the free-surface Green function's
   // Rankine part, also the omega -> 0 limit) or -1 (the omega -> infinity limit), over `count`
@@ -244,6 +248,7 @@ struct BemSolver::Impl {
 BemSolver::BemSolver(const Mesh& wetted, const BemOptions& options, std::vector<GeneralizedMode> modes) : impl_(new Impl) {
   Impl& m = *impl_;
   m.o = options;
+  if (!(options.water_depth > 0)) throw InputError("the water depth must be positive (or infinite)");
   if (options.remove_irregular_frequencies && options.formulation == BemFormulation::source)
     throw InputError("the interior lid (irregular-frequency removal) works with the potential formulation only: "
                      "use the potential formulation, or switch the lid off (--no-lid)");
@@ -303,8 +308,12 @@ BemSolver::BemSolver(const Mesh& wetted, const BemOptions& options, std::vector<
       p.push_back(g == 0 ? b : reflected(b, m.group[g]));
       im.push_back(reflected(p.back(), Vec3(1, 1, -1)));
     }
+    std::vector<FlatPanel> bottom;
+    if (m.finite_depth())
+      for (const FlatPanel& q : p) bottom.push_back(reflected_in_horizontal_plane(q, -options.water_depth));
     m.panels.push_back(std::move(p));
     m.images.push_back(std::move(im));
+    m.bottom_images.push_back(std::move(bottom));
   }
   for (const FlatPanel& p : m.panels[0]) m.collocations.push_back({p.centroid, p.normal});
   for (int g = 0; g < G; ++g)
@@ -344,6 +353,11 @@ FrequencyResult BemSolver::solve(Real omega) const {
   FrequencyResult out;
   out.omega = omega;
   auto t0 = std::chrono::steady_clock::now();
+  // Finite depth: the depth correction of the Green function tabulated for this frequency, and
+  // the wavenumber k0 tanh(k0 h) = K of the incident wave.
+  std::unique_ptr<FiniteDepthCorrection> depth;
+  if (m.finite_depth()) depth = std::make_unique<FiniteDepthCorrection>(K, o.water_depth);
+  const Real k0 = depth ? depth->wavenumber() : K;
   // Wave parts of every (collocation point, image panel) pair, summed into each sub-problem with
   // its characters; rows are independent (one thread per block of collocation points).
   // Written once per entry, Rankine part included, by the thread that owns the column (the
@@ -364,7 +378,8 @@ FrequencyResult BemSolver::solve(Real omega) const {
     for (int i = 0; i < n; ++i) {
       Complex s_sum[4] = {}, l_sum[4] = {};
       for (int g = 0; g < G; ++g) {
-        const Influence<Complex> w = wave_influence(m.collocations[i], m.source(g, j), K, o.formulation, g == 0 && i == j, evaluations);
+        const Influence<Complex> w =
+            wave_influence(m.collocations[i], m.source(g, j), K, o.formulation, g == 0 && i == j, depth.get(), evaluations);
         for (int s = 0; s < G; ++s) {
           s_sum[s] += m.chi[s][g] * w.source;
           l_sum[s] += m.chi[s][g] * w.normal;
@@ -387,7 +402,8 @@ FrequencyResult BemSolver::solve(Real omega) const {
   out.timing.factorization = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
 
-  // Incident wave phi0 = (i g / omega) e^{Kz} e^{-iK(x cos b + y sin b)} per unit amplitude, and its normal derivative.
+  // Incident wave phi0 = (i g / omega) cosh k0(z + h) / cosh k0 h e^{-i k0 (x cos b + y sin b)} per unit
+  // amplitude (e^{Kz} in deep water), and its normal derivative.
   const int H = static_cast<int>(o.headings_rad.size()), D = static_cast<int>(m.dof_normals.cols());
   out.incident_potential.resize(F, H);
   Eigen::MatrixXcd incident_normal(F, H);
@@ -396,9 +412,14 @@ FrequencyResult BemSolver::solve(Real omega) const {
     for (int i = 0; i < F; ++i) {
       const Vec3& x = m.centroids[i];
       const Vec3& nn = m.normals[i];
-      const Complex e = Complex(0, o.gravity / omega) * std::exp(K * x.z()) * std::exp(Complex(0, -K * (x.x() * cb + x.y() * sb)));
+      // cosh k0(z+h) / cosh k0 h = e^{k0 z} (1 + e^{-2 k0 (z+h)}) / (1 + e^{-2 k0 h}), without overflow.
+      const Real hd = depth ? o.water_depth : std::numeric_limits<Real>::infinity();
+      const Real zh = std::min(0.0, std::max(-hd, x.z()));
+      const Real vertical = depth ? std::exp(k0 * zh) * (1 + std::exp(-2 * k0 * (zh + hd))) / (1 + std::exp(-2 * k0 * hd)) : std::exp(K * zh);
+      const Real slope = depth ? k0 * std::tanh(k0 * (zh + hd)) : K;  // d/dz of the vertical profile, relative
+      const Complex e = Complex(0, o.gravity / omega) * vertical * std::exp(Complex(0, -k0 * (x.x() * cb + x.y() * sb)));
       out.incident_potential(i, h) = e;
-      incident_normal(i, h) = e * (Complex(0, -K * (cb * nn.x() + sb * nn.y())) + K * nn.z());
+      incident_normal(i, h) = e * (Complex(0, -k0 * (cb * nn.x() + sb * nn.y())) + slope * nn.z());
     }
   }
   // All right-hand sides at once: radiation (n_j) and diffraction (-dphi0/dn).
@@ -429,11 +450,18 @@ FrequencyResult BemSolver::solve(Real omega) const {
   return out;
 }
 
-Eigen::MatrixXd BemSolver::zero_frequency_added_mass() const { return impl_->added_mass_limit(1.0); }
-Eigen::MatrixXd BemSolver::infinite_frequency_added_mass() const { return impl_->added_mass_limit(-1.0); }
+Eigen::MatrixXd BemSolver::zero_frequency_added_mass() const {
+  if (impl_->finite_depth()) throw InputError("the zero-frequency added mass is computed in deep water only yet");
+  return impl_->added_mass_limit(1.0);
+}
+Eigen::MatrixXd BemSolver::infinite_frequency_added_mass() const {
+  if (impl_->finite_depth()) throw InputError("the infinite-frequency added mass is computed in deep water only yet");
+  return impl_->added_mass_limit(-1.0);
+}
 
 Eigen::MatrixXd BemSolver::far_field_damping(const FrequencyResult& r) const {
   const Impl& m = *impl_;
+  if (m.finite_depth()) throw InputError("the far-field (Kochin) damping is computed in deep water only yet");
   const Real K = r.omega * r.omega / m.o.gravity;
   const int F = m.full(), D = static_cast<int>(m.dof_normals.cols());
   const int directions = 360;  // the trapezoidal rule is spectrally accurate for the periodic integrand
@@ -466,6 +494,7 @@ HydroDatabase make_hydro_database(const BemSolver& solver, const BemOptions& o, 
   db.water_density = o.water_density;
   db.gravity = o.gravity;
   db.rotation_center = o.reference_point;
+  db.water_depth = o.water_depth;
   db.wave_direction = o.headings_rad;
   db.dofs = solver.dof_names();
   const int H = static_cast<int>(o.headings_rad.size()), D = static_cast<int>(db.dofs.size());

@@ -68,7 +68,7 @@ void add_solve_command(CLI::App& app) {
   cmd->add_option("--omega", o->omega, "Wave frequencies, FROM:TO:N or a list, rad/s");
   cmd->add_option("--periods", o->periods, "Wave periods, a list, s");
   cmd->add_option("--headings", o->headings, "Wave headings, deg (180 = head seas)")->capture_default_str();
-  cmd->add_option("--depth", o->depth, "Water depth, m (inf only for now)")->capture_default_str();
+  cmd->add_option("--depth", o->depth, "Water depth, m, or inf")->capture_default_str();
   cmd->add_option("--rho", o->rho, "Water density, kg/m^3")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--g", o->g, "Acceleration of gravity, m/s^2")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--ref", o->ref, "Reference point X,Y,Z of the rotational modes, m")->capture_default_str();
@@ -82,7 +82,6 @@ void add_solve_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("-o,--output", o->out, "Output folder")->required();
   cmd->callback([o] {
-    if (o->depth != "inf") throw InputError("--depth: only infinite depth (inf) is supported yet, found '" + o->depth + "'");
     const std::vector<Real> omegas = frequencies(o->omega, o->periods);
     const std::vector<Real> headings_deg = parse_list(o->headings, "--headings");
     const Mesh mesh = read_mesh_file(o->mesh, {true, true});
@@ -90,6 +89,10 @@ void add_solve_command(CLI::App& app) {
     b.water_density = o->rho;
     b.gravity = o->g;
     b.reference_point = parse_vec3(o->ref, "--ref");
+    if (o->depth != "inf") {
+      b.water_depth = parse_real(o->depth, "--depth");
+      if (!(b.water_depth > 0)) throw InputError("--depth: expected a positive depth in m or 'inf', found '" + o->depth + "'");
+    }
     b.formulation = o->formulation == "source" ? BemFormulation::source : BemFormulation::potential;
     b.remove_irregular_frequencies = !o->no_lid;
     b.use_symmetry = !o->no_symmetry;

@@ -8,6 +8,7 @@
 #include <map>
 
 #include "seaload/core/errors.hpp"
+#include "seaload/core/numerics.hpp"
 #include "seaload/hydrodb/hydrodb.hpp"
 
 namespace fs = std::filesystem;
@@ -107,7 +108,9 @@ void write_hydrodb_netcdf(const fs::path& path, const HydroDatabase& db) {
   std::vector<double> period, wavenumber;
   for (Real w : db.omega) {
     period.push_back(2 * pi / w);
-    wavenumber.push_back(std::isinf(db.water_depth) ? w * w / db.gravity : NAN);  // deep water only for now
+    // Deep water K = omega^2/g; finite depth k tanh(kh) = K (increasing in k, between K and K + sqrt(K/h)).
+    const Real K = w * w / db.gravity, h = db.water_depth;
+    wavenumber.push_back(std::isinf(h) ? K : find_root([&](Real k) { return k * std::tanh(k * h) - K; }, 0.0, K + std::sqrt(K / h) + 1 / h, 1e-14));
   }
   ok(nc_put_var_double(nc, v_omega, db.omega.data()), "omega");
   ok(nc_put_var_double(nc, v_period, period.data()), "period");

@@ -46,6 +46,7 @@ StageOutput run_hydrodynamics_stage(const Study& st, const Mesh& mesh, ReportDir
   b.water_density = st.hydrostatics.water_density;
   b.gravity = st.hydrostatics.gravity;
   b.reference_point = st.hydrostatics.reference_point;
+  b.water_depth = hs.water_depth;
   b.formulation = hs.formulation;
   b.remove_irregular_frequencies = hs.lid;
   b.use_symmetry = hs.symmetry;
@@ -125,7 +126,9 @@ StageOutput run_hydrodynamics_stage(const Study& st, const Mesh& mesh, ReportDir
               report.file("heave_excitation.png"));
 
   std::ostringstream html;
-  html << "<h2>Hydrodynamics</h2>\n<p>Panel solver (potential flow, infinite depth, time factor e<sup>+i&omega;t</sup>): "
+  html << "<h2>Hydrodynamics</h2>\n<p>Panel solver (potential flow, "
+       << (std::isfinite(hs.water_depth) ? "water depth " + format_number(hs.water_depth) + " m" : std::string("infinite depth"))
+       << ", time factor e<sup>+i&omega;t</sup>): "
        << db.omega.size() << " frequencies from " << format_number(db.omega.front(), 4) << " to " << format_number(db.omega.back(), 4)
        << " rad/s, " << db.wave_direction.size() << " heading(s), about the reference point "
        << html_escape(st.settings["hydrostatics"]["reference_point"].dump()) << " m"

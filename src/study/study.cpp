@@ -244,8 +244,7 @@ HydrodynamicsSettings read_hydrodynamics(Section& s, nlohmann::json& out) {
   h.omega.erase(std::unique(h.omega.begin(), h.omega.end()), h.omega.end());
   if (s.has("headings_deg")) h.headings_deg = s.number_array("headings_deg");
   if (h.headings_deg.empty()) s.fail("headings_deg", "must list at least one wave heading (deg, 180 = head seas)");
-  if (auto depth = s.optional_string("depth"))
-    if (*depth != "inf") s.fail("depth", "only infinite depth (\"inf\") is supported yet, found '" + *depth + "'");
+  h.water_depth = s.number_or("depth", h.water_depth, Range::positive());  // m, or inf (the default)
   h.lid = s.boolean_or("lid", h.lid);
   h.symmetry = s.boolean_or("symmetry", h.symmetry);
   const std::string formulation = s.string_or("formulation", "potential", {"potential", "source"});
@@ -254,7 +253,8 @@ HydrodynamicsSettings read_hydrodynamics(Section& s, nlohmann::json& out) {
     s.fail("formulation", "'source' works without the lid only: add 'lid = false' (or use the potential formulation)");
   h.max_memory_gib = s.number_or("max_memory_gib", 0.0, Range::non_negative());
   s.finish();
-  out = {{"omega", h.omega}, {"headings_deg", h.headings_deg}, {"depth", "inf"}, {"lid", h.lid}, {"symmetry", h.symmetry},
+  out = {{"omega", h.omega}, {"headings_deg", h.headings_deg},
+         {"depth", std::isfinite(h.water_depth) ? nlohmann::json(h.water_depth) : nlohmann::json("inf")}, {"lid", h.lid}, {"symmetry", h.symmetry},
          {"formulation", formulation}, {"max_memory_gib", h.max_memory_gib}};
   return h;
 }

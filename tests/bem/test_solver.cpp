@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <iomanip>
+#include <map>
 #include <sstream>
 
 #include "seaload/bem/solver.hpp"
@@ -203,4 +204,61 @@ TEST(BemModes, ModeShapesFromACsvFileAreMatchedToThePanels) {
   // A panel without a displacement is refused.
   test::write_text(dir / "few.csv", "x,y,z,a_ux,a_uy,a_uz\n0,0,-1,0,0,1\n");
   EXPECT_THROW(BemSolver(m, o, read_mode_shapes_csv(dir / "few.csv")), InputError);
+}
+
+TEST(BemFiniteDepth, DeepWaterAtTenRadiiAndShallowWaterDiffers) {
+  // At h = 10 a the hemisphere matches infinite depth (kh = 10, 20); at h = 2 a it does not, and
+  // the Haskind relation still holds there (diffraction and radiation agree).
+  const Mesh m = hemisphere(600);
+  BemOptions deep;
+  deep.headings_rad = {0.0};
+  BemOptions ten = deep, two = deep;
+  ten.water_depth = 10.0;
+  two.water_depth = 2.0;
+  const BemSolver a(m, deep), b(m, ten), c(m, two);
+  for (Real ka : {1.0, 2.0}) {
+    const Real w = std::sqrt(ka * default_gravity);
+    const FrequencyResult r = a.solve(w), s = b.solve(w);
+    for (int k : {0, 2}) {
+      EXPECT_NEAR(s.added_mass(k, k) / r.added_mass(k, k), 1.0, 0.005) << ka << " " << k;
+      EXPECT_NEAR(s.radiation_damping(k, k) / r.radiation_damping(k, k), 1.0, 0.005) << ka << " " << k;
+    }
+  }
+  const Real w = std::sqrt(0.3 * default_gravity);
+  const FrequencyResult r = a.solve(w), s = c.solve(w);
+  EXPECT_GT(std::abs(s.radiation_damping(2, 2) / r.radiation_damping(2, 2) - 1), 0.2);
+  EXPECT_NEAR(std::abs(s.excitation[0][2]) / std::abs(s.haskind[0][2]), 1.0, 0.01);
+  EXPECT_NEAR(std::abs(s.excitation[0][0]) / std::abs(s.haskind[0][0]), 1.0, 0.01);
+  EXPECT_THROW(c.far_field_damping(s), InputError);
+}
+
+TEST(BemFiniteDepth, BottomMountedCylinderMatchesMcCamyFuchs) {
+  // Surge exciting force on a vertical cylinder standing on the sea bed, radius R, depth h:
+  // |F| / (rho g A R^2) = 4 tanh(kh) / ((kR)^2 sqrt(J1'(kR)^2 + Y1'(kR)^2)) (McCamy & Fuchs 1954;
+  // values in ../shared/reference/bem/more_checks.md). The mesh is the wall alone: the sea bed
+  // closes it. 1 % up to kR = 2 at this resolution (kR = 3 needs finer panels: 2.5-5 % low).
+  const std::map<Real, std::vector<Real>> reference = {{1.0, {1.58381, 2.91174, 3.28175, 1.69853}},
+                                                       {3.0, {4.10730, 5.70323, 4.28775, 1.76189}}};
+  const Real kR[4] = {0.25, 0.5, 1.0, 2.0};
+  for (const auto& [h, values] : reference) {
+    CylinderParameters p;
+    p.draft = h;
+    MeshDensity d;
+    d.target_panels = 900;
+    Mesh m = generate_cylinder(p, d);
+    std::vector<Face> wall;
+    for (const Face& f : m.faces)
+      if (panel_geometry(m, f).normal.z() > -0.9) wall.push_back(f);
+    m.faces = wall;
+    BemOptions o;
+    o.headings_rad = {0.0};
+    o.water_depth = h;
+    const BemSolver solver(m, o);
+    for (int i = 0; i < 4; ++i) {
+      const Real w = std::sqrt(default_gravity * kR[i] * std::tanh(kR[i] * h));
+      const FrequencyResult r = solver.solve(w);
+      EXPECT_NEAR(std::abs(r.excitation[0][0]) / (default_water_density * default_gravity) / values[i], 1.0, 0.01)
+          << "h/R " << h << " kR " << kR[i];
+    }
+  }
 }

@@ -205,7 +205,8 @@ TEST(Cli, SolveWritesRadiationAndExcitationTables) {
   EXPECT_TRUE(std::filesystem::exists(dir / "solved" / "hydrodb.nc"));
   // Periods in any order, the lid off.
   EXPECT_EQ(run_seaload("solve " + (dir / "box.gdf").string() + " --periods 3,6 --no-lid -o " + out).status, 0);
-  EXPECT_EQ(run_seaload("solve " + (dir / "box.gdf").string() + " --omega 1 --depth 20 -o " + out).status, 2);
+  EXPECT_EQ(run_seaload("solve " + (dir / "box.gdf").string() + " --omega 1 --depth 20 -o " + out).status, 0);
+  EXPECT_EQ(run_seaload("solve " + (dir / "box.gdf").string() + " --omega 1 --depth -3 -o " + out).status, 2);
 }
 
 TEST(Cli, RunWritesTheReportAndIsQuietWhenAsked) {

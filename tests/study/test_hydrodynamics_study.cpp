@@ -79,7 +79,7 @@ TEST(HydrodynamicsStudy, BadSettingsNameTheKey) {
   fails("omega = [1.0]\nfrequency_count = 3\n", {"frequency_count"});
   fails("omega_range = [2.0, 1.0, 5]\n", {"omega_range", "from <= to"});
   fails("omega = [-1.0]\n", {"omega"});
-  fails("omega = [1.0]\ndepth = \"30\"\n", {"depth", "infinite"});
+  fails("omega = [1.0]\ndepth = -30.0\n", {"depth", "> 0"});
   fails("omega = [1.0]\nformulation = \"source\"\n", {"lid = false"});
   // Without a vessel there is nothing to solve.
   test::write_text(dir / "nv.toml", "seaload_study = 1\nname = \"h\"\n[environment]\nscatter = \"x.csv\"\n[hydrodynamics]\nomega = [1.0]\n");

@@ -1,9 +1,10 @@
-// Frequency-domain radiation and diffraction by constant-strength panels with the infinite-depth
-// free-surface Green function, zero forward speed, time factor e^{+i omega t}. One LU
+// Frequency-domain radiation and diffraction by constant-strength panels with the free-surface
+// Green function (infinite or finite depth), zero forward speed, time factor e^{+i omega t}. One LU
 // factorisation per frequency (per symmetry sub-problem) serves all right-hand sides.
 #pragma once
 #include <complex>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,6 +27,7 @@ struct BemOptions {
   BemFormulation formulation = BemFormulation::potential;
   Real water_density = default_water_density;
   Real gravity = default_gravity;
+  Real water_depth = std::numeric_limits<Real>::infinity();  // m; the sea bed at z = -water_depth
   Vec3 reference_point = Vec3::Zero();  // rotation centre of modes 4-6
   std::vector<Real> headings_rad;       // diffraction problems (wave direction, DESIGN.md)
   // Irregular frequencies removed by the extended boundary integral equation with an interior

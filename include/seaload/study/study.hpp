@@ -77,6 +77,7 @@ struct StatisticsSettings {
 struct HydrodynamicsSettings {
   std::vector<Real> omega;                  // rad/s, increasing
   std::vector<Real> headings_deg = {180.0};
+  Real water_depth = std::numeric_limits<Real>::infinity();  // m
   bool lid = true;                          // irregular-frequency removal
   bool symmetry = true;                     // symmetric sub-problems when the mesh allows
   BemFormulation formulation = BemFormulation::potential;
