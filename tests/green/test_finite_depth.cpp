@@ -80,3 +80,24 @@ TEST(FiniteDepth, TabulatedCorrectionMatchesTheDirectOne) {
         }
     }
 }
+
+TEST(FiniteDepth, PeerCodesOffDiagonalPanelValues) {
+  // ../shared/reference/bem/more_checks.md: two adjacent 0.2 m squares at z = -0.5, h = 10; the
+  // peer codes' wave part (G less 1/r) at one centroid from the other, conjugated for
+  // e^{+i omega t}; ours is W + 1/r1 + 1/r2. The diagonal's imaginary part agrees too; its real
+  // part does not (0.7325 published against our -0.3940 at k = 1; a different convention for the
+  // self term is suspected, see the issue notes).
+  struct Case {
+    Real k;
+    Complex diagonal, off_diagonal;
+  };
+  for (const Case& c : {Case{1.0, {0.73247864, -2.31145453}, {-0.43898678, -2.28839935}},
+                        Case{2.0, {-0.36177832, -1.70073402}, {-1.71294157, -1.63338670}}}) {
+    const Real nu = c.k * std::tanh(c.k * 10), R = 0.2;
+    const FiniteDepthWave off = finite_depth_wave(R, -0.5, -0.5, nu, 10.0), self = finite_depth_wave(0.0, -0.5, -0.5, nu, 10.0);
+    const Complex ours = off.value + 1 / std::hypot(R, 1.0) + 1 / std::hypot(R, 19.0);
+    EXPECT_NEAR(ours.real() / c.off_diagonal.real(), 1.0, 1e-3) << c.k;
+    EXPECT_NEAR(ours.imag() / c.off_diagonal.imag(), 1.0, 1e-3) << c.k;
+    EXPECT_NEAR(self.value.imag() / c.diagonal.imag(), 1.0, 1e-3) << c.k;
+  }
+}
