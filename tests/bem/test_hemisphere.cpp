@@ -24,7 +24,7 @@ std::map<Real, std::vector<Real>> hulme(const std::string& file) {
     std::stringstream s(line);
     std::vector<Real> v;
     for (std::string c; std::getline(s, c, ',');) v.push_back(c.empty() || c == "inf" ? NAN : std::stod(c));
-    t[v[0]] = v;
+    if (std::isfinite(v[0])) t[v[0]] = v;  // a NaN key (the ka = inf row) would break the map's ordering
   }
   return t;
 }
@@ -99,4 +99,28 @@ TEST(Hemisphere, AddedMassAndDampingAreSymmetric) {
       EXPECT_LT(std::abs(r.radiation_damping(k, j)), 0.005 * bmax) << k << "," << j;
     }
   EXPECT_LT(std::abs(r.added_mass(0, 2)), 1e-3 * amax);
+}
+
+TEST(Hemisphere, AgreesWithHulmeFromLongToShortWaves) {
+  // 0.1 <= ka <= 3 at 2500 panels (quarter mesh by symmetry, lid on): added mass and damping
+  // within 1 %. Two exceptions, each with its reason:
+  //  - b11 at ka = 0.1 and 0.2 has only 1-2 digits in the table (0.0010, 0.0082); our pressure
+  //    damping, far-field damping, diffraction force and Haskind force all give 0.00109 and 0.00812
+  //    (and the long-wave limit X1 = (V + A11(0)) omega^2 / (g a^2) = pi ka, b11 = 3 ka X1^2 / 8 pi,
+  //    gives 0.0012 at ka = 0.1 before the depth attenuation): checked against them in BemEnergy;
+  //  - b33 at ka = 3 is small (0.0452) and converges like 1/N: 1.9 % high at 1568 panels, 1.3 % at
+  //    2500, 0.8 % at 3892: checked at 3892.
+  const auto heave = hulme("hulme1982_hemisphere_heave.csv"), surge = hulme("hulme1982_hemisphere_surge.csv");
+  for (Real ka : {0.1, 0.2, 0.5, 1.4, 2.5, 3.0}) {
+    const NonDimensional r = solve_hemisphere(2500, ka);
+    EXPECT_NEAR(r.a33 / heave.at(ka)[1], 1.0, 0.01) << "ka " << ka;
+    if (ka < 3) {
+      EXPECT_NEAR(r.b33 / heave.at(ka)[2], 1.0, 0.01) << "ka " << ka;
+    }
+    EXPECT_NEAR(r.a11 / surge.at(ka)[1], 1.0, 0.01) << "ka " << ka;
+    if (ka > 0.2) {
+      EXPECT_NEAR(r.b11 / surge.at(ka)[2], 1.0, 0.01) << "ka " << ka;
+    }
+  }
+  EXPECT_NEAR(solve_hemisphere(3892, 3.0).b33 / heave.at(3.0)[2], 1.0, 0.01);
 }

@@ -126,7 +126,7 @@ TEST(BemLimits, HemisphereAddedMassAtZeroAndInfiniteFrequency) {
 TEST(BemEnergy, FarFieldDampingEqualsPressureDamping) {
   // The power radiated to infinity (Kochin functions) equals the work of the damping force.
   const BemSolver solver(hemisphere(800), BemOptions{});
-  for (Real ka : {0.4, 1.0, 2.0}) {
+  for (Real ka : {0.1, 0.4, 1.0, 2.0}) {
     const FrequencyResult r = solver.solve(std::sqrt(ka * default_gravity));
     const Eigen::MatrixXd far = solver.far_field_damping(r);
     for (int k : {0, 1, 2, 4}) EXPECT_NEAR(far(k, k) / r.radiation_damping(k, k), 1.0, 0.01) << "ka " << ka << " dof " << k;
