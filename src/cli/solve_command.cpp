@@ -1,5 +1,7 @@
-// seaload solve MESH --omega FROM:TO:N (or --periods T,...) [--headings DEG,...] [--modes FILE] -o DIR
+// seaload solve MESH --omega FROM:TO:N (or --periods, --wavenumbers) [--headings DEG,...] [--depth H] [--modes FILE]
+//               [--limits] -o DIR
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -13,6 +15,7 @@
 #include "seaload/core/parse.hpp"
 #include "seaload/core/progress.hpp"
 #include "seaload/hydrodb/hydrodb.hpp"
+#include "seaload/hydrostatics/hydrostatics.hpp"
 #include "seaload/mesh/io.hpp"
 #include "seaload/mesh/operations.hpp"
 
@@ -30,8 +33,12 @@ std::vector<Real> parse_list(const std::string& text, const std::string& what) {
   return v;
 }
 
-std::vector<Real> frequencies(const std::string& omega, const std::string& periods) {
-  if (omega.empty() == periods.empty()) throw InputError("give the frequencies as --omega FROM:TO:N or --periods T1,T2,... (s)");
+// Frequencies from exactly one of --omega, --periods, --wavenumbers (the dispersion relation
+// omega^2 = g k tanh(k h) gives omega).
+std::vector<Real> frequencies(const std::string& omega, const std::string& periods, const std::string& wavenumbers, Real g, Real depth) {
+  if (omega.empty() + periods.empty() + wavenumbers.empty() != 2)
+    throw InputError("give the frequencies as one of --omega FROM:TO:N (or a list, rad/s), --periods T1,T2,... (s) or "
+                     "--wavenumbers K1,K2,... (rad/m)");
   std::vector<Real> w;
   if (!omega.empty()) {
     std::vector<std::string> parts;
@@ -44,8 +51,10 @@ std::vector<Real> frequencies(const std::string& omega, const std::string& perio
     } else {
       w = parse_list(omega, "--omega");
     }
-  } else {
+  } else if (!periods.empty()) {
     for (Real t : parse_list(periods, "--periods")) w.push_back(2 * pi / t);
+  } else {
+    for (Real k : parse_list(wavenumbers, "--wavenumbers")) w.push_back(std::sqrt(g * k * (std::isfinite(depth) ? std::tanh(k * depth) : 1.0)));
   }
   for (Real x : w)
     if (!(x > 0)) throw InputError("wave frequencies must be positive");
@@ -58,15 +67,16 @@ std::vector<Real> frequencies(const std::string& omega, const std::string& perio
 
 void add_solve_command(CLI::App& app) {
   struct Options {
-    std::string mesh, modes, omega, periods, headings = "180", ref = "0,0,0", depth = "inf", out, formulation = "potential";
+    std::string mesh, modes, omega, periods, wavenumbers, headings = "180", ref = "0,0,0", depth = "inf", out, formulation = "potential";
     double rho = default_water_density, g = default_gravity, max_memory_gib = 0;
-    bool no_lid = false, no_symmetry = false;
+    bool no_lid = false, no_symmetry = false, limits = false;
   };
   auto o = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("solve", "Radiation and diffraction: added mass, damping and exciting forces");
   cmd->add_option("MESH", o->mesh, "Wetted-surface mesh (.gdf, .dat, .stl)")->required();
   cmd->add_option("--omega", o->omega, "Wave frequencies, FROM:TO:N or a list, rad/s");
   cmd->add_option("--periods", o->periods, "Wave periods, a list, s");
+  cmd->add_option("--wavenumbers", o->wavenumbers, "Wavenumbers, a list, rad/m");
   cmd->add_option("--headings", o->headings, "Wave headings, deg (180 = head seas)")->capture_default_str();
   cmd->add_option("--depth", o->depth, "Water depth, m, or inf")->capture_default_str();
   cmd->add_option("--rho", o->rho, "Water density, kg/m^3")->check(CLI::PositiveNumber)->capture_default_str();
@@ -78,13 +88,11 @@ void add_solve_command(CLI::App& app) {
   cmd->add_option("--modes", o->modes, "Generalised modes: CSV x,y,z,NAME_ux,NAME_uy,NAME_uz,... at the panel centroids");
   cmd->add_flag("--no-lid", o->no_lid, "Keep the irregular frequencies (no interior free-surface lid)");
   cmd->add_flag("--no-symmetry", o->no_symmetry, "Solve a symmetric full mesh without its symmetry");
+  cmd->add_flag("--limits", o->limits, "Also the added mass at zero and infinite frequency (limits.csv; deep water)");
   cmd->add_option("--max-memory", o->max_memory_gib, "Refuse meshes needing more memory than this, GiB (default: the available RAM)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("-o,--output", o->out, "Output folder")->required();
   cmd->callback([o] {
-    const std::vector<Real> omegas = frequencies(o->omega, o->periods);
-    const std::vector<Real> headings_deg = parse_list(o->headings, "--headings");
-    const Mesh mesh = read_mesh_file(o->mesh, {true, true});
     BemOptions b;
     b.water_density = o->rho;
     b.gravity = o->g;
@@ -93,6 +101,10 @@ void add_solve_command(CLI::App& app) {
       b.water_depth = parse_real(o->depth, "--depth");
       if (!(b.water_depth > 0)) throw InputError("--depth: expected a positive depth in m or 'inf', found '" + o->depth + "'");
     }
+    if (o->limits && std::isfinite(b.water_depth)) throw InputError("--limits: the frequency limits are computed in deep water only yet");
+    const std::vector<Real> omegas = frequencies(o->omega, o->periods, o->wavenumbers, b.gravity, b.water_depth);
+    const std::vector<Real> headings_deg = parse_list(o->headings, "--headings");
+    const Mesh mesh = read_mesh_file(o->mesh, {true, true});
     b.formulation = o->formulation == "source" ? BemFormulation::source : BemFormulation::potential;
     b.remove_irregular_frequencies = !o->no_lid;
     b.use_symmetry = !o->no_symmetry;
@@ -109,7 +121,18 @@ void add_solve_command(CLI::App& app) {
       progress.step();
     }
     progress.finish();
-    const HydroDatabase db = make_hydro_database(solver, b, results);
+    HydroDatabase db = make_hydro_database(solver, b, results);
+    // The buoyancy part of the restoring about the same point (the mass is not known here).
+    if (db.dofs.size() == 6) db.hydrostatic_stiffness = compute_hydrostatics(mesh, {b.water_density, b.gravity, b.reference_point}).buoyancy_restoring;
+    if (o->limits) {
+      const Eigen::MatrixXd a0 = solver.zero_frequency_added_mass(), ainf = solver.infinite_frequency_added_mass();
+      write_file_atomically(fs::path(o->out) / "limits.csv", [&](std::ostream& os) {
+        os << "limit,radiating_dof,influenced_dof,added_mass\n" << std::setprecision(10);
+        for (const auto& [name, a] : {std::pair{"zero_frequency", &a0}, std::pair{"infinite_frequency", &ainf}})
+          for (size_t j = 0; j < db.dofs.size(); ++j)
+            for (size_t k = 0; k < db.dofs.size(); ++k) os << name << "," << db.dofs[j] << "," << db.dofs[k] << "," << (*a)(k, j) << "\n";
+      });
+    }
     write_radiation_csv(fs::path(o->out) / "radiation.csv", db);
     write_excitation_csv(fs::path(o->out) / "excitation.csv", db);
     write_hydrodb_netcdf(fs::path(o->out) / "hydrodb.nc", db);

@@ -203,8 +203,13 @@ TEST(Cli, SolveWritesRadiationAndExcitationTables) {
   EXPECT_EQ(std::count(rad.begin(), rad.end(), '\n'), 1 + 2 * 36);
   EXPECT_EQ(std::count(exc.begin(), exc.end(), '\n'), 1 + 2 * 2 * 6);
   EXPECT_TRUE(std::filesystem::exists(dir / "solved" / "hydrodb.nc"));
-  // Periods in any order, the lid off.
+  // Periods in any order, the lid off; wavenumbers with the limits.
   EXPECT_EQ(run_seaload("solve " + (dir / "box.gdf").string() + " --periods 3,6 --no-lid -o " + out).status, 0);
+  EXPECT_EQ(run_seaload("solve " + (dir / "box.gdf").string() + " --wavenumbers 0.5,1 --limits -o " + out).status, 0);
+  const std::string limits = read_file(dir / "solved" / "limits.csv");
+  EXPECT_EQ(limits.rfind("limit,radiating_dof,influenced_dof,added_mass\n", 0), 0u);
+  EXPECT_EQ(std::count(limits.begin(), limits.end(), '\n'), 1 + 2 * 36);
+  EXPECT_EQ(run_seaload("solve " + (dir / "box.gdf").string() + " --omega 1 --periods 3 -o " + out).status, 2);
   EXPECT_EQ(run_seaload("solve " + (dir / "box.gdf").string() + " --omega 1 --depth 20 -o " + out).status, 0);
   EXPECT_EQ(run_seaload("solve " + (dir / "box.gdf").string() + " --omega 1 --depth -3 -o " + out).status, 2);
 }
