@@ -65,7 +65,7 @@ seaload_module(hydrodb
   SOURCES src/hydrodb/hydrodb_netcdf.cpp src/hydrodb/hydrodb_csv.cpp
   DEPS seaload_core PkgConfig::NETCDF)
 seaload_module(bem
-  SOURCES src/bem/solver.cpp src/bem/influence.cpp src/bem/dense_lu.cpp
+  SOURCES src/bem/solver.cpp src/bem/influence.cpp src/bem/dense_lu.cpp src/bem/mode_shapes.cpp
   DEPS seaload_green seaload_mesh seaload_hydrodb OpenMP::OpenMP_CXX PkgConfig::OPENBLAS)
 seaload_module(hydrostatics
   SOURCES src/hydrostatics/hydrostatics.cpp src/hydrostatics/mass.cpp

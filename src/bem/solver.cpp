@@ -69,62 +69,6 @@ std::vector<Vec3> displacement_at_panels(const GeneralizedMode& mode, const std:
 
 }  // namespace
 
-std::vector<GeneralizedMode> read_mode_shapes_csv(const std::filesystem::path& file) {
-  const std::string source = file.string();
-  std::ifstream in(file);
-  if (!in) throw InputError("cannot read the mode-shape file", {source});
-  std::string line;
-  int number = 0;
-  std::vector<GeneralizedMode> modes;
-  auto cells = [](const std::string& l) {
-    std::vector<std::string> out;
-    std::stringstream ss(l);
-    for (std::string c; std::getline(ss, c, ',');) {
-      c.erase(0, c.find_first_not_of(" \t\r"));
-      c.erase(c.find_last_not_of(" \t\r") + 1);
-      out.push_back(c);
-    }
-    return out;
-  };
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.empty() || line[0] == '#') continue;
-    const std::vector<std::string> c = cells(line);
-    if (modes.empty()) {
-      // Header.
-      if (c.size() < 6 || (c.size() - 3) % 3 != 0 || c[0] != "x" || c[1] != "y" || c[2] != "z")
-        throw InputError("expected the header x,y,z,NAME_ux,NAME_uy,NAME_uz,..., found '" + line + "'", {source, number});
-      for (size_t k = 3; k < c.size(); k += 3) {
-        const std::string name = c[k].size() > 3 ? c[k].substr(0, c[k].size() - 3) : "";
-        if (name.empty() || c[k] != name + "_ux" || c[k + 1] != name + "_uy" || c[k + 2] != name + "_uz")
-          throw InputError("expected columns NAME_ux,NAME_uy,NAME_uz, found '" + c[k] + "," + c[k + 1] + "," + c[k + 2] + "'", {source, number});
-        modes.push_back({name, {}, {}});
-      }
-      continue;
-    }
-    if (c.size() != 3 + 3 * modes.size())
-      throw InputError("expected " + std::to_string(3 + 3 * modes.size()) + " numbers, found " + std::to_string(c.size()), {source, number});
-    std::vector<Real> v;
-    for (const std::string& x : c) {
-      size_t used = 0;
-      Real value = 0;
-      try {
-        value = std::stod(x, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != x.size() || x.empty() || !std::isfinite(value)) throw InputError("expected a number, found '" + x + "'", {source, number});
-      v.push_back(value);
-    }
-    for (size_t k = 0; k < modes.size(); ++k) {
-      modes[k].points.emplace_back(v[0], v[1], v[2]);
-      modes[k].displacement.emplace_back(v[3 + 3 * k], v[4 + 3 * k], v[5 + 3 * k]);
-    }
-  }
-  if (modes.empty() || modes[0].points.empty()) throw InputError("no mode shapes found (a header and one row per panel centroid)", {source});
-  return modes;
-}
-
 double bem_memory_estimate(long long n, int subproblems) {
   // Per sub-problem: the Rankine source and dipole matrices (real), the per-frequency source and
   // system matrices (complex; the LU overwrites the system matrix): 48 bytes per entry.

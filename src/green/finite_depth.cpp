@@ -35,24 +35,22 @@ namespace {
 struct Integrand {
   Real value, d_dz, d_dzeta;
 };
+Real dd(Real k, Real nu, Real h) { return (k - nu) - (k + nu) * std::exp(-2 * k * h); }
+Real dd_prime(Real k, Real nu, Real h) { return 1 - std::exp(-2 * k * h) + 2 * h * (k + nu) * std::exp(-2 * k * h); }
+
 struct Depth {
   Real z, zeta, nu, h;
-  Integrand finite(Real k, bool with_surface_term = true) const {
+  // (k + nu) T / denominator with T's four exponentials, and the z, zeta derivatives.
+  Integrand over(Real k, Real denominator) const {
     const Real V = z + zeta;
-    const Real a = with_surface_term ? std::exp(k * V) : 0.0, b = std::exp(k * (z - zeta - 2 * h)),
-               c = std::exp(k * (zeta - z - 2 * h)), d = std::exp(-k * (V + 4 * h));
-    const Real f = (k + nu) / ((k - nu) - (k + nu) * std::exp(-2 * k * h));
+    const Real a = std::exp(k * V), b = std::exp(k * (z - zeta - 2 * h)), c = std::exp(k * (zeta - z - 2 * h)),
+               d = std::exp(-k * (V + 4 * h));
+    const Real f = (k + nu) / denominator;
     return {f * (a + b + c + d), f * k * (a + b - c - d), f * k * (a - b + c - d)};
   }
-  Real dd_prime(Real k) const { return 1 - std::exp(-2 * k * h) + 2 * h * (k + nu) * std::exp(-2 * k * h); }
-  // Residue of (k + nu) T / Dd at k0, and its z, zeta derivatives.
-  Integrand residue(Real k0) const {
-    const Real V = z + zeta;
-    const Real a = std::exp(k0 * V), b = std::exp(k0 * (z - zeta - 2 * h)), c = std::exp(k0 * (zeta - z - 2 * h)),
-               d = std::exp(-k0 * (V + 4 * h));
-    const Real f = (k0 + nu) / dd_prime(k0);
-    return {f * (a + b + c + d), f * k0 * (a + b - c - d), f * k0 * (a - b + c - d)};
-  }
+  Integrand finite(Real k) const { return over(k, dd(k, nu, h)); }
+  // Residue of (k + nu) T / Dd at k0.
+  Integrand residue(Real k0) const { return over(k0, dd_prime(k0, nu, h)); }
 };
 
 // 1/r1 (free-surface image) and 1/r2 (sea-bed image) with their derivatives in R, z, zeta.
@@ -203,9 +201,6 @@ Part integrate_part(Real R, Real nu, Real k0, Real slow, Real fast, const Integr
   out.d_dx = Complex(s_x, -pi * (res_x * j0k + deep_x * j0n));
   return out;
 }
-
-Real dd(Real k, Real nu, Real h) { return (k - nu) - (k + nu) * std::exp(-2 * k * h); }
-Real dd_prime(Real k, Real nu, Real h) { return 1 - std::exp(-2 * k * h) + 2 * h * (k + nu) * std::exp(-2 * k * h); }
 
 Part surface_part(Real R, Real V, Real nu, Real h, Real k0) {
   auto g = [&](Real k) {
