@@ -64,6 +64,10 @@ void add_generate(CLI::App* mesh) {
   sphere->add_option("--centre-z", sphere_p->centre_z, "z of the centre, m (0: hemisphere; <= -radius: submerged)")
       ->capture_default_str();
   sphere->add_flag("--lid", sphere_p->lid, "Add interior free-surface (lid) panels");
+  sphere->add_option("--waterline-grading", sphere_p->waterline_grading,
+                     "Rings closer towards the waterline: 0 even in polar angle, 1 cosine spacing")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   add_common(sphere, *sphere_o);
   sphere->callback([=] { write_generated(generate_sphere(*sphere_p, density_of(*sphere_o)), *sphere_o); });
 

@@ -74,8 +74,9 @@ Mesh sphere_with_size(const SphereParameters& p, Real h) {
   const Real theta_max = submerged ? pi : std::acos(p.centre_z / R);
   const int n = std::max(2, static_cast<int>(std::lround(R * theta_max / h)));
   std::vector<Ring> rings;
+  const Real a = submerged ? 0.0 : p.waterline_grading;
   for (int i = 0; i <= n; ++i) {
-    const Real th = theta_max * i / n;
+    const Real t = static_cast<Real>(i) / n, th = theta_max * ((1 - a) * t + a * std::sin(pi * t / 2));
     const Real r = (i == 0 || (submerged && i == n)) ? 0.0 : R * std::sin(th);
     rings.push_back(quadrant_ring(submerged || i < n ? p.centre_z - R * std::cos(th) : 0.0, r, h));
   }
@@ -127,6 +128,8 @@ Mesh box_with_size(const BoxParameters& p, Real h) {
 
 Mesh generate_sphere(const SphereParameters& p, const MeshDensity& density) {
   detail::require_positive(p.radius, "sphere radius");
+  if (!(p.waterline_grading >= 0 && p.waterline_grading <= 1))
+    throw InputError("sphere waterline grading must be between 0 and 1, found " + std::to_string(p.waterline_grading));
   if (!std::isfinite(p.centre_z) || p.centre_z >= p.radius)
     throw InputError("sphere centre z must be below +radius (some of the sphere immersed), found " +
                      std::to_string(p.centre_z));

@@ -33,8 +33,9 @@ struct NonDimensional {
   Real a33, b33, a11, b11, x3, x3_haskind, x1;
 };
 
-NonDimensional solve_hemisphere(int panels, Real ka, FrequencyResult* full = nullptr) {
+NonDimensional solve_hemisphere(int panels, Real ka, FrequencyResult* full = nullptr, Real waterline_grading = 0) {
   SphereParameters p;  // radius 1, floating
+  p.waterline_grading = waterline_grading;
   MeshDensity d;
   d.target_panels = panels;
   const Mesh m = generate_sphere(p, d);
@@ -102,25 +103,23 @@ TEST(Hemisphere, AddedMassAndDampingAreSymmetric) {
 }
 
 TEST(Hemisphere, AgreesWithHulmeFromLongToShortWaves) {
-  // 0.1 <= ka <= 3 at 2500 panels (quarter mesh by symmetry, lid on): added mass and damping
-  // within 1 %. Two exceptions, each with its reason:
-  //  - b11 at ka = 0.1 and 0.2 has only 1-2 digits in the table (0.0010, 0.0082); our pressure
-  //    damping, far-field damping, diffraction force and Haskind force all give 0.00109 and 0.00812
-  //    (and the long-wave limit X1 = (V + A11(0)) omega^2 / (g a^2) = pi ka, b11 = 3 ka X1^2 / 8 pi,
-  //    gives 0.0012 at ka = 0.1 before the depth attenuation): checked against them in BemEnergy;
-  //  - b33 at ka = 3 is small (0.0452) and converges like 1/N: 1.9 % high at 1568 panels, 1.3 % at
-  //    2500, 0.8 % at 3892: checked at 3892.
+  // 0.1 <= ka <= 3 at 2500 panels (quarter mesh by symmetry, lid on), rings closing in on the
+  // waterline (grading 0.75): added mass and damping within 1 %. In short waves the error sits at
+  // the waterline, where the lid meets the body: b33 at ka = 3 (0.0452) is 1.2 % high on evenly
+  // spaced rings at 2500 panels (0.6 % without the lid), 0.4 % with the grading.
+  // One exception, with its reason: b11 at ka = 0.1 and 0.2 has only 1-2 digits in the table
+  // (0.0010, 0.0082); our pressure damping, far-field damping, diffraction force and Haskind force
+  // all give 0.00109 and 0.00812 (and the long-wave limit X1 = (V + A11(0)) omega^2 / (g a^2) = pi ka,
+  // b11 = 3 ka X1^2 / 8 pi, gives 0.0012 at ka = 0.1 before the depth attenuation): checked against
+  // them in BemEnergy.
   const auto heave = hulme("hulme1982_hemisphere_heave.csv"), surge = hulme("hulme1982_hemisphere_surge.csv");
   for (Real ka : {0.1, 0.2, 0.5, 1.4, 2.5, 3.0}) {
-    const NonDimensional r = solve_hemisphere(2500, ka);
+    const NonDimensional r = solve_hemisphere(2500, ka, nullptr, 0.75);
     EXPECT_NEAR(r.a33 / heave.at(ka)[1], 1.0, 0.01) << "ka " << ka;
-    if (ka < 3) {
-      EXPECT_NEAR(r.b33 / heave.at(ka)[2], 1.0, 0.01) << "ka " << ka;
-    }
+    EXPECT_NEAR(r.b33 / heave.at(ka)[2], 1.0, 0.01) << "ka " << ka;
     EXPECT_NEAR(r.a11 / surge.at(ka)[1], 1.0, 0.01) << "ka " << ka;
     if (ka > 0.2) {
       EXPECT_NEAR(r.b11 / surge.at(ka)[2], 1.0, 0.01) << "ka " << ka;
     }
   }
-  EXPECT_NEAR(solve_hemisphere(3892, 3.0).b33 / heave.at(3.0)[2], 1.0, 0.01);
 }

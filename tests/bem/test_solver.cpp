@@ -9,6 +9,7 @@
 
 #include "seaload/bem/solver.hpp"
 #include "seaload/core/errors.hpp"
+#include "seaload/core/numerics.hpp"
 #include "seaload/mesh/generators.hpp"
 #include "seaload/mesh/operations.hpp"
 #include "test_util.hpp"
@@ -233,6 +234,15 @@ TEST(BemFiniteDepth, DeepWaterAtTenRadiiAndShallowWaterDiffers) {
   EXPECT_GT(std::abs(s.radiation_damping(2, 2) / r.radiation_damping(2, 2) - 1), 0.2);
   EXPECT_NEAR(std::abs(s.excitation[0][2]) / std::abs(s.haskind[0][2]), 1.0, 0.01);
   EXPECT_NEAR(std::abs(s.excitation[0][0]) / std::abs(s.haskind[0][0]), 1.0, 0.01);
+  // Energy: the damping of the radiation problem equals the power the diffraction problem's
+  // exciting force implies, B_jj = k0 / (8 pi rho g c_g) Int |X_j(beta)|^2 d beta (Newman 1962) with
+  // the finite-depth group velocity c_g = omega / (2 k0) (1 + 2 k0 h / sinh 2 k0 h); for the
+  // hemisphere X3 does not depend on beta and X1 goes as cos beta.
+  const Real k0 = wavenumber(w, default_gravity, two.water_depth), kh2 = 2 * k0 * two.water_depth;
+  const Real group_velocity = w / (2 * k0) * (1 + kh2 / std::sinh(kh2));
+  const Real energy = k0 / (8 * pi * two.water_density * default_gravity * group_velocity);
+  EXPECT_NEAR(energy * 2 * pi * std::norm(s.excitation[0][2]) / s.radiation_damping(2, 2), 1.0, 0.01);
+  EXPECT_NEAR(energy * pi * std::norm(s.excitation[0][0]) / s.radiation_damping(0, 0), 1.0, 0.01);
   EXPECT_THROW(c.far_field_damping(s), InputError);
 }
 

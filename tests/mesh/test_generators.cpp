@@ -135,6 +135,27 @@ TEST(Generators, PanelCountTargetAndSymmetry) {
   test::expect_input_error([&] { generate_box({1.0, 1.0, -1.0, false}, d); }, {"box draft", "positive", "-1"});
 }
 
+TEST(Generators, WaterlineGradingClosesTheRingsInOnTheWaterline) {
+  MeshDensity d;
+  d.target_panels = 1200;
+  SphereParameters s;
+  s.waterline_grading = 0.75;
+  const Mesh m = generate_sphere(s, d);
+  EXPECT_NEAR(static_cast<int>(m.faces.size()), 1200, 150);
+  EXPECT_TRUE(open_edges(m).empty());
+  // The shallowest ring of vertices below the waterline lies closer to it than the even spacing
+  // (the polar step pi/2 n) puts it.
+  auto shallowest = [](const Mesh& mesh) {
+    Real z = -1;
+    for (const Vec3& v : mesh.vertices)
+      if (v.z() < -1e-12) z = std::max(z, v.z());
+    return z;
+  };
+  EXPECT_GT(shallowest(m), 0.5 * shallowest(generate_sphere({}, d)));
+  s.waterline_grading = 1.5;
+  test::expect_input_error([&] { generate_sphere(s, d); }, {"waterline grading", "between 0 and 1", "1.5"});
+}
+
 TEST(Generators, LidCoversTheWaterplane) {
   MeshDensity d;
   d.panel_size = 0.1;

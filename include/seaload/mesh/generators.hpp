@@ -18,6 +18,10 @@ struct SphereParameters {
   Real radius = 1.0;     // m
   Real centre_z = 0.0;   // m; 0 = floating hemisphere, <= -radius = fully submerged
   bool lid = false;      // add interior free-surface panels
+  // Floating sphere: 0 spaces the rings evenly in polar angle; a in (0, 1] blends in cosine
+  // spacing, theta = theta_w [(1 - a) t + a sin(pi t / 2)], rings closing in on the waterline,
+  // where the potential varies fastest in short waves (and the lid meets the body).
+  Real waterline_grading = 0.0;
 };
 
 struct CylinderParameters {  // vertical truncated circular cylinder
