@@ -2,12 +2,22 @@
 // (turned round and conjugated back when met at negative encounter frequency), and the solve of
 // the equations of motion over a grid of them with drag and fins.
 #pragma once
+#include <memory>
 #include <vector>
 
 #include "seaload/bem/solver.hpp"
 #include "seaload/response/motions.hpp"
 
 namespace seaload::detail {
+
+// The zero-speed panel potentials of one case as solved at its frequency (the database's panel
+// order), for the pressures of sectional loads; empty when the database has no panels.
+struct CasePotentials {
+  std::shared_ptr<const Eigen::MatrixXcd> radiation;  // panels x dofs, per unit velocity
+  Eigen::VectorXcd incident, diffraction;             // panels: the incident wave's panel mean, the scattered wave
+  Eigen::MatrixXcd incident_moment;                   // panels x 3: Int phi_incident (x - c) dA
+  bool empty() const { return !radiation; }
+};
 
 struct MotionCase {
   Real w = 0;                  // the frequency solved at, > 0
@@ -16,18 +26,36 @@ struct MotionCase {
   bool conjugated = false;
   Eigen::MatrixXd added_mass, damping;  // at speed
   Eigen::VectorXcd excitation;          // at speed
+  CasePotentials potentials;
 };
 
 struct Environment {
   Real speed = 0, water_density = 0, gravity = 0, water_depth = 0;
 };
 
+// The cases of a MotionRaos as solved (its `solved` member).
+struct SolvedCases {
+  std::vector<std::vector<MotionCase>> cases;  // [frequency][wave direction]
+  Environment environment;
+};
+
+// The force of mode j on mode k at speed U per unit displacement, from Z = -A0 + i B0 / w of the
+// zero-speed potentials at w (see forward_speed.hpp): -w^2 Z + i w U (Z T^T - T Z) - U^2 T Z T^T.
+Eigen::MatrixXcd radiation_force_at_speed(const Eigen::MatrixXcd& z, Real w, Real speed);
+
+// (e, (p - r) x e): the generalised direction of a force along e at p.
+Eigen::VectorXd generalised_direction(const Vec3& p, const Vec3& e, const Vec3& r, long dofs);
+
+// c = 1/2 rho U S C_La K_W(B): the fin's lift per unit of vertical flow velocity.
+Real fin_coefficient(const Fin& fin, Real speed, Real water_density);
+
 // Orbital velocity of the wave (as solved) at p: the gradient of its potential
 // (incident_wave_potential).
 Eigen::Vector3cd orbital_velocity(const IncidentWave& wave, const Vec3& p, Real gravity, Real water_depth);
 
-// Fills out.motion (and the drag diagnostics) from cases[f][h]; out's grid fields are the caller's.
-void solve_motion_cases(const std::vector<std::vector<MotionCase>>& cases, const MotionModel& model, const Environment& env,
+// Fills out.motion (and the drag diagnostics) from cases[f][h] and keeps the cases in out.solved;
+// out's grid fields are the caller's.
+void solve_motion_cases(std::vector<std::vector<MotionCase>> cases, const MotionModel& model, const Environment& env,
                         MotionRaos& out);
 
 }  // namespace seaload::detail

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <map>
+#include <memory>
 
 #include "seaload/core/errors.hpp"
 #include "seaload/core/numerics.hpp"
@@ -36,12 +37,19 @@ Encounter encounter(Real omega0, Real heading, Real speed, Real gravity, Real de
   return e;
 }
 
+namespace detail {
+
+Eigen::MatrixXcd radiation_force_at_speed(const Eigen::MatrixXcd& z, Real w, Real U) {
+  const Eigen::MatrixXcd t = m_terms(z.rows()).cast<Complex>();
+  return -w * w * z + Complex(0, w * U) * (z * t.transpose() - t * z) - U * U * (t * z * t.transpose());
+}
+
+}  // namespace detail
+
 void forward_speed_radiation(const Eigen::MatrixXd& a0, const Eigen::MatrixXd& b0, Real w, Real U, Eigen::MatrixXd& a,
                              Eigen::MatrixXd& b) {
-  const Eigen::MatrixXd t = m_terms(a0.rows());
   const Eigen::MatrixXcd z = (-a0).cast<Complex>() + Complex(0, 1 / w) * b0.cast<Complex>();
-  const Eigen::MatrixXcd tc = t.cast<Complex>();
-  const Eigen::MatrixXcd f = -w * w * z + Complex(0, w * U) * (z * tc.transpose() - tc * z) - U * U * (tc * z * tc.transpose());
+  const Eigen::MatrixXcd f = detail::radiation_force_at_speed(z, w, U);
   // F = w^2 A - i w B per unit displacement.
   a = f.real() / (w * w);
   b = -f.imag() / w;
@@ -82,15 +90,19 @@ MotionRaos solve_motions_at_speed(const BemSolver& solver, const std::vector<Rea
     const FrequencyResult r = solver.solve(w, waves);
     Eigen::MatrixXd a, b;
     forward_speed_radiation(r.added_mass, r.radiation_damping, w, U, a, b);
+    const auto radiation = std::make_shared<const Eigen::MatrixXcd>(r.radiation_potential);
     for (size_t k = 0; k < members.size(); ++k) {
       const auto [f, h] = members[k];
       const Encounter& e = met[f][h];
-      cases[f][h] = {w, e.omega_e, e.wave, e.conjugated, a, b, r.froude_krylov[k] + forward_speed_diffraction(r.diffraction[k], w, U)};
+      const detail::CasePotentials potentials{radiation, r.incident_potential.col(k), r.diffraction_potential.col(k),
+                                              r.incident_moment.middleCols(3 * k, 3)};
+      cases[f][h] = {w, e.omega_e, e.wave, e.conjugated, a, b, r.froude_krylov[k] + forward_speed_diffraction(r.diffraction[k], w, U),
+                     potentials};
       out.encounter_frequency[f][h] = e.omega_e;
     }
   }
   progress.finish();
-  detail::solve_motion_cases(cases, model, {U, o.water_density, o.gravity, o.water_depth}, out);
+  detail::solve_motion_cases(std::move(cases), model, {U, o.water_density, o.gravity, o.water_depth}, out);
   return out;
 }
 

@@ -2,6 +2,7 @@
 #include "seaload/response/motions.hpp"
 
 #include <cmath>
+#include <memory>
 
 #include "seaload/core/errors.hpp"
 #include "seaload/core/numerics.hpp"
@@ -43,13 +44,20 @@ MotionRaos solve_motions(const HydroDatabase& db, const MotionModel& model) {
   out.dofs = db.dofs;
   out.reference_point = db.rotation_center;
   std::vector<std::vector<detail::MotionCase>> cases(db.omega.size());
+  const PanelPotentials& pp = db.panels;
   for (size_t f = 0; f < db.omega.size(); ++f) {
     const Real w = db.omega[f], k = wavenumber(w, db.gravity, db.water_depth);
     const Eigen::MatrixXcd force = db.excitation(f);
-    for (size_t h = 0; h < db.wave_direction.size(); ++h)
-      cases[f].push_back({w, w, {k, db.wave_direction[h], w}, false, db.added_mass[f], db.radiation_damping[f], force.row(h).transpose()});
+    const auto radiation = pp.empty() ? nullptr : std::make_shared<const Eigen::MatrixXcd>(pp.radiation[f]);
+    for (size_t h = 0; h < db.wave_direction.size(); ++h) {
+      detail::CasePotentials potentials;
+      if (radiation)
+        potentials = {radiation, pp.incident[f].col(h), pp.diffraction[f].col(h), pp.incident_moment[f].middleCols(3 * h, 3)};
+      cases[f].push_back({w, w, {k, db.wave_direction[h], w}, false, db.added_mass[f], db.radiation_damping[f],
+                          force.row(h).transpose(), potentials});
+    }
   }
-  detail::solve_motion_cases(cases, model, {0.0, db.water_density, db.gravity, db.water_depth}, out);
+  detail::solve_motion_cases(std::move(cases), model, {0.0, db.water_density, db.gravity, db.water_depth}, out);
   return out;
 }
 

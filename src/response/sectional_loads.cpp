@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "seaload/core/errors.hpp"
+#include "seaload/response/forward_speed.hpp"
+#include "response/cases.hpp"
 
 namespace seaload {
 
@@ -76,75 +78,95 @@ Eigen::Matrix<Complex, 6, 1> about(const Eigen::Matrix<Complex, 6, 1>& load, con
 
 }  // namespace
 
-std::vector<Eigen::MatrixXcd> sectional_loads(const HydroDatabase& db, const MotionRaos& motions,
-                                              const std::vector<MassItem>& mass_items, const Cut& cut,
-                                              const std::vector<DragStrip>& drag) {
+std::vector<Eigen::MatrixXcd> sectional_loads(const HydroDatabase& db, const MotionRaos& motions, const MotionModel& model,
+                                              const std::vector<MassItem>& mass_items, const Cut& cut) {
   require_panels(db);
-  if (!drag.empty() && motions.drag_damping.size() != db.omega.size())
-    throw InputError("sectional loads with drag need the motions solved with those drag strips");
   if (db.dofs.size() != 6)
     throw InputError("sectional loads with generalised modes are not available yet (the database has " +
                      std::to_string(db.dofs.size()) + " dofs)");
+  const detail::SolvedCases* solved = motions.solved.get();
+  if (!solved || solved->cases.size() != db.omega.size() || solved->cases.front().front().potentials.empty() ||
+      solved->cases.front().front().potentials.radiation->rows() != static_cast<long>(db.panels.area.size()))
+    throw InputError("sectional loads need motions solved with this database's panel potentials");
+  if (!model.drag.empty() && motions.drag_damping.size() != db.omega.size())
+    throw InputError("sectional loads with drag need the motions solved with those drag strips");
   const PanelPotentials& pp = db.panels;
   const std::vector<size_t> panels = panels_of(pp, cut);
   const MassProperties mass = part_mass(items_of(mass_items, cut));
   const Vec3 r = db.rotation_center;
-  const Real rho = db.water_density;
-  const Mat6 inertia = mass.mass > 0 ? rigid_body_mass_matrix(mass, r) : Mat6::Zero();
-  const Mat6 restoring = part_restoring(pp, panels, mass, r, rho, db.gravity);
+  const Real rho = db.water_density, g = db.gravity, depth = db.water_depth, U = solved->environment.speed;
+  const Eigen::MatrixXcd inertia = (mass.mass > 0 ? rigid_body_mass_matrix(mass, r) : Mat6::Zero()).cast<Complex>();
+  const Eigen::MatrixXcd restoring = part_restoring(pp, panels, mass, r, rho, g).cast<Complex>();
   // W: generalised normals times areas of the part's panels, 6 x panels; F_pressure = -W p.
-  Eigen::MatrixXd W(6, panels.size());
+  Eigen::MatrixXcd W(6, panels.size());
   for (size_t c = 0; c < panels.size(); ++c) {
     const size_t i = panels[c];
-    W.block<3, 1>(0, c) = pp.area[i] * pp.normal[i];
-    W.block<3, 1>(3, c) = pp.area[i] * (pp.centroid[i] - r).cross(pp.normal[i]);
+    W.block<3, 1>(0, c) = (pp.area[i] * pp.normal[i]).cast<Complex>();
+    W.block<3, 1>(3, c) = (pp.area[i] * (pp.centroid[i] - r).cross(pp.normal[i])).cast<Complex>();
   }
-  // A strip centred on the cut's plane (a monohull's section at y = 0) is shared half and half.
-  std::vector<Real> share;
-  for (const DragStrip& s : drag) {
-    const Real distance = (s.position - cut.plane.point).dot(cut.plane.normal);
-    share.push_back(!inside_all(cut.bounds, s.position)                   ? 0
-                    : std::abs(distance) < 1e-9 * (1 + s.position.norm()) ? 0.5
-                    : distance > 0                                        ? 1
-                                                                          : 0);
+  // Share of a point force in the part: a strip or fin centred on the cut's plane (a monohull's
+  // section at y = 0) is shared half and half.
+  auto share = [&](const Vec3& x) {
+    const Real distance = (x - cut.plane.point).dot(cut.plane.normal);
+    return !inside_all(cut.bounds, x) ? 0.0 : std::abs(distance) < 1e-9 * (1 + x.norm()) ? 0.5 : distance > 0 ? 1.0 : 0.0;
+  };
+  std::vector<Real> strip_share, fin_share, fin_c;
+  std::vector<Eigen::VectorXd> strip_n, fin_n;
+  for (const DragStrip& s : model.drag) {
+    strip_share.push_back(share(s.position));
+    strip_n.push_back(detail::generalised_direction(s.position, s.direction, r, 6));
+  }
+  for (const Fin& f : model.fins) {
+    fin_share.push_back(share(f.position));
+    fin_c.push_back(detail::fin_coefficient(f, U, rho));
+    fin_n.push_back(detail::generalised_direction(f.position, Vec3::UnitZ(), r, 6));
   }
   std::vector<Eigen::MatrixXcd> out;
   for (size_t f = 0; f < db.omega.size(); ++f) {
-    const Real w = db.omega[f];
-    Eigen::MatrixXcd radiation(panels.size(), 6), waves(panels.size(), db.wave_direction.size());
-    for (size_t c = 0; c < panels.size(); ++c) {
-      radiation.row(c) = pp.radiation[f].row(panels[c]);
-      waves.row(c) = pp.incident[f].row(panels[c]) + pp.diffraction[f].row(panels[c]);
-    }
-    const Eigen::MatrixXcd& xi = motions.motion.at(f);  // directions x 6
-    Eigen::MatrixXcd loads(xi.rows(), 6);
-    // The strips' velocities relative to the wave, per direction (rows) and strip (columns).
-    Eigen::MatrixXcd relative(xi.rows(), drag.size());
-    for (size_t k = 0; k < drag.size(); ++k) {
-      if (share[k] == 0) continue;
-      const DragStrip& s = drag[k];
-      relative.col(k) = Complex(0, w) * (point_displacement(motions, f, s.position) * s.direction) -
-                        incident_velocity(motions, f, s.position, db.gravity, db.water_depth) * s.direction;
-    }
-    for (long h = 0; h < xi.rows(); ++h) {
-      const Eigen::VectorXcd x = xi.row(h).transpose();
-      const Eigen::VectorXcd pressure = Complex(0, -w * rho) * waves.col(h) + (w * w * rho) * (radiation * x);
-      Eigen::Matrix<Complex, 6, 1> load = -w * w * (inertia.cast<Complex>() * x) + W.cast<Complex>() * pressure +
-                                          restoring.cast<Complex>() * x;
-      // The incident wave's pressure varies over each panel: its moment about the centroid.
-      for (size_t i : panels)
-        load.tail<3>() += Complex(0, -w * rho) * complex_cross(pp.incident_moment[f].block<1, 3>(i, 3 * h).transpose(),
-                                                               pp.normal[i].cast<Complex>());
-      // Drag of the part's strips, -b_s (i omega u_s - v_wave,s) . e_s along e_s at p_s.
-      for (size_t k = 0; k < drag.size(); ++k) {
-        if (share[k] == 0) continue;
-        const DragStrip& s = drag[k];
-        const Eigen::Vector3cd e = s.direction.cast<Complex>();
-        const Eigen::Vector3cd force = -share[k] * motions.drag_damping[f](h, k) * relative(h, k) * e;
-        load.head<3>() -= force;  // the cut carries minus the external forces
-        load.tail<3>() -= complex_cross((s.position - r).cast<Complex>(), force);
+    Eigen::MatrixXcd loads(db.wave_direction.size(), 6);
+    for (size_t h = 0; h < db.wave_direction.size(); ++h) {
+      // Everything in the frame of the problem solved (frequency w > 0), conjugated back at the end.
+      const detail::MotionCase& c = solved->cases[f][h];
+      const detail::CasePotentials& p = c.potentials;
+      const Real w = c.w, w0 = c.wave.omega0;
+      const Eigen::VectorXcd final_xi = motions.motion[f].row(h).transpose();
+      const Eigen::VectorXcd x = c.conjugated ? Eigen::VectorXcd(final_xi.conjugate()) : final_xi;
+      Eigen::MatrixXcd radiation(panels.size(), 6);
+      Eigen::VectorXcd incident(panels.size()), scattered(panels.size());
+      for (size_t k = 0; k < panels.size(); ++k) {
+        radiation.row(k) = p.radiation->row(panels[k]);
+        incident[k] = p.incident[panels[k]];
+        scattered[k] = p.diffraction[panels[k]];
       }
-      loads.row(h) = about(load, r, cut.plane.point).transpose();
+      // The part's radiation force per unit displacement, Z_P = rho W phi at zero speed, with the
+      // m-terms and Tuck's theorem applied to the part's panels as to the whole body's.
+      const Eigen::MatrixXcd radiation_force = detail::radiation_force_at_speed(rho * (W * radiation), w, U);
+      // Diffraction (pressure -i w rho phi_D) and Froude-Krylov (-i omega0 rho phi_I, its moment
+      // over each panel included).
+      Eigen::Matrix<Complex, 6, 1> froude_krylov = Complex(0, w0 * rho) * (W * incident);
+      for (size_t i : panels)
+        froude_krylov.tail<3>() += Complex(0, w0 * rho) * complex_cross(p.incident_moment.row(i).transpose(), pp.normal[i].cast<Complex>());
+      const Eigen::VectorXcd diffraction = forward_speed_diffraction(Complex(0, w * rho) * (W * scattered), w, U);
+      // External forces on the part; the cut carries the part's inertia minus them.
+      Eigen::Matrix<Complex, 6, 1> external = radiation_force * x + diffraction + froude_krylov - restoring * x;
+      const Complex iw(0, w);
+      // Linearized drag of the part's strips, -b_s (i w u_s - v_wave,s) along the strip.
+      for (size_t k = 0; k < model.drag.size(); ++k) {
+        if (strip_share[k] == 0) continue;
+        const DragStrip& s = model.drag[k];
+        const Complex wave = s.direction.cast<Complex>().dot(detail::orbital_velocity(c.wave, s.position, g, depth));
+        const Complex relative = iw * strip_n[k].cast<Complex>().dot(x) - wave;  // dot conjugates its real left side: no effect
+        external -= strip_share[k] * motions.drag_damping[f](h, k) * relative * strip_n[k].cast<Complex>();
+      }
+      // Fin lift c (w_wave - i w u_z - U theta_5) upward at the fin.
+      for (size_t k = 0; k < model.fins.size(); ++k) {
+        if (fin_share[k] == 0) continue;
+        const Complex wave = detail::orbital_velocity(c.wave, model.fins[k].position, g, depth)[2];
+        const Complex lift = fin_c[k] * (wave - iw * fin_n[k].cast<Complex>().dot(x) - U * x[4]);
+        external += fin_share[k] * lift * fin_n[k].cast<Complex>();
+      }
+      const Eigen::Matrix<Complex, 6, 1> load = about(-w * w * (inertia * x) - external, r, cut.plane.point);
+      loads.row(h) = (c.conjugated ? Eigen::Matrix<Complex, 6, 1>(load.conjugate()) : load).transpose();
     }
     out.push_back(loads);
   }

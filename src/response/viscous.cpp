@@ -64,28 +64,29 @@ Real wing_body_interference(const Fin& f) {
   return 2 / pi * ((1 + std::pow(t, 4)) * (0.5 * std::atan(0.5 * u) + pi / 4) - t * t * (u + 2 * std::atan(t))) / ((1 - t) * (1 - t));
 }
 
-namespace {
+namespace detail {
 
-// (e, (p - r) x e): the generalised direction of a force along e at p.
-Eigen::VectorXd generalised(const Vec3& p, const Vec3& e, const Vec3& r, long dofs) {
+Eigen::VectorXd generalised_direction(const Vec3& p, const Vec3& e, const Vec3& r, long dofs) {
   Eigen::VectorXd n = Eigen::VectorXd::Zero(dofs);
   n.head<3>() = e;
   n.segment<3>(3) = (p - r).cross(e);
   return n;
 }
 
-// c = 1/2 rho U S C_La K_W(B): the fin's lift per unit of vertical flow velocity.
 Real fin_coefficient(const Fin& f, Real speed, Real rho) {
   return 0.5 * rho * speed * f.area * fin_lift_slope(f) * wing_body_interference(f);
 }
 
-}  // namespace
+}  // namespace detail
+
+using detail::fin_coefficient;
+using detail::generalised_direction;
 
 FinTerms fin_terms(const std::vector<Fin>& fins, Real speed, Real rho, const Vec3& r, long dofs) {
   FinTerms t{Eigen::MatrixXd::Zero(dofs, dofs), Eigen::MatrixXd::Zero(dofs, dofs)};
   for (const Fin& f : fins) {
     const Real c = fin_coefficient(f, speed, rho);
-    const Eigen::VectorXd n = generalised(f.position, Vec3::UnitZ(), r, dofs);
+    const Eigen::VectorXd n = generalised_direction(f.position, Vec3::UnitZ(), r, dofs);
     t.damping += c * n * n.transpose();
     t.stiffness.col(4) += c * speed * n;  // the flow's angle -theta_5 at the fin
   }
@@ -112,18 +113,20 @@ struct Prepared {
 
 }  // namespace
 
-void solve_motion_cases(const std::vector<std::vector<MotionCase>>& cases, const MotionModel& model, const Environment& env,
-                        MotionRaos& out) {
+namespace {
+
+void solve_cases(const std::vector<std::vector<MotionCase>>& cases, const MotionModel& model, const Environment& env,
+                 MotionRaos& out) {
   const size_t F = cases.size(), H = F ? cases[0].size() : 0, S = model.drag.size();
   const long D = model.mass.rows();
   const Vec3 r = out.reference_point;
   const Eigen::MatrixXd extra = model.damping.size() ? model.damping : Eigen::MatrixXd::Zero(D, D);
   std::vector<Eigen::VectorXd> strip_n;
-  for (const DragStrip& s : model.drag) strip_n.push_back(generalised(s.position, s.direction, r, D));
+  for (const DragStrip& s : model.drag) strip_n.push_back(generalised_direction(s.position, s.direction, r, D));
   const FinTerms fin = fin_terms(model.fins, env.speed, env.water_density, r, D);
   const Eigen::MatrixXd &fin_damping = fin.damping, &fin_stiffness = fin.stiffness;
   std::vector<std::pair<Real, Eigen::VectorXd>> fins;  // c and N of each fin, for its excitation c w_wave N
-  for (const Fin& f : model.fins) fins.push_back({fin_coefficient(f, env.speed, env.water_density), generalised(f.position, Vec3::UnitZ(), r, D)});
+  for (const Fin& f : model.fins) fins.push_back({fin_coefficient(f, env.speed, env.water_density), generalised_direction(f.position, Vec3::UnitZ(), r, D)});
   std::vector<std::vector<Prepared>> prepared(F, std::vector<Prepared>(H));
   for (size_t f = 0; f < F; ++f)
     for (size_t h = 0; h < H; ++h) {
@@ -220,6 +223,14 @@ void solve_motion_cases(const std::vector<std::vector<MotionCase>>& cases, const
     }
     for (size_t f = 0; f < F; ++f) store(f, h, xi[f], b);
   }
+}
+
+}  // namespace
+
+void solve_motion_cases(std::vector<std::vector<MotionCase>> cases, const MotionModel& model, const Environment& env,
+                        MotionRaos& out) {
+  solve_cases(cases, model, env, out);
+  out.solved = std::make_shared<const SolvedCases>(SolvedCases{std::move(cases), env});
 }
 
 }  // namespace detail

@@ -78,9 +78,9 @@ std::vector<NamedResponse> point_responses(const MotionRaos& m, const ResponsePo
   return out;
 }
 
-std::vector<NamedResponse> cut_responses(const HydroDatabase& db, const MotionRaos& m, const std::vector<MassItem>& items,
-                                         const CutRequest& cut, const std::vector<DragStrip>& drag) {
-  const std::vector<Eigen::MatrixXcd> loads = sectional_loads(db, m, items, cut.cut, drag);
+std::vector<NamedResponse> cut_responses(const HydroDatabase& db, const MotionRaos& m, const MotionModel& model,
+                                         const std::vector<MassItem>& items, const CutRequest& cut) {
+  const std::vector<Eigen::MatrixXcd> loads = sectional_loads(db, m, model, items, cut.cut);
   std::vector<NamedResponse> out;
   for (int c = 0; c < 6; ++c) {
     if (std::find(cut.components.begin(), cut.components.end(), component_names[c]) == cut.components.end()) continue;
@@ -199,8 +199,7 @@ StageOutput run_response_stage(const Study& st, const Mesh& mesh, const HydroDat
     r["drag_iterations"][format_number(speed_kn, 4) + " kn"] = motions.drag_iterations;
     add(motion_responses(motions), speed_kn);
     for (const ResponsePoint& p : rs.points) add(point_responses(motions, p, db.gravity, db.water_depth), speed_kn);
-    if (speed_kn == 0)
-      for (const CutRequest& c : rs.cuts) add(cut_responses(db, motions, st.vessel->mass->items, c, model.drag), speed_kn);
+    for (const CutRequest& c : rs.cuts) add(cut_responses(db, motions, model, st.vessel->mass->items, c), speed_kn);
   }
 
   std::vector<Real> lambda_over_l;
@@ -213,7 +212,7 @@ StageOutput run_response_stage(const Study& st, const Mesh& mesh, const HydroDat
   html << "<h2>Responses</h2>\n<p>Transfer functions per metre of wave amplitude against the wave frequency &omega;<sub>0</sub>, "
           "phases relative to the incident wave at the origin (time factor e<sup>+i&omega;<sub>e</sub>t</sup> at the encounter "
           "frequency; a response lags the wave by -phase). Forward speed by the encounter-frequency method (zero-speed Green "
-          "function at &omega;<sub>e</sub>, m-terms and Tuck's theorem); sectional loads at zero speed only so far. Motions about "
+          "function at &omega;<sub>e</sub>, m-terms and Tuck's theorem, for the whole body and for each cut's part alike). Motions about "
        << html_escape(st.settings["hydrostatics"]["reference_point"].dump()) << " m, sectional loads in body axes on the part "
           "the cut's normal points to. Wavelength &lambda; against the vessel's length L = "
        << format_number(length, 4) << " m. Each table is in the statistics' RAO layout; all of them, complex, in "

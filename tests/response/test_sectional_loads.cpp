@@ -12,6 +12,7 @@
 #include "seaload/core/errors.hpp"
 #include "seaload/hydrostatics/mass.hpp"
 #include "seaload/mesh/generators.hpp"
+#include "seaload/response/forward_speed.hpp"
 #include "seaload/response/sectional_loads.hpp"
 #include "seaload/response/viscous.hpp"
 
@@ -55,11 +56,12 @@ TEST(SectionalLoads, TheTwoSidesOfACutAreEqualAndOpposite) {
   const std::vector<MassItem> items = box_masses(p, h.water_density * h.volume, -0.3);
   const MassProperties mass = combine_mass_items(items);
   const Stability s = compute_stability(h, mass);
-  const MotionRaos motions = solve_motions(db, rigid(s.mass_matrix, s.restoring));
+  const MotionModel model = rigid(s.mass_matrix, s.restoring);
+  const MotionRaos motions = solve_motions(db, model);
   // A transverse cut off the middle (x = 1.1, between mass items) and the centreplane, seen from both sides.
   for (const auto& [point, normal] : {std::pair{Vec3(1.1, 0, 0), Vec3(1, 0, 0)}, std::pair{Vec3(0, 0, 0), Vec3(0, 1, 0)}}) {
-    const auto a = sectional_loads(db, motions, items, {"a", {point, normal}, {}});
-    const auto b = sectional_loads(db, motions, items, {"b", {point, -normal}, {}});
+    const auto a = sectional_loads(db, motions, model, items, {"a", {point, normal}, {}});
+    const auto b = sectional_loads(db, motions, model, items, {"b", {point, -normal}, {}});
     const Real scale = largest(a);
     ASSERT_GT(scale, 0);
     for (size_t f = 0; f < a.size(); ++f) EXPECT_LT((a[f] + b[f]).cwiseAbs().maxCoeff(), 1e-6 * scale) << "frequency " << f;
@@ -70,13 +72,13 @@ TEST(SectionalLoads, TheTwoSidesOfACutAreEqualAndOpposite) {
   viscous.linearization.wave_amplitude = 2.0;
   const MotionRaos damped = solve_motions(db, viscous);
   for (const auto& [point, normal] : {std::pair{Vec3(1.1, 0, 0), Vec3(1, 0, 0)}, std::pair{Vec3(0, 0, 0), Vec3(0, 1, 0)}}) {
-    const auto a = sectional_loads(db, damped, items, {"a", {point, normal}, {}}, viscous.drag);
-    const auto b = sectional_loads(db, damped, items, {"b", {point, -normal}, {}}, viscous.drag);
+    const auto a = sectional_loads(db, damped, viscous, items, {"a", {point, normal}, {}});
+    const auto b = sectional_loads(db, damped, viscous, items, {"b", {point, -normal}, {}});
     const Real scale = largest(a);
     for (size_t f = 0; f < a.size(); ++f) EXPECT_LT((a[f] + b[f]).cwiseAbs().maxCoeff(), 1e-6 * scale) << "with drag, frequency " << f;
   }
   // A cut with nothing on its far side carries no load.
-  const auto none = sectional_loads(db, motions, items, {"beyond the bow", {Vec3(4, 0, 0), Vec3(1, 0, 0)}, {}});
+  const auto none = sectional_loads(db, motions, model, items, {"beyond the bow", {Vec3(4, 0, 0), Vec3(1, 0, 0)}, {}});
   EXPECT_EQ(largest(none), 0);
 }
 
@@ -152,8 +154,9 @@ TEST(SectionalLoads, TwinHullCentreplaneLoadsInHeadSeasFollowTheMirrorSymmetry) 
   // The equations of motion with the restoring the loads assume (the solver's flattened quads are
   // not quite the hydrostatics' triangles: the two restoring matrices differ by ~1e-4 of C55 here).
   const MassProperties mass = combine_mass_items(items);
-  const MotionRaos motions = solve_motions(db, rigid(rigid_body_mass_matrix(mass, db.rotation_center), panel_restoring_matrix(db, mass)));
-  const auto loads = sectional_loads(db, motions, items, {"centreplane", {Vec3(0, 0, 0), Vec3(0, 1, 0)}, {}});
+  const MotionModel model = rigid(rigid_body_mass_matrix(mass, db.rotation_center), panel_restoring_matrix(db, mass));
+  const MotionRaos motions = solve_motions(db, model);
+  const auto loads = sectional_loads(db, motions, model, items, {"centreplane", {Vec3(0, 0, 0), Vec3(0, 1, 0)}, {}});
   for (size_t f = 0; f < loads.size(); ++f) {
     const Real forces = loads[f].leftCols(3).cwiseAbs().maxCoeff(), moments = loads[f].rightCols(3).cwiseAbs().maxCoeff();
     EXPECT_LT(std::abs(loads[f](0, 0)), 1e-6 * forces) << "longitudinal force, omega " << db.omega[f];
@@ -166,11 +169,71 @@ TEST(SectionalLoads, TwinHullCentreplaneLoadsInHeadSeasFollowTheMirrorSymmetry) 
 TEST(SectionalLoads, RefusesWhatItCannotDo) {
   HydroDatabase db;
   MotionRaos m;
-  EXPECT_THROW(sectional_loads(db, m, {}, {"c", {}, {}}), InputError);
+  EXPECT_THROW(sectional_loads(db, m, {}, {}, {"c", {}, {}}), InputError);
   SphereParameters p;
   MeshDensity d;
   d.target_panels = 100;
   const HydroDatabase solved = solve_database(generate_sphere(p, d), {1.0}, {0});
   const std::vector<MassItem> on_plane{{"centre", 1000, Vec3(0, 0, -0.3), Mat3::Zero()}};
   EXPECT_THROW(still_water_sectional_load(solved, on_plane, {"c", {Vec3::Zero(), Vec3::UnitX()}, {}}), InputError);
+  // Motions that were not solved from this database's panels.
+  EXPECT_THROW(sectional_loads(solved, m, {}, {}, {"c", {Vec3::Zero(), Vec3::UnitX()}, {}}), InputError);
+}
+
+TEST(SectionalLoads, AtSpeedThePartsStillAddUpToTheEquationsOfMotion) {
+  // The SWATH-B generator hull at 11.6 kn with drag strips and an aft fin on each hull, cut at the
+  // centreplane and at a transverse plane through struts and hulls, each seen from both sides, in
+  // head, bow-quartering and following seas (omega_e < 0 there for the short waves: the conjugated
+  // frame). Then the mirror symmetry in head seas, and U = 0 through the speed solver reproducing
+  // the database's loads.
+  SwathParameters p;
+  MeshDensity d;
+  d.target_panels = 600;
+  const Mesh swath = generate_swath(p, d).mesh;
+  BemOptions o;
+  for (Real h : {180.0, 135.0, 0.0}) o.headings_rad.push_back(h * pi / 180);
+  const BemSolver solver(swath, o);
+  const std::vector<Real> omega{0.5, 0.8, 1.1, 2.0};  // 2.0 > g / U: met at omega_e < 0 in following seas
+  std::vector<FrequencyResult> results;
+  for (Real w : omega) results.push_back(solver.solve(w));
+  const HydroDatabase db = make_hydro_database(solver, o, results);
+  const Hydrostatics h = compute_hydrostatics(swath);
+  const Real total = h.water_density * h.volume, xb = h.centre_of_buoyancy.x();
+  std::vector<MassItem> items;
+  for (Real y : {-p.hull_spacing / 2, p.hull_spacing / 2})
+    for (Real dx : {-15.0, 15.0}) {
+      items.push_back({"hull", 0.175 * total, {xb + dx, y, -6.0}, inertia_from_radii_of_gyration(0.175 * total, {1.5, 10, 10})});
+      items.push_back({"deck", 0.075 * total, {xb + dx, y / 2, 6.0}, inertia_from_radii_of_gyration(0.075 * total, {3, 8, 8})});
+    }
+  const MassProperties mass = combine_mass_items(items);
+  MotionModel model = rigid(rigid_body_mass_matrix(mass, db.rotation_center), panel_restoring_matrix(db, mass));
+  model.drag = drag_strips(db.panels, {"all", {}, 1.0, 1.0}, 6.0);
+  for (Real y : {-p.hull_spacing / 2, p.hull_spacing / 2}) model.fins.push_back({"aft", Vec3(xb - 25, y * 1.2, -6.0), 6.0, 2.0, 0.0, 2.2});
+  const Real U = 11.6 * 1852.0 / 3600.0;  // 11.6 kn
+  const MotionRaos at_speed = solve_motions_at_speed(solver, omega, o.headings_rad, U, model);
+  bool met_negative = false;
+  for (const auto& e : at_speed.encounter_frequency) met_negative |= (e.array() < 0).any();
+  EXPECT_TRUE(met_negative);
+  for (const auto& [point, normal] : {std::pair{Vec3(0, 0, 0), Vec3(0, 1, 0)}, std::pair{Vec3(xb + 1, 0, 0), Vec3(1, 0, 0)}}) {
+    const auto a = sectional_loads(db, at_speed, model, items, {"a", {point, normal}, {}});
+    const auto b = sectional_loads(db, at_speed, model, items, {"b", {point, -normal}, {}});
+    const Real scale = largest(a);
+    ASSERT_GT(scale, 0);
+    for (size_t f = 0; f < a.size(); ++f) EXPECT_LT((a[f] + b[f]).cwiseAbs().maxCoeff(), 1e-6 * scale) << "frequency " << f;
+  }
+  // Head seas (direction 0 here): still mirror-symmetric at speed.
+  const auto centre = sectional_loads(db, at_speed, model, items, {"centreplane", {Vec3(0, 0, 0), Vec3(0, 1, 0)}, {}});
+  for (size_t f = 0; f < centre.size(); ++f) {
+    const Real forces = centre[f].leftCols(3).cwiseAbs().maxCoeff(), moments = centre[f].rightCols(3).cwiseAbs().maxCoeff();
+    EXPECT_LT(std::abs(centre[f](0, 2)), 1e-6 * forces) << "vertical shear";
+    EXPECT_LT(std::abs(centre[f](0, 4)), 1e-6 * moments) << "pitch-connecting moment";
+  }
+  // The fins and the speed change the loads.
+  const MotionRaos at_rest = solve_motions(db, model);
+  const auto rest = sectional_loads(db, at_rest, model, items, {"centreplane", {Vec3(0, 0, 0), Vec3(0, 1, 0)}, {}});
+  EXPECT_GT((centre[1] - rest[1]).cwiseAbs().maxCoeff(), 0.05 * rest[1].cwiseAbs().maxCoeff());
+  const MotionRaos zero = solve_motions_at_speed(solver, omega, o.headings_rad, 0.0, model);
+  const auto again = sectional_loads(db, zero, model, items, {"centreplane", {Vec3(0, 0, 0), Vec3(0, 1, 0)}, {}});
+  for (size_t f = 0; f < rest.size(); ++f)
+    EXPECT_LT((again[f] - rest[f]).cwiseAbs().maxCoeff(), 1e-9 * rest[f].cwiseAbs().maxCoeff()) << "frequency " << f;
 }

@@ -4,6 +4,7 @@
 // xi per metre of wave amplitude (m/m for translations and modal amplitudes, rad/m for rotations),
 // rotations about the database's rotation centre.
 #pragma once
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,10 @@
 #include "seaload/response/viscous.hpp"
 
 namespace seaload {
+
+namespace detail {
+struct SolvedCases;
+}
 
 struct MotionModel {
   Eigen::MatrixXd mass;       // dofs x dofs about the rotation centre: kg, kg m, kg m^2
@@ -35,6 +40,9 @@ struct MotionRaos {
   // the linearization took (the most over the cases); empty / 0 without drag.
   std::vector<Eigen::MatrixXd> drag_damping;
   int drag_iterations = 0;
+  // The hydrodynamics of every case as solved (with the panel potentials when the database has
+  // them): what sectional loads integrate.
+  std::shared_ptr<const detail::SolvedCases> solved;
 };
 
 // InputError when the model's matrices do not match the database's dofs.

@@ -1,15 +1,20 @@
 // Loads transmitted across a cut through the structure, in body axes: on the part on the side
 // the cut's normal points to, from the rest of the structure, about the cut's point,
-//   F_cut = -omega^2 M_P xi - F_pressure,P - F_restoring,P
-// (Newton for the part P), with the pressure of the incident, scattered and radiated waves on the
-// part's panels, p = -i omega rho (phi_I + phi_D) + omega^2 rho sum_j xi_j phi_j (phi_I with its
-// variation over each panel, phi_D and phi_j constant on it, as the solver has them), the hydrostatic
-// pressure change -rho g u_z and the weight of P turned into body axes (m_P g (theta_2, -theta_1, 0)
-// at its centre of gravity). The parts of any cut add up to the equations of motion, so the loads
-// on the two sides are equal and opposite. The linearized drag of the model's strips inside the
-// part, -b_s (v_s - v_wave,s) along the strip, is added (half of it for a strip centred on the cut
-// plane); external linear forces (moorings, added
-// roll damping) act on no panel and are left out.
+//   F_cut = -omega_e^2 M_P xi - F_external,P
+// (Newton for the part P). External: the pressure of the incident, scattered and radiated waves on
+// the part's panels, the hydrostatic pressure change -rho g u_z and the part's weight turned into
+// body axes (m_P g (theta_2, -theta_1, 0) at its centre of gravity), the linearized drag of the
+// model's strips in the part, -b_s (v_s - v_wave,s) along each strip, and the lift of its fins;
+// a strip or fin centred on the cut plane counts half. At zero speed the pressure is
+// p = -i omega rho (phi_I + phi_D) + omega^2 rho sum_j xi_j phi_j (phi_I with its variation over each
+// panel). At speed U (the encounter-frequency method of forward_speed.hpp) the part's radiation
+// and diffraction forces get the m-terms and Tuck's theorem on the part's own panels, exactly as
+// the whole body's do, and the incident pressure keeps omega0: so the parts of any cut add up to
+// the equations of motion and the loads on the two sides are equal and opposite. Tuck's theorem
+// (Int n_k dphi/dx dS = Int m_k phi dS) holds for a part whose wetted panels close on the
+// waterline (a SWATH's half at the centreplane, everything below a cross-deck cut); for a cut
+// through the wetted surface the line integral along the cut, like the waterline's, is left out.
+// External linear forces (moorings, added roll damping) act on no panel and are left out.
 #pragma once
 #include <string>
 #include <vector>
@@ -32,11 +37,12 @@ struct Cut {
 // The six components Fx, Fy, Fz, Mx, My, Mz (N, N m).
 using SectionalLoad = Eigen::Matrix<Complex, 6, 1>;
 
-// Per frequency, wave directions x 6, per metre of wave amplitude. InputError when the database
-// has no panel potentials, has generalised modes, or a mass item lies on the cut plane.
-std::vector<Eigen::MatrixXcd> sectional_loads(const HydroDatabase& db, const MotionRaos& motions,
-                                              const std::vector<MassItem>& mass_items, const Cut& cut,
-                                              const std::vector<DragStrip>& drag = {});
+// Per frequency, wave directions x 6, per metre of wave amplitude, for motions solved from this
+// database (solve_motions) or at speed with the solver that made it (solve_motions_at_speed)
+// with `model` (its drag strips and fins). InputError when the database has no panel potentials,
+// has generalised modes, or a mass item lies on the cut plane.
+std::vector<Eigen::MatrixXcd> sectional_loads(const HydroDatabase& db, const MotionRaos& motions, const MotionModel& model,
+                                              const std::vector<MassItem>& mass_items, const Cut& cut);
 
 // The still-water load across the cut (hydrostatic pressure -rho g z on the part's panels and the
 // part's weight), the same components.
