@@ -1,7 +1,8 @@
 // Generalised modes: a free-free uniform barge with its two-node bending mode (the analytic
 // free-free beam shape): Newman's generalised restoring against rho g B Int w^2 dx and the
 // orthogonality to heave and pitch; a stiff mode leaves the rigid motions as without it; the wet
-// resonance where the structural and hydrodynamic coefficients put it.
+// resonance where the structural and hydrodynamic coefficients put it; and a breathing sphere's
+// added mass, restoring and wet natural frequency against the image solution.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -119,4 +120,52 @@ TEST(FlexibleModes, AStiffModeLeavesTheRigidMotionsAndAFlexibleOneResonatesWet) 
   EXPECT_NEAR(std::arg(lag), -pi / 2, 0.05);
   EXPECT_GT(std::abs(r.motion[2](0, 6)), std::abs(r.motion[0](0, 6)));
   EXPECT_GT(std::abs(r.motion[2](0, 6)), std::abs(r.motion[4](0, 6)));
+}
+
+TEST(FlexibleModes, BreathingSphereMatchesTheImageSolution) {
+  // An independent, analytic check of a generalised mode's added mass, restoring and wet natural
+  // frequency: a sphere of radius a at depth d pulsating radially, u = (x - c) / a (divergence 3 / a).
+  // In unbounded fluid phi = -a^2 U / r and the generalised added mass is -rho Int phi dS =
+  // 4 pi rho a^3 (three displaced masses). The free surface adds the image source, -+ a^2 U / r' (a
+  // sink above for omega -> infinity, phi = 0 on z = 0; a source for omega -> 0, dphi/dz = 0), whose
+  // mean over the sphere is its value at the centre (it is harmonic inside): A = 4 pi rho a^3
+  // (1 -+ a / 2d), the next terms O((a/d)^4). Newman's restoring of the mode is
+  // -rho g Int (n_z + 3 z / a) dS = 12 pi rho g a d. The panels enclose a slightly smaller sphere:
+  // a is the radius of the polyhedron's volume (the flux of u through it is then 4 pi a^2 exactly).
+  // Measured at 1200 panels: A(inf) +0.06 %, A(0) +0.05 %, the wet frequency +0.04 %.
+  const Real d = 5;
+  SphereParameters p;
+  p.centre_z = -d;
+  MeshDensity density;
+  density.target_panels = 1200;
+  const Mesh sphere = generate_sphere(p, density);
+  const Real a = std::cbrt(3 * compute_hydrostatics(sphere).volume / (4 * pi));
+  BemOptions o;
+  o.headings_rad = {pi};
+  o.reference_point = Vec3(0, 0, -d);
+  const BemSolver probe(sphere, o);
+  GeneralizedMode breathing{"breathing", {}, {}};
+  ModeShapesAtPanels shapes;
+  for (const Vec3& c : probe.panel_centroids()) breathing.displacement.push_back((c - o.reference_point) / a);
+  shapes.displacement.push_back(breathing.displacement);
+  shapes.divergence.push_back(std::vector<Real>(breathing.displacement.size(), 3 / a));
+  const BemSolver solver(sphere, o, {breathing});
+  const Real rho = o.water_density, unbounded = 4 * pi * rho * a * a * a;
+  EXPECT_NEAR(solver.infinite_frequency_added_mass()(6, 6) / (unbounded * (1 - a / (2 * d))), 1.0, 0.002);
+  EXPECT_NEAR(solver.zero_frequency_added_mass()(6, 6) / (unbounded * (1 + a / (2 * d))), 1.0, 0.002);
+  // Wet natural frequency near 10 rad/s (K d = 51: the free surface acts as phi = 0).
+  const std::vector<Real> omega{8, 9, 10, 11, 12};
+  std::vector<FrequencyResult> results;
+  for (Real w : omega) results.push_back(solver.solve(w));
+  const HydroDatabase db = make_hydro_database(solver, o, results);
+  const Eigen::MatrixXd c = generalized_restoring(db.panels, shapes, db.rotation_center, rho, db.gravity);
+  const Real c77 = 12 * pi * rho * db.gravity * a * d;
+  EXPECT_NEAR(c(6, 6) / c77, 1.0, 1e-6);  // exact on the polyhedron: u . n and the integrand are linear over each flat panel
+  const Real modal_mass = unbounded, modal_stiffness = 40 * unbounded;  // wet ~9.9 rad/s
+  MotionModel model;
+  model.mass = Eigen::MatrixXd::Identity(7, 7) * modal_mass;
+  model.stiffness = Eigen::MatrixXd::Zero(7, 7);
+  model.stiffness(6, 6) = modal_stiffness + c(6, 6);
+  const Real expected = std::sqrt((modal_stiffness + c77) / (modal_mass + unbounded * (1 - a / (2 * d))));
+  EXPECT_NEAR(natural_frequency(db, model, 6) / expected, 1.0, 0.002);
 }
