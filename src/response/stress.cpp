@@ -5,18 +5,22 @@
 
 namespace seaload {
 
-std::vector<StressVector> stress_rao(const MotionRaos& m, size_t f, const StressPoint& p) {
+std::vector<StressVector> modal_summation(const MotionRaos& m, size_t f, const std::vector<Vec6>& per_mode, const std::string& what) {
   const Eigen::MatrixXcd& xi = m.motion.at(f);
-  if (static_cast<long>(p.modal_stress.size()) + 6 != xi.cols())
-    throw InputError("stress point '" + p.name + "' has " + std::to_string(p.modal_stress.size()) + " modal stresses; the motions have " +
+  if (static_cast<long>(per_mode.size()) + 6 != xi.cols())
+    throw InputError(what + " has values for " + std::to_string(per_mode.size()) + " modes; the motions have " +
                      std::to_string(xi.cols() - 6) + " generalised modes");
   std::vector<StressVector> out;
   for (long h = 0; h < xi.rows(); ++h) {
     StressVector s = StressVector::Zero();
-    for (size_t r = 0; r < p.modal_stress.size(); ++r) s += xi(h, 6 + r) * p.modal_stress[r].cast<Complex>();
+    for (size_t r = 0; r < per_mode.size(); ++r) s += xi(h, 6 + r) * per_mode[r].cast<Complex>();
     out.push_back(s);
   }
   return out;
+}
+
+std::vector<StressVector> stress_rao(const MotionRaos& m, size_t f, const StressPoint& p) {
+  return modal_summation(m, f, p.modal_stress, "stress point '" + p.name + "'");
 }
 
 Mat6 von_mises_form() {

@@ -11,6 +11,7 @@
 #include "seaload/report/plot.hpp"
 #include "seaload/response/forward_speed.hpp"
 #include "seaload/response/sectional_loads.hpp"
+#include "seaload/response/stress.hpp"
 #include "seaload/stats/transfer_function.hpp"
 #include "study/stages.hpp"
 
@@ -78,9 +79,39 @@ std::vector<NamedResponse> point_responses(const MotionRaos& m, const ResponsePo
   return out;
 }
 
+// The six values of every generalised mode of the motions, in their order, from a by-name list.
+std::vector<Vec6> per_mode(const ModalValues& values, const MotionRaos& m, const std::string& where) {
+  std::vector<Vec6> out;
+  for (size_t k = 6; k < m.dofs.size(); ++k) {
+    auto it = std::find_if(values.begin(), values.end(), [&](const auto& v) { return v.first == m.dofs[k]; });
+    if (it == values.end()) throw InputError(where + " gives no values for generalised mode '" + m.dofs[k] + "'");
+    out.push_back(it->second);
+  }
+  for (const auto& [name, v] : values)
+    if (std::find(m.dofs.begin() + 6, m.dofs.end(), name) == m.dofs.end())
+      throw InputError(where + " gives values for '" + name + "', which is not one of the study's generalised modes");
+  return out;
+}
+
+// Per frequency, directions x 6: from the modal summation of the given values.
+std::vector<Eigen::MatrixXcd> modal_rao(const MotionRaos& m, const std::vector<Vec6>& values, const std::string& what) {
+  std::vector<Eigen::MatrixXcd> out;
+  for (size_t f = 0; f < m.omega.size(); ++f) {
+    const std::vector<StressVector> sum = modal_summation(m, f, values, what);
+    Eigen::MatrixXcd rows(sum.size(), 6);
+    for (size_t h = 0; h < sum.size(); ++h) rows.row(h) = sum[h].transpose();
+    out.push_back(rows);
+  }
+  return out;
+}
+
 std::vector<NamedResponse> cut_responses(const HydroDatabase& db, const MotionRaos& m, const MotionModel& model,
                                          const std::vector<MassItem>& items, const CutRequest& cut) {
-  const std::vector<Eigen::MatrixXcd> loads = sectional_loads(db, m, model, items, cut.cut);
+  // A flexible body's loads by modal summation (the rigid-body Newton of a part misses the elastic
+  // inertia); a rigid one's by pressure integration over the part.
+  const std::string what = "[[responses.cuts]] '" + cut.cut.name + "'";
+  const std::vector<Eigen::MatrixXcd> loads = m.dofs.size() > 6 ? modal_rao(m, per_mode(cut.modal_loads, m, what), what)
+                                                                 : sectional_loads(db, m, model, items, cut.cut);
   std::vector<NamedResponse> out;
   for (int c = 0; c < 6; ++c) {
     if (std::find(cut.components.begin(), cut.components.end(), component_names[c]) == cut.components.end()) continue;
@@ -88,6 +119,43 @@ std::vector<NamedResponse> cut_responses(const HydroDatabase& db, const MotionRa
     NamedResponse r{cut.cut.name + "_" + component_names[c], moment ? "N m/m" : "N/m", moment ? "MN m/m" : "MN/m", 1e-6, {}};
     for (const auto& l : loads) r.value.push_back(l.col(c));
     out.push_back(r);
+  }
+  return out;
+}
+
+const char* const stress_names[6] = {"sxx", "syy", "szz", "txy", "tyz", "tzx"};
+
+std::vector<NamedResponse> stress_responses(const MotionRaos& m, const StressRequest& point) {
+  const std::string what = "[[responses.stresses]] '" + point.name + "'";
+  const std::vector<Eigen::MatrixXcd> sigma = modal_rao(m, per_mode(point.modal_stress, m, what), what);
+  std::vector<NamedResponse> out;
+  for (int c = 0; c < 6; ++c) {
+    NamedResponse r{point.name + "_" + stress_names[c], "Pa/m", "MPa/m", 1e-6, {}};
+    for (const auto& s : sigma) r.value.push_back(s.col(c));
+    out.push_back(r);
+  }
+  return out;
+}
+
+// RMS von Mises stress in the point's sea state per wave direction: sqrt(tr(Q Sigma)) with the
+// components' covariance over the wave frequencies (trapezoidal weights S(omega0) d omega0).
+std::vector<Real> von_mises_rms_by_direction(const MotionRaos& m, const StressRequest& point) {
+  const SpectrumPtr sea = requested_spectrum(*point.sea_state);
+  const std::string what = "[[responses.stresses]] '" + point.name + "'";
+  const std::vector<Vec6> values = per_mode(point.modal_stress, m, what);
+  std::vector<Real> weight(m.omega.size(), 0.0);
+  for (size_t f = 0; f + 1 < m.omega.size(); ++f) {
+    const Real d = 0.5 * (m.omega[f + 1] - m.omega[f]);
+    weight[f] += d * sea->density(m.omega[f]);
+    weight[f + 1] += d * sea->density(m.omega[f + 1]);
+  }
+  std::vector<std::vector<StressVector>> by_frequency;
+  for (size_t f = 0; f < m.omega.size(); ++f) by_frequency.push_back(modal_summation(m, f, values, what));
+  std::vector<Real> out;
+  for (size_t h = 0; h < m.wave_direction.size(); ++h) {
+    std::vector<StressVector> rao;
+    for (const auto& s : by_frequency) rao.push_back(s[h]);
+    out.push_back(von_mises_rms(rao, weight));
   }
   return out;
 }
@@ -124,7 +192,6 @@ StageOutput run_response_stage(const Study& st, const Mesh& mesh, const HydroDat
   model.damping = Eigen::MatrixXd::Zero(db.dofs.size(), db.dofs.size());
   if (flexible > 0) {
     // Structural generalised mass, stiffness and damping, and Newman's generalised restoring.
-    if (!rs.cuts.empty()) throw InputError("[[responses.cuts]] with generalised modes are not available yet (the modal part of the loads)");
     ModeShapesAtPanels shapes;
     for (const GeneralizedMode& m : study_modes(st)) shapes.displacement.push_back(displacement_at_panels(m, db.panels.centroid));
     model.stiffness += generalized_restoring(db.panels, shapes, db.rotation_center, db.water_density, db.gravity);
@@ -188,6 +255,7 @@ StageOutput run_response_stage(const Study& st, const Mesh& mesh, const HydroDat
     }
   };
   std::unique_ptr<BemSolver> solver;
+  std::vector<std::vector<std::string>> von_mises_rows;
   for (Real speed_kn : st.speeds_kn) {
     MotionRaos motions;
     if (speed_kn == 0) {
@@ -200,6 +268,16 @@ StageOutput run_response_stage(const Study& st, const Mesh& mesh, const HydroDat
     add(motion_responses(motions), speed_kn);
     for (const ResponsePoint& p : rs.points) add(point_responses(motions, p, db.gravity, db.water_depth), speed_kn);
     for (const CutRequest& c : rs.cuts) add(cut_responses(db, motions, model, st.vessel->mass->items, c), speed_kn);
+    for (const StressRequest& p : rs.stresses) {
+      add(stress_responses(motions, p), speed_kn);
+      if (!p.sea_state) continue;
+      const std::vector<Real> rms = von_mises_rms_by_direction(motions, p);
+      for (size_t h = 0; h < rms.size(); ++h) {
+        r["von_mises_rms"][p.name].push_back({{"speed_kn", speed_kn}, {"heading_deg", db.wave_direction[h] * 180 / pi}, {"rms_pa", rms[h]}});
+        von_mises_rows.push_back({p.name, requested_spectrum(*p.sea_state)->description(), format_number(speed_kn, 4),
+                                  format_number(db.wave_direction[h] * 180 / pi, 4), format_number(1e-6 * rms[h], 4)});
+      }
+    }
   }
 
   std::vector<Real> lambda_over_l;
@@ -277,6 +355,11 @@ StageOutput run_response_stage(const Study& st, const Mesh& mesh, const HydroDat
     html << "<tr><td>" << html_escape(row[0]) << "</td><td>" << html_escape(row[1]) << "</td><td>" << row[2] << "</td><td>" << row[3]
          << "</td><td>" << row[4] << "</td></tr>\n";
   html << "</table>\n";
+  if (!von_mises_rows.empty())
+    html << "<h3>Von Mises stress</h3>\n<p>RMS von Mises stress in each stress point's sea state, sqrt(tr(Q &Sigma;)) from the "
+            "covariance &Sigma; of the six stress components over the wave spectrum (Segalman et al. 2000), not the RAO of an "
+            "equivalent stress.</p>\n"
+         << html_table({"point", "sea state", "speed (kn)", "heading (deg)", "RMS von Mises (MPa)"}, von_mises_rows);
   for (const char* dof : {"heave", "pitch", "roll"})
     html << "<img src=\"raos/" << dof << ".png\" alt=\"" << dof << " RAO\">\n";
   for (const CutRequest& c : rs.cuts)

@@ -189,6 +189,12 @@ std::vector<std::string> Section::string_array(const std::string& key) {
   return out;
 }
 
+std::vector<std::string> Section::keys() const {
+  std::vector<std::string> out;
+  for (const auto& [key, node] : table_) out.push_back(std::string(key.str()));
+  return out;
+}
+
 std::optional<Section> Section::optional_table(const std::string& key) {
   const toml::node* n = get(key);
   if (!n) return std::nullopt;

@@ -27,6 +27,7 @@ class Section {
   Section(const toml::table& table, std::string name, std::string file);
 
   bool has(const std::string& key) const { return table_.contains(key); }
+  std::vector<std::string> keys() const;  // sorted
   std::optional<Real> optional_number(const std::string& key, Range range = Range::any());
   Real number(const std::string& key, Range range = Range::any());  // required
   Real number_or(const std::string& key, Real fallback, Range range = Range::any());

@@ -306,6 +306,22 @@ std::vector<HalfSpace> read_region(Section& s, const std::string& key, nlohmann:
   return region;
 }
 
+// A table of six values per generalised mode, `MODE = [v1, ..., v6]`; empty when absent.
+ModalValues read_modal_values(Section& s, const std::string& key, const char* what, nlohmann::json& out) {
+  ModalValues values;
+  auto t = s.optional_table(key);
+  if (!t) return values;
+  for (const std::string& mode : t->keys()) {
+    const std::vector<Real> v = t->number_array(mode);
+    if (v.size() != 6) t->fail(mode, std::string("must list six ") + what + ", found " + std::to_string(v.size()));
+    values.push_back({mode, Eigen::Map<const Vec6>(v.data())});
+    out[mode] = v;
+  }
+  t->finish();
+  if (values.empty()) s.fail(key, "must give the values of at least one generalised mode (MODE = [six values])");
+  return values;
+}
+
 ResponsesSettings read_responses(Section& s, const std::optional<MassModel>& mass, nlohmann::json& out) {
   ResponsesSettings r;
   r.roll_damping_fraction = s.number_or("roll_damping_fraction", 0.0, Range::between(0, 1));
@@ -354,14 +370,32 @@ ResponsesSettings read_responses(Section& s, const std::optional<MassModel>& mas
     for (const std::string& k : request.components)
       if (std::find(components.begin(), components.end(), k) == components.end())
         c.fail("components", "has '" + k + "'; expected any of Fx, Fy, Fz, Mx, My, Mz");
-    nlohmann::json bounds;
+    nlohmann::json bounds, modal;
     cut.bounds = read_region(c, "bounds", bounds);
+    request.modal_loads = read_modal_values(c, "modal_loads", "load components (Fx, Fy, Fz in N, Mx, My, Mz in N m per unit modal amplitude)", modal);
     c.finish();
-    if (!mass || mass->items.empty())
+    if (request.modal_loads.empty() && (!mass || mass->items.empty()))
       throw InputError("[" + c.name() + "] needs the mass distribution: give the mass model as [[vessel.mass.items]]", c.where());
     r.cuts.push_back(request);
     out["cuts"].push_back({{"name", cut.name}, {"point", vec_json(cut.plane.point)}, {"normal", vec_json(cut.plane.normal)},
                            {"bounds", bounds}, {"components", request.components}});
+    if (!modal.is_null()) out["cuts"].back()["modal_loads"] = modal;
+  }
+  for (Section& t : s.array_of_tables("stresses")) {
+    StressRequest request;
+    request.name = t.string_or("name", "");
+    unique_name(t, request.name);
+    nlohmann::json modal, entry{{"name", request.name}};
+    request.modal_stress = read_modal_values(t, "modal_stress", "stress components (sxx, syy, szz, txy, tyz, tzx in Pa per unit modal amplitude)", modal);
+    if (request.modal_stress.empty()) t.fail("modal_stress", "is required: MODE = [sxx, syy, szz, txy, tyz, tzx] per generalised mode");
+    entry["modal_stress"] = modal;
+    if (auto sea = t.optional_table("sea_state")) {
+      request.sea_state = read_spectrum_request(*sea);
+      entry["sea_state"] = spectrum_json(*request.sea_state);
+    }
+    t.finish();
+    r.stresses.push_back(request);
+    out["stresses"].push_back(entry);
   }
   s.finish();
   return r;
@@ -514,8 +548,6 @@ Study load_study(const fs::path& file) {
     sp->finish();
     std::sort(st.speeds_kn.begin(), st.speeds_kn.end());
     st.speeds_kn.erase(std::unique(st.speeds_kn.begin(), st.speeds_kn.end()), st.speeds_kn.end());
-    if (st.responses && !st.responses->cuts.empty() && st.speeds_kn.front() != 0)
-      sp->fail("knots", "must include 0: sectional loads ([[responses.cuts]]) are computed at zero speed only so far");
   }
   settings["speeds"]["knots"] = st.speeds_kn;
   if (auto vs = top.optional_table("viscous")) {
@@ -526,6 +558,13 @@ Study load_study(const fs::path& file) {
     if (!st.hydrodynamics || !st.hydrodynamics->database.empty())
       throw InputError("[modes] needs a [hydrodynamics] section that solves (the modes' radiation)", md->where());
     st.modes = read_modes(*md, base, settings["modes"]);
+  }
+  if (st.responses && !st.modes) {
+    if (!st.responses->stresses.empty())
+      throw InputError("[[responses.stresses]] '" + st.responses->stresses.front().name + "' needs generalised modes: a [modes] section");
+    for (const CutRequest& c : st.responses->cuts)
+      if (!c.modal_loads.empty())
+        throw InputError("[[responses.cuts]] '" + c.cut.name + "' gives modal_loads but the study has no [modes]");
   }
   for (Section& f : top.array_of_tables("fins")) {
     if (!st.responses) throw InputError("[[fins]] needs a [responses] section to apply to", f.where());

@@ -10,6 +10,7 @@
 #include <iomanip>
 
 #include "seaload/core/files.hpp"
+#include "seaload/environment/spectrum.hpp"
 #include "seaload/bem/solver.hpp"
 #include "seaload/hydrodb/hydrodb.hpp"
 #include "seaload/mesh/generators.hpp"
@@ -128,6 +129,12 @@ span = 0.6
   const auto summary = nlohmann::json::parse(read_file(dir / "out" / "summary.json"));
   EXPECT_GT(summary["results"]["responses"]["drag_strips"].get<int>(), 0);
   EXPECT_GT(summary["results"]["responses"]["drag_iterations"]["3 kn"].get<int>(), 1);
+  // The cut loads at 3 kn too, still balanced across the cut.
+  const TransferFunction fore = read_transfer_function(dir / "out" / "raos" / "midship_fore_My.csv");
+  const TransferFunction aft = read_transfer_function(dir / "out" / "raos" / "midship_aft_My.csv");
+  EXPECT_EQ(fore.speed_kn(), (std::vector<Real>{0.0, 3.0}));
+  for (size_t h = 0; h < 2; ++h)
+    for (size_t w = 0; w < 4; ++w) EXPECT_NEAR(fore.amplitude_grid()[1][h][w], aft.amplitude_grid()[1][h][w], 1e-6 * (fore.amplitude_grid()[1][h][w] + 1));
 }
 
 TEST(ResponseStudy, RunsFromADatabaseFileOursOrWamits) {
@@ -214,7 +221,7 @@ panel_size = 1.0
 cog = [0.0, 0.0, -0.3]
 radii_of_gyration = [0.7, 5.8, 5.8]
 [hydrodynamics]
-omega = [1.0, 2.0]
+omega = [0.6, 0.8, 1.0, 1.2, 1.5, 2.0]
 headings_deg = [180]
 [modes]
 shapes = "modes.csv"
@@ -222,11 +229,54 @@ generalized_mass = [20500.0]
 generalized_stiffness = [4.0e5]
 generalized_damping = [1.0e3]
 [responses]
+[[responses.cuts]]
+name = "midship"
+point = [0.0, 0.0, 0.0]
+normal = [1.0, 0.0, 0.0]
+components = ["My"]
+[responses.cuts.modal_loads]
+bend = [0.0, 0.0, 0.0, 0.0, 2.0e5, 0.0]
+[[responses.stresses]]
+name = "deck"
+[responses.stresses.modal_stress]
+bend = [3.0e6, 1.0e6, 0.0, 0.5e6, 0.0, 0.0]
+[responses.stresses.sea_state]
+type = "issc"
+hs = 2.0
+tz = 6.0
 )";
   test::write_text(dir / "m.toml", study);
   run_study(load_study(dir / "m.toml"), {dir / "out", {}});
   const TransferFunction bend = read_transfer_function(dir / "out" / "raos" / "bend.csv");
   EXPECT_GT(bend.amplitude_grid()[0][0][1], 0);
+  // Modal summation with one mode: the cut's My and the stress components are the mode's
+  // amplitude times the given values.
+  const TransferFunction my = read_transfer_function(dir / "out" / "raos" / "midship_My.csv");
+  const TransferFunction sxx = read_transfer_function(dir / "out" / "raos" / "deck_sxx.csv");
+  const Real variance_p = [&] {
+    // Trapezoidal over the table's frequencies, ISSC Hs 2 m, Tz 6 s.
+    const SpectrumPtr sea = issc_spectrum(2.0, 6.0, PeriodKind::zero_crossing);
+    const auto& w = bend.omega();
+    Real v = 0;
+    for (size_t k = 0; k + 1 < w.size(); ++k)
+      v += 0.5 * (w[k + 1] - w[k]) *
+           (std::pow(bend.amplitude_grid()[0][0][k], 2) * sea->density(w[k]) + std::pow(bend.amplitude_grid()[0][0][k + 1], 2) * sea->density(w[k + 1]));
+    return v;
+  }();
+  for (size_t k = 0; k < bend.omega().size(); ++k) {
+    EXPECT_NEAR(my.amplitude_grid()[0][0][k], 2.0e5 * bend.amplitude_grid()[0][0][k], 1e-6 * my.amplitude_grid()[0][0][k]);
+    EXPECT_NEAR(sxx.amplitude_grid()[0][0][k], 3.0e6 * bend.amplitude_grid()[0][0][k], 1e-6 * sxx.amplitude_grid()[0][0][k]);
+  }
+  // One mode: sigma(t) = p(t) s, so the von Mises stress is |p(t)| sqrt(s^T Q s) and its RMS that
+  // times the RMS of p: sqrt(sxx^2 + syy^2 - sxx syy + 3 txy^2) = sqrt(7.75) MPa per unit p.
+  const auto summary_m = nlohmann::json::parse(read_file(dir / "out" / "summary.json"));
+  const Real rms = summary_m["results"]["responses"]["von_mises_rms"]["deck"][0]["rms_pa"].get<Real>();
+  EXPECT_NEAR(rms, std::sqrt(7.75e12 * variance_p), 1e-6 * rms);
+  // A mode without values, or values for a mode that is not there, is refused.
+  std::string missing = study;
+  missing.replace(missing.find("bend = [3.0e6"), 4, "bent");
+  test::write_text(dir / "o.toml", missing);
+  test::expect_input_error([&] { run_study(load_study(dir / "o.toml"), {dir / "o", {}}); }, {"deck", "no values", "bend"});
   const HydroDatabase db = read_hydrodb_netcdf(dir / "out" / "hydrodb.nc");
   EXPECT_EQ(db.dofs.back(), "bend");
   // The mode count must match.
@@ -244,6 +294,9 @@ TEST(ResponseStudy, BadSettingsAreRefusedUpFront) {
   };
   const std::string base(box_study);
   refused(base + "speed = 3\n", {"speed", "responses"});  // unknown key in [responses] (the last table)
+  refused(base + "[[responses.stresses]]\nname = \"s\"\n[responses.stresses.modal_stress]\nm = [1.0, 0.0, 0.0, 0.0, 0.0, 0.0]\n",
+          {"stresses", "'s'", "[modes]"});
+  refused(base + "[[responses.stresses]]\nname = \"s\"\n[responses.stresses.modal_stress]\nm = [1.0, 0.0]\n", {"m", "six", "found 2"});
   const std::string totals_only = R"(seaload_study = 1
 name = "t"
 [vessel]
@@ -267,7 +320,6 @@ normal = [1.0, 0.0, 0.0]
   bad_quantity.replace(bad_quantity.find("\"relative_motion\""), 17, "\"jerk\"");
   refused(bad_quantity, {"jerk", "quantities"});
   refused(base + "components = [\"Fx\", \"x \"]\n", {"components", "'x '"});
-  refused(base + "[speeds]\nknots = [3.0]\n", {"knots", "must include 0"});  // the cuts need zero speed
   refused(base + "[viscous]\nlinearization = \"sea_state\"\n", {"[viscous.sea_state]"});
   refused(base + "[viscous]\ncd = 1.0\n", {"cd", "viscous"});
   refused(base + "[[fins]]\nname = \"f\"\nposition = [0.0, 0.0, -0.5]\nspan = 1.0\n", {"area", "fins"});

@@ -21,6 +21,13 @@ struct StressPoint {
   std::vector<Vec6> modal_stress;  // per generalised mode, Pa per unit modal amplitude
 };
 
+// Modal summation sum_r p_r v_r of any six-component quantity given per unit amplitude of each
+// generalised mode (stresses; or the loads at a section from the structural model's modal loads,
+// Bishop & Price's M = sum_r p_r M_r), per wave direction at frequency index f. `what` names the
+// quantity in the error when the count of modes differs.
+std::vector<StressVector> modal_summation(const MotionRaos& motions, size_t f, const std::vector<Vec6>& per_mode,
+                                          const std::string& what);
+
 // The stress components per metre of wave amplitude at frequency index f, per wave direction.
 std::vector<StressVector> stress_rao(const MotionRaos& motions, size_t f, const StressPoint& point);
 

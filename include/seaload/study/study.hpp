@@ -99,10 +99,25 @@ struct ResponsePoint {
   std::vector<std::string> quantities = {"motion", "acceleration"};
 };
 
-// A cut and which of its load components Fx, Fy, Fz, Mx, My, Mz the report gives.
+// Six values per generalised mode, by mode name, in the order given.
+using ModalValues = std::vector<std::pair<std::string, Vec6>>;
+
+// A cut and which of its load components Fx, Fy, Fz, Mx, My, Mz the report gives. With
+// generalised modes the loads are the modal summation of the structural model's modal loads at
+// the cut (N, N m per unit modal amplitude); without, pressure integration over the part.
 struct CutRequest {
   Cut cut;
   std::vector<std::string> components = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
+  ModalValues modal_loads;
+};
+
+// A stress point: the structural model's stress components (sxx, syy, szz, txy, tyz, tzx, Pa per
+// unit modal amplitude) of each generalised mode there; with a sea state, the RMS von Mises stress
+// from the components' covariance (response/stress.hpp).
+struct StressRequest {
+  std::string name;
+  ModalValues modal_stress;
+  std::optional<SpectrumRequest> sea_state;
 };
 
 // [responses]: what transfer functions to compute from the database and the mass model.
@@ -112,6 +127,7 @@ struct ResponsesSettings {
   Eigen::MatrixXd external_damping;    // 6 x 6, empty: none
   std::vector<ResponsePoint> points;
   std::vector<CutRequest> cuts;        // sectional loads (need [[vessel.mass.items]])
+  std::vector<StressRequest> stresses; // need [modes]
 };
 
 // [viscous]: cross-flow drag by components, linearized in regular waves of an amplitude or in a
@@ -140,7 +156,7 @@ struct Study {
   std::optional<StatisticsSettings> statistics;
   std::optional<HydrodynamicsSettings> hydrodynamics;
   std::optional<ResponsesSettings> responses;
-  std::vector<Real> speeds_kn = {0.0};       // [speeds] knots, increasing (sectional loads at 0 only)
+  std::vector<Real> speeds_kn = {0.0};       // [speeds] knots, increasing
   std::optional<ViscousSettings> viscous;
   std::vector<Fin> fins;                     // [[fins]]
   std::optional<ModesSettings> modes;
