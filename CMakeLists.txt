@@ -72,7 +72,7 @@ seaload_module(hydrostatics
   DEPS seaload_mesh)
 seaload_module(response
   SOURCES src/response/motions.cpp src/response/sectional_loads.cpp src/response/forward_speed.cpp src/response/viscous.cpp
-          src/response/flexible.cpp src/response/stress.cpp
+          src/response/flexible.cpp src/response/stress.cpp src/response/sea_state.cpp
   DEPS seaload_bem seaload_hydrodb seaload_hydrostatics)
 seaload_module(environment
   SOURCES src/environment/spectrum.cpp src/environment/spreading.cpp src/environment/scatter.cpp
