@@ -19,6 +19,23 @@ SpectrumPtr requested_spectrum(const SpectrumRequest& r) {
   return torsethaugen_spectrum(r.hs, r.period);
 }
 
+LongTermSetup long_term_setup(const Study& st) {
+  const EnvironmentSettings& env = *st.environment;
+  LongTermSetup setup;
+  setup.spectrum = env.spectrum;
+  setup.jonswap_gamma = env.gamma;
+  if (env.spreading) setup.spreading = discretise(*env.spreading, env.spreading_directions);
+  if (!st.statistics->headings_file.empty()) setup.headings = read_weighted_values(st.statistics->headings_file, "heading_deg,probability");
+  return setup;
+}
+
+std::vector<WeightedValue> speed_probabilities(const Study& st, const std::vector<Real>& speeds_kn) {
+  if (!st.statistics->speeds_file.empty()) return read_weighted_values(st.statistics->speeds_file, "speed_kn,probability");
+  std::vector<WeightedValue> out;
+  for (Real v : speeds_kn) out.push_back({v, 1.0 / speeds_kn.size()});
+  return out;
+}
+
 namespace {
 
 void spectra_part(const EnvironmentSettings& env, ReportDirectory& report, StageOutput& out) {
@@ -135,13 +152,9 @@ StageOutput run_environment_stage(const Study& st, ReportDirectory& report) {
                 report.file("contours.png"));
     out.html += "<img src=\"contours.png\" alt=\"environmental contours\">\n";
   }
-  if (st.statistics) {
+  if (st.statistics && !st.statistics->raos.empty()) {
     const StatisticsSettings& s = *st.statistics;
-    LongTermSetup setup;
-    setup.spectrum = env.spectrum;
-    setup.jonswap_gamma = env.gamma;
-    if (env.spreading) setup.spreading = discretise(*env.spreading, env.spreading_directions);
-    if (!s.headings_file.empty()) setup.headings = read_weighted_values(s.headings_file, "heading_deg,probability");
+    const LongTermSetup setup = long_term_setup(st);
     if (!s.headings_file.empty()) out.inputs.push_back(input_record(s.headings_file, "heading probabilities"));
     if (!s.speeds_file.empty()) out.inputs.push_back(input_record(s.speeds_file, "speed probabilities"));
     std::vector<TransferFunction> tfs;
@@ -151,15 +164,11 @@ StageOutput run_environment_stage(const Study& st, ReportDirectory& report) {
     }
     std::vector<std::vector<std::string>> rows;
     nlohmann::json results = nlohmann::json::array();
-    const std::vector<WeightedValue> speeds =
-        s.speeds_file.empty() ? std::vector<WeightedValue>{} : read_weighted_values(s.speeds_file, "speed_kn,probability");
     std::vector<std::vector<LongTermCase>> all_cases;
     for (const TransferFunction& tf : tfs) {
       LongTermSetup one = setup;  // headings and speeds default to each RAO's own grid
-      one.headings = s.headings_file.empty() ? uniform_headings(tf) : setup.headings;
-      one.speeds = speeds;
-      if (speeds.empty())
-        for (Real v : tf.speed_kn()) one.speeds.push_back({v, 1.0 / tf.speed_kn().size()});
+      if (one.headings.empty()) one.headings = uniform_headings(tf);
+      one.speeds = speed_probabilities(st, tf.speed_kn());
       all_cases.push_back(long_term_cases(tf, *sd, one));
     }
     for (size_t r = 0; r < tfs.size(); ++r) {

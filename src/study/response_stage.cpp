@@ -5,13 +5,18 @@
 #include <cmath>
 #include <memory>
 #include <filesystem>
+#include <functional>
+#include <iomanip>
 
 #include "seaload/core/errors.hpp"
 #include "seaload/core/numerics.hpp"
 #include "seaload/report/plot.hpp"
 #include "seaload/response/forward_speed.hpp"
 #include "seaload/response/sectional_loads.hpp"
+#include "seaload/response/sea_state.hpp"
 #include "seaload/response/stress.hpp"
+#include "seaload/environment/scatter.hpp"
+#include "seaload/stats/long_term.hpp"
 #include "seaload/stats/transfer_function.hpp"
 #include "study/stages.hpp"
 
@@ -162,6 +167,91 @@ std::vector<Real> von_mises_rms_by_direction(const MotionRaos& m, const StressRe
 
 std::string heading_label(Real deg) { return "heading " + format_number(deg, 4) + " deg"; }
 
+// Long-term design values of the study's own responses ([statistics] responses) with their RAOs
+// solved in each sea state of the scatter diagram: the drag linearized there (SeaStateMotions,
+// cached per sea state), each sea state's share of the cases that of its cell.
+std::string long_term_per_sea_state(const Study& st, const std::vector<MotionRaos>& motions_by_speed, const MotionModel& model,
+                                    const std::vector<Real>& heading_deg,
+                                    const std::function<std::vector<NamedResponse>(const MotionRaos&, const std::vector<std::string>&)>& responses_of,
+                                    ReportDirectory& report, nlohmann::json& results) {
+  const StatisticsSettings& s = *st.statistics;
+  const ScatterDiagram sd = read_scatter_diagram(st.environment->scatter);
+  const Real hours = st.environment->sea_state_hours > 0 ? st.environment->sea_state_hours : sd.duration_hours;
+  const LongTermSetup setup = long_term_setup(st);
+  const std::vector<Real>& omega = motions_by_speed.front().omega;
+  std::vector<SeaStateMotions> seas;
+  for (const MotionRaos& m : motions_by_speed) seas.emplace_back(m, model);
+  // The transfer functions take their headings increasing.
+  std::vector<size_t> order(heading_deg.size());
+  for (size_t h = 0; h < order.size(); ++h) order[h] = h;
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return heading_deg[a] < heading_deg[b]; });
+  std::vector<Real> sorted_headings;
+  for (size_t h : order) sorted_headings.push_back(heading_deg[h]);
+  std::vector<std::vector<LongTermCase>> cases(s.responses.size());
+  for (int i = 0; i < sd.counts.rows(); ++i)
+    for (int j = 0; j < sd.counts.cols(); ++j) {
+      if (sd.counts(i, j) <= 0) continue;
+      // The cell's spectrum, as the long-term cases evaluate it, at the wave frequencies.
+      const SpectrumPtr sea = setup.spectrum == SpectrumFamily::issc ? issc_spectrum(sd.hs[i], sd.period[j], sd.period_kind)
+                                                                     : jonswap_spectrum(sd.hs[i], sd.period[j], sd.period_kind, setup.jonswap_gamma);
+      std::vector<Real> ordinates;
+      for (Real w : omega) ordinates.push_back(sea->density(w));
+      // Every asked-for response over the speeds in this sea state.
+      std::vector<TransferFunction::Grid> amplitude(s.responses.size(), TransferFunction::Grid(seas.size())),
+          phase(s.responses.size(), TransferFunction::Grid(seas.size()));
+      for (size_t v = 0; v < seas.size(); ++v) {
+        const std::vector<NamedResponse> all = responses_of(seas[v].in_sea_state(ordinates), s.responses);
+        for (size_t k = 0; k < s.responses.size(); ++k) {
+          auto it = std::find_if(all.begin(), all.end(), [&](const NamedResponse& n) { return n.name == s.responses[k]; });
+          if (it == all.end()) throw InputError("[statistics] responses: the study has no response '" + s.responses[k] + "' (its RAO tables are named as in raos/)");
+          for (size_t h : order) {
+            std::vector<Real> a, p;
+            for (const Eigen::VectorXcd& x : it->value) {
+              a.push_back(std::abs(x[h]));
+              p.push_back(std::arg(x[h]) * 180 / pi);
+            }
+            amplitude[k][v].push_back(a);
+            phase[k][v].push_back(p);
+          }
+        }
+      }
+      // This cell alone, then weighted by its probability.
+      ScatterDiagram cell = sd;
+      cell.hs = {sd.hs[i]};
+      cell.period = {sd.period[j]};
+      cell.counts = Eigen::MatrixXd::Ones(1, 1);
+      for (size_t k = 0; k < s.responses.size(); ++k) {
+        const TransferFunction tf(s.responses[k], omega, sorted_headings, st.speeds_kn, amplitude[k], phase[k]);
+        LongTermSetup one = setup;
+        if (one.headings.empty()) one.headings = uniform_headings(tf);
+        one.speeds = speed_probabilities(st, st.speeds_kn);
+        for (LongTermCase c : long_term_cases(tf, cell, one)) {
+          c.probability *= sd.probability(i, j);
+          cases[k].push_back(c);
+        }
+      }
+    }
+  std::vector<std::vector<std::string>> rows;
+  results = nlohmann::json::array();
+  for (size_t k = 0; k < s.responses.size(); ++k) {
+    const LongTermStatistics lt(cases[k], hours);
+    const Real q = s.probability ? *s.probability : 1 / lt.cycles(*s.return_period_years);
+    const Real x = lt.value_at_probability(q);
+    rows.push_back({s.responses[k], format_number(x, 5), format_number(q, 3)});
+    results.push_back({{"response", s.responses[k]}, {"design_value", x}, {"probability", q}});
+  }
+  int solved = 0;
+  for (const SeaStateMotions& m : seas) solved += m.solves();
+  write_file_atomically(report.file("longterm_per_sea_state.csv"), [&](std::ostream& os) {
+    os << "response,design_value,probability_per_cycle\n" << std::setprecision(10);
+    for (const auto& j : results) os << j["response"].get<std::string>() << "," << j["design_value"] << "," << j["probability"] << "\n";
+  });
+  return "<h2>Long-term statistics, RAOs per sea state</h2>\n<p>Design values of the study's own responses over the scatter "
+         "diagram with the drag linearized in each sea state (" + format_number(solved) + " sea states solved over " +
+         format_number(seas.size()) + " speed(s)), per cycle; <a href=\"longterm_per_sea_state.csv\">longterm_per_sea_state.csv</a>.</p>\n" +
+         html_table({"response", "design value (SI)", "probability per cycle"}, rows);
+}
+
 }  // namespace
 
 StageOutput run_response_stage(const Study& st, const Mesh& mesh, const HydroDatabase& db, const RunSummary& summary,
@@ -254,8 +344,25 @@ StageOutput run_response_stage(const Study& st, const Mesh& mesh, const HydroDat
       it->value.push_back(std::move(x.value));
     }
   };
+  // The responses the study asks for, from the motions at one speed: all of them, or those of the
+  // points, cuts and stresses some of `wanted` belong to (NAME_...).
+  auto responses_of = [&](const MotionRaos& motions, const std::vector<std::string>& wanted) {
+    auto asked = [&](const std::string& name) {
+      return wanted.empty() || std::any_of(wanted.begin(), wanted.end(), [&](const std::string& w) { return w.rfind(name + "_", 0) == 0; });
+    };
+    std::vector<NamedResponse> list = motion_responses(motions);
+    auto append = [&](std::vector<NamedResponse> more) { list.insert(list.end(), more.begin(), more.end()); };
+    for (const ResponsePoint& p : rs.points)
+      if (asked(p.name)) append(point_responses(motions, p, db.gravity, db.water_depth));
+    for (const CutRequest& c : rs.cuts)
+      if (asked(c.cut.name)) append(cut_responses(db, motions, model, st.vessel->mass->items, c));
+    for (const StressRequest& p : rs.stresses)
+      if (asked(p.name)) append(stress_responses(motions, p));
+    return list;
+  };
   std::unique_ptr<BemSolver> solver;
   std::vector<std::vector<std::string>> von_mises_rows;
+  std::vector<MotionRaos> motions_by_speed;
   for (Real speed_kn : st.speeds_kn) {
     MotionRaos motions;
     if (speed_kn == 0) {
@@ -265,11 +372,8 @@ StageOutput run_response_stage(const Study& st, const Mesh& mesh, const HydroDat
       motions = solve_motions_at_speed(*solver, db.omega, db.wave_direction, speed_kn * metres_per_second_per_knot, model);
     }
     r["drag_iterations"][format_number(speed_kn, 4) + " kn"] = motions.drag_iterations;
-    add(motion_responses(motions), speed_kn);
-    for (const ResponsePoint& p : rs.points) add(point_responses(motions, p, db.gravity, db.water_depth), speed_kn);
-    for (const CutRequest& c : rs.cuts) add(cut_responses(db, motions, model, st.vessel->mass->items, c), speed_kn);
+    add(responses_of(motions, {}), speed_kn);
     for (const StressRequest& p : rs.stresses) {
-      add(stress_responses(motions, p), speed_kn);
       if (!p.sea_state) continue;
       const std::vector<Real> rms = von_mises_rms_by_direction(motions, p);
       for (size_t h = 0; h < rms.size(); ++h) {
@@ -278,13 +382,18 @@ StageOutput run_response_stage(const Study& st, const Mesh& mesh, const HydroDat
                                   format_number(db.wave_direction[h] * 180 / pi, 4), format_number(1e-6 * rms[h], 4)});
       }
     }
+    motions_by_speed.push_back(std::move(motions));
   }
+  std::vector<Real> heading_deg;
+  for (Real b : db.wave_direction) heading_deg.push_back(b * 180 / pi);
+  const std::string per_sea_state_html =
+      st.statistics && !st.statistics->responses.empty()
+          ? long_term_per_sea_state(st, motions_by_speed, model, heading_deg, responses_of, report, r["long_term_per_sea_state"])
+          : "";
 
   std::vector<Real> lambda_over_l;
   for (Real w : db.omega) lambda_over_l.push_back(2 * pi / wavenumber(w, db.gravity, db.water_depth) / length);
   const Real max_lambda_over_l = 10;
-  std::vector<Real> heading_deg;
-  for (Real b : db.wave_direction) heading_deg.push_back(b * 180 / pi);
 
   std::ostringstream html;
   html << "<h2>Responses</h2>\n<p>Transfer functions per metre of wave amplitude against the wave frequency &omega;<sub>0</sub>, "
@@ -365,7 +474,7 @@ StageOutput run_response_stage(const Study& st, const Mesh& mesh, const HydroDat
   for (const CutRequest& c : rs.cuts)
     for (const std::string& comp : c.components)
       if (comp == "Mx") html << "<img src=\"raos/" << c.cut.name << "_Mx.png\" alt=\"" << c.cut.name << " Mx RAO\">\n";
-  out.html = html.str();
+  out.html = html.str() + per_sea_state_html;
   return out;
 }
 

@@ -25,6 +25,13 @@ StageOutput run_vessel_stage(const Study& study, const Mesh& mesh, ReportDirecto
 // The spectrum a study asks for.
 SpectrumPtr requested_spectrum(const SpectrumRequest& request);
 
+// The long-term statistics' settings of the study's [environment] and [statistics]: spectrum
+// family, spreading and, when a file gives them, the heading probabilities (else empty: each
+// RAO's own, uniform_headings).
+LongTermSetup long_term_setup(const Study& study);
+// The speed probabilities of [statistics] 'speeds', else the given speeds equally likely.
+std::vector<WeightedValue> speed_probabilities(const Study& study, const std::vector<Real>& speeds_kn);
+
 // The panel solver's options of the study's [hydrodynamics] and [hydrostatics].
 BemOptions bem_options(const Study& study);
 

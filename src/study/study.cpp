@@ -215,7 +215,11 @@ StatisticsSettings read_statistics(Section& s, const fs::path& base, nlohmann::j
     st.raos.push_back(existing_file(s, "raos", r, base));
     out["raos"].push_back(r);
   }
-  if (st.raos.empty()) throw InputError("[statistics] needs 'raos = [\"FILE.csv\", ...]' (RAO tables per metre of wave amplitude)", s.where());
+  st.responses = s.string_array("responses");
+  if (!st.responses.empty()) out["responses"] = st.responses;
+  if (st.raos.empty() && st.responses.empty())
+    throw InputError("[statistics] needs 'raos = [\"FILE.csv\", ...]' (RAO tables per metre of wave amplitude) or 'responses = "
+                     "[\"NAME\", ...]' (the study's own, the drag linearized in each sea state)", s.where());
   const std::string headings = s.string_or("headings", "uniform");
   if (headings != "uniform") st.headings_file = existing_file(s, "headings", headings, base);
   out["headings"] = headings;
@@ -559,6 +563,8 @@ Study load_study(const fs::path& file) {
       throw InputError("[modes] needs a [hydrodynamics] section that solves (the modes' radiation)", md->where());
     st.modes = read_modes(*md, base, settings["modes"]);
   }
+  if (st.statistics && !st.statistics->responses.empty() && !st.responses)
+    throw InputError("[statistics] responses = [...] names the study's own responses: it needs a [responses] section");
   if (st.responses && !st.modes) {
     if (!st.responses->stresses.empty())
       throw InputError("[[responses.stresses]] '" + st.responses->stresses.front().name + "' needs generalised modes: a [modes] section");

@@ -326,3 +326,47 @@ normal = [1.0, 0.0, 0.0]
   std::string no_hydro = base.substr(0, base.find("[hydrodynamics]")) + base.substr(base.find("[responses]"));
   refused(no_hydro, {"[hydrodynamics]"});
 }
+
+TEST(ResponseStudy, LongTermStatisticsWithRaosPerSeaState) {
+  // Without drag the RAOs per sea state are the study's RAOs: the design values equal those of the
+  // written tables read back by [statistics] raos. With drag linearized per sea state they differ
+  // from the regular-wave linearization's, and each distinct sea state is solved once.
+  test::TempDir dir;
+  const std::string climate = std::string("[environment]\nscatter = \"") + SEALOAD_TEST_DATA + "/iacs_rec34_north_atlantic.csv\"\n";
+  test::write_text(dir / "a.toml", std::string(box_study) + climate);
+  run_study(load_study(dir / "a.toml"), {dir / "a", {}});
+  test::write_text(dir / "b.toml", std::string(box_study) + climate +
+                                       "[statistics]\nraos = [\"a/raos/heave.csv\", \"a/raos/midship_fore_My.csv\"]\n"
+                                       "responses = [\"heave\", \"midship_fore_My\"]\n");
+  run_study(load_study(dir / "b.toml"), {dir / "b", {}});
+  const auto b = nlohmann::json::parse(read_file(dir / "b" / "summary.json"))["results"];
+  for (size_t k = 0; k < 2; ++k) {
+    const Real from_tables = b["long_term"][k]["design_value"].get<Real>();
+    const Real per_sea_state = b["responses"]["long_term_per_sea_state"][k]["design_value"].get<Real>();
+    EXPECT_GT(from_tables, 0);
+    EXPECT_NEAR(per_sea_state, from_tables, 1e-6 * from_tables) << k;
+  }
+  // With drag: a scatter diagram of one sea state (ISSC Hs 1 m, Tz 2.5 s, at the box's heave
+  // resonance) and the drag linearized in regular waves of 5 cm. Per sea state the stage solves
+  // the motions with the drag linearized in that sea state: its design value is that of the table
+  // a run linearized in the same sea state writes, and that table differs from the regular one.
+  test::write_text(dir / "one.csv", "Hs_m\\Tz_s,2.5\n1.0,1\n");
+  const std::string one = "[environment]\nscatter = \"one.csv\"\n";
+  const std::string drag = "[viscous]\nstrip_length = 1.0\n";
+  test::write_text(dir / "g.toml", std::string(box_study) + one + drag +
+                                       "linearization = \"sea_state\"\n[viscous.sea_state]\ntype = \"issc\"\nhs = 1.0\ntz = 2.5\n");
+  run_study(load_study(dir / "g.toml"), {dir / "g", {}});
+  test::write_text(dir / "h.toml", std::string(box_study) + one + drag + "linearization = \"regular\"\nwave_amplitude = 0.05\n" +
+                                       "[statistics]\nraos = [\"g/raos/heave.csv\"]\nresponses = [\"heave\"]\n");
+  run_study(load_study(dir / "h.toml"), {dir / "h", {}});
+  const auto h = nlohmann::json::parse(read_file(dir / "h" / "summary.json"))["results"];
+  const Real sea_table = h["long_term"][0]["design_value"].get<Real>();
+  EXPECT_NEAR(h["responses"]["long_term_per_sea_state"][0]["design_value"].get<Real>(), sea_table, 1e-6 * sea_table);
+  const TransferFunction in_sea = read_transfer_function(dir / "g" / "raos" / "heave.csv");
+  const TransferFunction regular = read_transfer_function(dir / "h" / "raos" / "heave.csv");
+  EXPECT_LT(in_sea.amplitude(2.5, 180, 0), 0.9 * regular.amplitude(2.5, 180, 0));
+  EXPECT_TRUE(std::filesystem::is_regular_file(dir / "h" / "longterm_per_sea_state.csv"));
+  // A name the study does not compute is refused.
+  test::write_text(dir / "f.toml", std::string(box_study) + climate + "[statistics]\nresponses = [\"nothing\"]\n");
+  test::expect_input_error([&] { run_study(load_study(dir / "f.toml"), {dir / "f", {}}); }, {"no response", "'nothing'"});
+}

@@ -68,6 +68,9 @@ struct EnvironmentSettings {
 
 struct StatisticsSettings {
   std::vector<std::filesystem::path> raos;  // absolute
+  // The study's own responses (RAO table names), their RAOs solved in each sea state of the
+  // scatter diagram (the drag linearized there); the response stage computes these.
+  std::vector<std::string> responses;
   std::filesystem::path headings_file;      // empty: 12 headings, equally likely
   std::filesystem::path speeds_file;        // empty: the RAOs' speeds, equally likely
   std::optional<Real> probability;          // per cycle
