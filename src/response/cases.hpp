@@ -57,5 +57,7 @@ Eigen::Vector3cd orbital_velocity(const IncidentWave& wave, const Vec3& p, Real 
 // out's grid fields are the caller's.
 void solve_motion_cases(std::vector<std::vector<MotionCase>> cases, const MotionModel& model, const Environment& env,
                         MotionRaos& out);
+// The same for cases already kept (out.solved becomes `solved`, shared, not copied).
+void solve_motion_cases(const std::shared_ptr<const SolvedCases>& solved, const MotionModel& model, MotionRaos& out);
 
 }  // namespace seaload::detail

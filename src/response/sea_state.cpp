@@ -20,7 +20,7 @@ const MotionRaos& SeaStateMotions::in_sea_state(const std::vector<Real>& spectru
   if (it != cache_.end()) return it->second;
   MotionRaos out = motions_;  // the grid: frequencies, directions, speed, encounter frequencies
   model_.linearization.spectrum = spectrum;
-  detail::solve_motion_cases(motions_.solved->cases, model_, motions_.solved->environment, out);
+  detail::solve_motion_cases(motions_.solved, model_, out);
   ++solves_;
   return cache_.emplace(spectrum, std::move(out)).first->second;
 }

@@ -78,18 +78,17 @@ Eigen::Matrix<Complex, 6, 1> about(const Eigen::Matrix<Complex, 6, 1>& load, con
 
 }  // namespace
 
-std::vector<Eigen::MatrixXcd> sectional_loads(const HydroDatabase& db, const MotionRaos& motions, const MotionModel& model,
-                                              const std::vector<MassItem>& mass_items, const Cut& cut) {
+CutLoads::CutLoads(const HydroDatabase& db, const MotionRaos& motions, const MotionModel& model, const std::vector<MassItem>& mass_items,
+                   const Cut& cut)
+    : solved_(motions.solved), drag_(model.drag), reference_(db.rotation_center), point_(cut.plane.point) {
   require_panels(db);
   if (db.dofs.size() != 6)
-    throw InputError("sectional loads with generalised modes are not available yet (the database has " +
-                     std::to_string(db.dofs.size()) + " dofs)");
-  const detail::SolvedCases* solved = motions.solved.get();
+    throw InputError("sectional loads by pressure integration need a rigid body (the database has " + std::to_string(db.dofs.size()) +
+                     " dofs): with generalised modes, give the cut's modal loads");
+  const detail::SolvedCases* solved = solved_.get();
   if (!solved || solved->cases.size() != db.omega.size() || solved->cases.front().front().potentials.empty() ||
       solved->cases.front().front().potentials.radiation->rows() != static_cast<long>(db.panels.area.size()))
     throw InputError("sectional loads need motions solved with this database's panel potentials");
-  if (!model.drag.empty() && motions.drag_damping.size() != db.omega.size())
-    throw InputError("sectional loads with drag need the motions solved with those drag strips");
   const PanelPotentials& pp = db.panels;
   const std::vector<size_t> panels = panels_of(pp, cut);
   const MassProperties mass = part_mass(items_of(mass_items, cut));
@@ -110,27 +109,25 @@ std::vector<Eigen::MatrixXcd> sectional_loads(const HydroDatabase& db, const Mot
     const Real distance = (x - cut.plane.point).dot(cut.plane.normal);
     return !inside_all(cut.bounds, x) ? 0.0 : std::abs(distance) < 1e-9 * (1 + x.norm()) ? 0.5 : distance > 0 ? 1.0 : 0.0;
   };
-  std::vector<Real> strip_share, fin_share, fin_c;
-  std::vector<Eigen::VectorXd> strip_n, fin_n;
   for (const DragStrip& s : model.drag) {
-    strip_share.push_back(share(s.position));
-    strip_n.push_back(detail::generalised_direction(s.position, s.direction, r, 6));
+    strip_share_.push_back(share(s.position));
+    strip_direction_.push_back(detail::generalised_direction(s.position, s.direction, r, 6));
   }
+  std::vector<Real> fin_share, fin_c;
+  std::vector<Eigen::VectorXcd> fin_n;
   for (const Fin& f : model.fins) {
     fin_share.push_back(share(f.position));
     fin_c.push_back(detail::fin_coefficient(f, U, rho));
-    fin_n.push_back(detail::generalised_direction(f.position, Vec3::UnitZ(), r, 6));
+    fin_n.push_back(detail::generalised_direction(f.position, Vec3::UnitZ(), r, 6).cast<Complex>());
   }
-  std::vector<Eigen::MatrixXcd> out;
-  for (size_t f = 0; f < db.omega.size(); ++f) {
-    Eigen::MatrixXcd loads(db.wave_direction.size(), 6);
+  cases_.assign(db.omega.size(), std::vector<Case>(db.wave_direction.size()));
+  for (size_t f = 0; f < db.omega.size(); ++f)
     for (size_t h = 0; h < db.wave_direction.size(); ++h) {
-      // Everything in the frame of the problem solved (frequency w > 0), conjugated back at the end.
+      // Everything in the frame of the problem solved (frequency w > 0).
       const detail::MotionCase& c = solved->cases[f][h];
       const detail::CasePotentials& p = c.potentials;
       const Real w = c.w, w0 = c.wave.omega0;
-      const Eigen::VectorXcd final_xi = motions.motion[f].row(h).transpose();
-      const Eigen::VectorXcd x = c.conjugated ? Eigen::VectorXcd(final_xi.conjugate()) : final_xi;
+      const Complex iw(0, w);
       Eigen::MatrixXcd radiation(panels.size(), 6);
       Eigen::VectorXcd incident(panels.size()), scattered(panels.size());
       for (size_t k = 0; k < panels.size(); ++k) {
@@ -147,30 +144,55 @@ std::vector<Eigen::MatrixXcd> sectional_loads(const HydroDatabase& db, const Mot
       for (size_t i : panels)
         froude_krylov.tail<3>() += Complex(0, w0 * rho) * complex_cross(p.incident_moment.row(i).transpose(), pp.normal[i].cast<Complex>());
       const Eigen::VectorXcd diffraction = forward_speed_diffraction(Complex(0, w * rho) * (W * scattered), w, U);
-      // External forces on the part; the cut carries the part's inertia minus them.
-      Eigen::Matrix<Complex, 6, 1> external = radiation_force * x + diffraction + froude_krylov - restoring * x;
-      const Complex iw(0, w);
-      // Linearized drag of the part's strips, -b_s (i w u_s - v_wave,s) along the strip.
-      for (size_t k = 0; k < model.drag.size(); ++k) {
-        if (strip_share[k] == 0) continue;
-        const DragStrip& s = model.drag[k];
-        const Complex wave = s.direction.cast<Complex>().dot(detail::orbital_velocity(c.wave, s.position, g, depth));
-        const Complex relative = iw * strip_n[k].cast<Complex>().dot(x) - wave;  // dot conjugates its real left side: no effect
-        external -= strip_share[k] * motions.drag_damping[f](h, k) * relative * strip_n[k].cast<Complex>();
-      }
+      // The cut carries the part's inertia minus the external forces: load = L x - F_wave + drag.
+      Case& out = cases_[f][h];
+      out.per_motion = -w * w * inertia - radiation_force + restoring;
+      out.wave = diffraction + froude_krylov;
       // Fin lift c (w_wave - i w u_z - U theta_5) upward at the fin.
       for (size_t k = 0; k < model.fins.size(); ++k) {
         if (fin_share[k] == 0) continue;
         const Complex wave = detail::orbital_velocity(c.wave, model.fins[k].position, g, depth)[2];
-        const Complex lift = fin_c[k] * (wave - iw * fin_n[k].cast<Complex>().dot(x) - U * x[4]);
-        external += fin_share[k] * lift * fin_n[k].cast<Complex>();
+        Eigen::Matrix<Complex, 1, 6> lift_per_motion = iw * fin_n[k].transpose();
+        lift_per_motion[4] += U;
+        out.per_motion += fin_share[k] * fin_c[k] * fin_n[k] * lift_per_motion;
+        out.wave += fin_share[k] * fin_c[k] * wave * fin_n[k];
       }
-      const Eigen::Matrix<Complex, 6, 1> load = about(-w * w * (inertia * x) - external, r, cut.plane.point);
+      // The wave's velocity along each strip.
+      for (const DragStrip& s : model.drag)
+        out.strip_wave.push_back(s.direction.cast<Complex>().dot(detail::orbital_velocity(c.wave, s.position, g, depth)));
+    }
+}
+
+std::vector<Eigen::MatrixXcd> CutLoads::loads(const MotionRaos& motions) const {
+  if (motions.solved != solved_) throw InputError("cut loads: the motions were not solved from the cases these loads were prepared for");
+  if (!drag_.empty() && motions.drag_damping.size() != cases_.size())
+    throw InputError("sectional loads with drag need the motions solved with those drag strips");
+  std::vector<Eigen::MatrixXcd> out;
+  for (size_t f = 0; f < cases_.size(); ++f) {
+    Eigen::MatrixXcd loads(cases_[f].size(), 6);
+    for (size_t h = 0; h < cases_[f].size(); ++h) {
+      const detail::MotionCase& c = solved_->cases[f][h];
+      const Case& k = cases_[f][h];
+      const Eigen::VectorXcd final_xi = motions.motion[f].row(h).transpose();
+      const Eigen::VectorXcd x = c.conjugated ? Eigen::VectorXcd(final_xi.conjugate()) : final_xi;
+      Eigen::Matrix<Complex, 6, 1> load = k.per_motion * x - k.wave;
+      // Linearized drag of the part's strips, -b_s (i w u_s - v_wave,s) along the strip, carried by the cut.
+      for (size_t s = 0; s < drag_.size(); ++s) {
+        if (strip_share_[s] == 0) continue;
+        const Complex relative = Complex(0, c.w) * strip_direction_[s].cast<Complex>().dot(x) - k.strip_wave[s];  // dot conjugates its real left side: no effect
+        load += strip_share_[s] * motions.drag_damping[f](h, s) * relative * strip_direction_[s].cast<Complex>();
+      }
+      load = about(load, reference_, point_);
       loads.row(h) = (c.conjugated ? Eigen::Matrix<Complex, 6, 1>(load.conjugate()) : load).transpose();
     }
     out.push_back(loads);
   }
   return out;
+}
+
+std::vector<Eigen::MatrixXcd> sectional_loads(const HydroDatabase& db, const MotionRaos& motions, const MotionModel& model,
+                                              const std::vector<MassItem>& mass_items, const Cut& cut) {
+  return CutLoads(db, motions, model, mass_items, cut).loads(motions);
 }
 
 Vec6 still_water_sectional_load(const HydroDatabase& db, const std::vector<MassItem>& mass_items, const Cut& cut) {

@@ -233,6 +233,11 @@ void solve_motion_cases(std::vector<std::vector<MotionCase>> cases, const Motion
   out.solved = std::make_shared<const SolvedCases>(SolvedCases{std::move(cases), env});
 }
 
+void solve_motion_cases(const std::shared_ptr<const SolvedCases>& solved, const MotionModel& model, MotionRaos& out) {
+  solve_cases(solved->cases, model, solved->environment, out);
+  out.solved = solved;
+}
+
 }  // namespace detail
 
 }  // namespace seaload

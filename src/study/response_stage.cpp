@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <functional>
 #include <iomanip>
+#include <map>
 
 #include "seaload/core/errors.hpp"
 #include "seaload/core/numerics.hpp"
@@ -110,13 +111,12 @@ std::vector<Eigen::MatrixXcd> modal_rao(const MotionRaos& m, const std::vector<V
   return out;
 }
 
-std::vector<NamedResponse> cut_responses(const HydroDatabase& db, const MotionRaos& m, const MotionModel& model,
-                                         const std::vector<MassItem>& items, const CutRequest& cut) {
+// `prepared`: the cut's pressure-integration loads for the motions' cases (rigid bodies only).
+std::vector<NamedResponse> cut_responses(const MotionRaos& m, const CutRequest& cut, const CutLoads* prepared) {
   // A flexible body's loads by modal summation (the rigid-body Newton of a part misses the elastic
   // inertia); a rigid one's by pressure integration over the part.
   const std::string what = "[[responses.cuts]] '" + cut.cut.name + "'";
-  const std::vector<Eigen::MatrixXcd> loads = m.dofs.size() > 6 ? modal_rao(m, per_mode(cut.modal_loads, m, what), what)
-                                                                 : sectional_loads(db, m, model, items, cut.cut);
+  const std::vector<Eigen::MatrixXcd> loads = prepared ? prepared->loads(m) : modal_rao(m, per_mode(cut.modal_loads, m, what), what);
   std::vector<NamedResponse> out;
   for (int c = 0; c < 6; ++c) {
     if (std::find(cut.components.begin(), cut.components.end(), component_names[c]) == cut.components.end()) continue;
@@ -188,6 +188,7 @@ std::string long_term_per_sea_state(const Study& st, const std::vector<MotionRao
   std::vector<Real> sorted_headings;
   for (size_t h : order) sorted_headings.push_back(heading_deg[h]);
   std::vector<std::vector<LongTermCase>> cases(s.responses.size());
+  std::vector<std::string> units(s.responses.size());
   for (int i = 0; i < sd.counts.rows(); ++i)
     for (int j = 0; j < sd.counts.cols(); ++j) {
       if (sd.counts(i, j) <= 0) continue;
@@ -204,6 +205,8 @@ std::string long_term_per_sea_state(const Study& st, const std::vector<MotionRao
         for (size_t k = 0; k < s.responses.size(); ++k) {
           auto it = std::find_if(all.begin(), all.end(), [&](const NamedResponse& n) { return n.name == s.responses[k]; });
           if (it == all.end()) throw InputError("[statistics] responses: the study has no response '" + s.responses[k] + "' (its RAO tables are named as in raos/)");
+          // The response's own unit: its RAO's per metre of wave amplitude dropped.
+          units[k] = it->unit.size() > 2 && it->unit.compare(it->unit.size() - 2, 2, "/m") == 0 ? it->unit.substr(0, it->unit.size() - 2) : it->unit;
           for (size_t h : order) {
             std::vector<Real> a, p;
             for (const Eigen::VectorXcd& x : it->value) {
@@ -237,8 +240,8 @@ std::string long_term_per_sea_state(const Study& st, const std::vector<MotionRao
     const LongTermStatistics lt(cases[k], hours);
     const Real q = s.probability ? *s.probability : 1 / lt.cycles(*s.return_period_years);
     const Real x = lt.value_at_probability(q);
-    rows.push_back({s.responses[k], format_number(x, 5), format_number(q, 3)});
-    results.push_back({{"response", s.responses[k]}, {"design_value", x}, {"probability", q}});
+    rows.push_back({s.responses[k], format_number(x, 5), units[k], format_number(q, 3)});
+    results.push_back({{"response", s.responses[k]}, {"design_value", x}, {"unit", units[k]}, {"probability", q}});
   }
   int solved = 0;
   for (const SeaStateMotions& m : seas) solved += m.solves();
@@ -249,7 +252,7 @@ std::string long_term_per_sea_state(const Study& st, const std::vector<MotionRao
   return "<h2>Long-term statistics, RAOs per sea state</h2>\n<p>Design values of the study's own responses over the scatter "
          "diagram with the drag linearized in each sea state (" + format_number(solved) + " sea states solved over " +
          format_number(seas.size()) + " speed(s)), per cycle; <a href=\"longterm_per_sea_state.csv\">longterm_per_sea_state.csv</a>.</p>\n" +
-         html_table({"response", "design value (SI)", "probability per cycle"}, rows);
+         html_table({"response", "design value", "unit", "probability per cycle"}, rows);
 }
 
 }  // namespace
@@ -344,6 +347,15 @@ StageOutput run_response_stage(const Study& st, const Mesh& mesh, const HydroDat
       it->value.push_back(std::move(x.value));
     }
   };
+  // The cuts' part hydrodynamics, prepared once per set of solved cases (a speed) and cut.
+  std::map<std::pair<const void*, size_t>, CutLoads> prepared_cuts;
+  auto cut_loads = [&](const MotionRaos& motions, size_t k) -> const CutLoads* {
+    if (motions.dofs.size() > 6) return nullptr;
+    const auto key = std::make_pair(static_cast<const void*>(motions.solved.get()), k);
+    auto it = prepared_cuts.find(key);
+    if (it == prepared_cuts.end()) it = prepared_cuts.emplace(key, CutLoads(db, motions, model, st.vessel->mass->items, rs.cuts[k].cut)).first;
+    return &it->second;
+  };
   // The responses the study asks for, from the motions at one speed: all of them, or those of the
   // points, cuts and stresses some of `wanted` belong to (NAME_...).
   auto responses_of = [&](const MotionRaos& motions, const std::vector<std::string>& wanted) {
@@ -354,8 +366,8 @@ StageOutput run_response_stage(const Study& st, const Mesh& mesh, const HydroDat
     auto append = [&](std::vector<NamedResponse> more) { list.insert(list.end(), more.begin(), more.end()); };
     for (const ResponsePoint& p : rs.points)
       if (asked(p.name)) append(point_responses(motions, p, db.gravity, db.water_depth));
-    for (const CutRequest& c : rs.cuts)
-      if (asked(c.cut.name)) append(cut_responses(db, motions, model, st.vessel->mass->items, c));
+    for (size_t k = 0; k < rs.cuts.size(); ++k)
+      if (asked(rs.cuts[k].cut.name)) append(cut_responses(motions, rs.cuts[k], cut_loads(motions, k)));
     for (const StressRequest& p : rs.stresses)
       if (asked(p.name)) append(stress_responses(motions, p));
     return list;

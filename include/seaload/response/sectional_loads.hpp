@@ -16,6 +16,7 @@
 // through the wetted surface the line integral along the cut, like the waterline's, is left out.
 // External linear forces (moorings, added roll damping) act on no panel and are left out.
 #pragma once
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,29 @@ using SectionalLoad = Eigen::Matrix<Complex, 6, 1>;
 // has generalised modes, or a mass item lies on the cut plane.
 std::vector<Eigen::MatrixXcd> sectional_loads(const HydroDatabase& db, const MotionRaos& motions, const MotionModel& model,
                                               const std::vector<MassItem>& mass_items, const Cut& cut);
+
+// The same, prepared once for the cases of `motions` (the part's load per unit motion and its
+// wave load per case, which do not depend on the drag's linearization), then evaluated for any
+// motions solved from those cases (SeaStateMotions' per sea state) at the cost of a few products.
+class CutLoads {
+ public:
+  CutLoads(const HydroDatabase& db, const MotionRaos& motions, const MotionModel& model, const std::vector<MassItem>& mass_items,
+           const Cut& cut);
+  std::vector<Eigen::MatrixXcd> loads(const MotionRaos& motions) const;
+
+ private:
+  struct Case {
+    Eigen::Matrix<Complex, 6, 6> per_motion;  // about the reference point, in the frame solved
+    Eigen::Matrix<Complex, 6, 1> wave;
+    std::vector<Complex> strip_wave;          // the wave's velocity along each strip
+  };
+  std::shared_ptr<const detail::SolvedCases> solved_;
+  std::vector<DragStrip> drag_;
+  std::vector<Real> strip_share_;
+  std::vector<Eigen::VectorXd> strip_direction_;
+  std::vector<std::vector<Case>> cases_;  // [frequency][direction]
+  Vec3 reference_, point_;
+};
 
 // The still-water load across the cut (hydrostatic pressure -rho g z on the part's panels and the
 // part's weight), the same components.
