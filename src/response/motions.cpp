@@ -81,13 +81,18 @@ Real critical_damping(const HydroDatabase& db, const MotionModel& model, int k) 
   return 2 * std::sqrt(model.stiffness(k, k) * (model.mass(k, k) + added_mass_at(db, k, wn)));
 }
 
-Eigen::MatrixXcd point_displacement(const MotionRaos& m, size_t f, const Vec3& point) {
+Eigen::MatrixXcd point_displacement(const MotionRaos& m, size_t f, const Vec3& point, const std::vector<Vec3>& modal) {
   const Eigen::MatrixXcd& xi = m.motion.at(f);
+  if (!modal.empty() && static_cast<long>(modal.size()) + 6 != xi.cols())
+    throw InputError("a point's modal displacements: " + std::to_string(modal.size()) + " given, the motions have " +
+                     std::to_string(xi.cols() - 6) + " generalised modes");
   const Vec3 r = point - m.reference_point;
   Eigen::MatrixXcd u(xi.rows(), 3);
   for (long h = 0; h < xi.rows(); ++h) {
     const Eigen::Vector3cd t = xi.row(h).segment<3>(0).transpose(), theta = xi.row(h).segment<3>(3).transpose();
-    u.row(h) = (t + complex_cross(theta, r.cast<Complex>())).transpose();
+    Eigen::Vector3cd total = t + complex_cross(theta, r.cast<Complex>());
+    for (size_t k = 0; k < modal.size(); ++k) total += xi(h, 6 + k) * modal[k].cast<Complex>();
+    u.row(h) = total.transpose();
   }
   return u;
 }
@@ -108,8 +113,9 @@ Eigen::MatrixXcd incident_velocity(const MotionRaos& m, size_t f, const Vec3& p,
   return v;
 }
 
-Eigen::VectorXcd relative_vertical_motion(const MotionRaos& m, size_t f, const Vec3& p, Real gravity, Real depth) {
-  return incident_elevation(m, f, p, gravity, depth) - point_displacement(m, f, p).col(2);
+Eigen::VectorXcd relative_vertical_motion(const MotionRaos& m, size_t f, const Vec3& p, Real gravity, Real depth,
+                                          const std::vector<Vec3>& modal) {
+  return incident_elevation(m, f, p, gravity, depth) - point_displacement(m, f, p, modal).col(2);
 }
 
 }  // namespace seaload

@@ -59,15 +59,32 @@ Eigen::VectorXcd time_derivative(const MotionRaos& m, size_t f, int order) {
   return d;
 }
 
+// The values of every generalised mode of the motions, in their order, from a by-name list.
+template <class Value>
+std::vector<Value> per_mode(const std::vector<std::pair<std::string, Value>>& values, const MotionRaos& m, const std::string& where) {
+  std::vector<Value> out;
+  for (size_t k = 6; k < m.dofs.size(); ++k) {
+    auto it = std::find_if(values.begin(), values.end(), [&](const auto& v) { return v.first == m.dofs[k]; });
+    if (it == values.end()) throw InputError(where + " gives no values for generalised mode '" + m.dofs[k] + "'");
+    out.push_back(it->second);
+  }
+  for (const auto& [name, v] : values)
+    if (std::find(m.dofs.begin() + 6, m.dofs.end(), name) == m.dofs.end())
+      throw InputError(where + " gives values for '" + name + "', which is not one of the study's generalised modes");
+  return out;
+}
+
 std::vector<NamedResponse> point_responses(const MotionRaos& m, const ResponsePoint& p, Real g, Real depth) {
   std::vector<NamedResponse> out;
+  // A flexible body's points move with its modes too.
+  const std::vector<Vec3> modal = per_mode(p.modal_displacement, m, "[[responses.points]] '" + p.name + "'");
   const char* axes[3] = {"x", "y", "z"};
   for (const std::string& q : p.quantities) {
     if (q == "relative_motion" || q == "relative_velocity") {
       const bool velocity = q == "relative_velocity";
       NamedResponse r{p.name + "_" + q, velocity ? "m/s/m" : "m/m", velocity ? "m/s/m" : "m/m", 1.0, {}};
       for (size_t f = 0; f < m.omega.size(); ++f)
-        r.value.push_back(relative_vertical_motion(m, f, p.position, g, depth).cwiseProduct(time_derivative(m, f, velocity ? 1 : 0)));
+        r.value.push_back(relative_vertical_motion(m, f, p.position, g, depth, modal).cwiseProduct(time_derivative(m, f, velocity ? 1 : 0)));
       out.push_back(r);
       continue;
     }
@@ -78,24 +95,10 @@ std::vector<NamedResponse> point_responses(const MotionRaos& m, const ResponsePo
     for (int a = 0; a < 3; ++a) {
       NamedResponse r{p.name + "_" + q + "_" + axes[a], units[order], plot_units[order], 1.0, {}};
       for (size_t f = 0; f < m.omega.size(); ++f)
-        r.value.push_back(point_displacement(m, f, p.position).col(a).cwiseProduct(time_derivative(m, f, order)));
+        r.value.push_back(point_displacement(m, f, p.position, modal).col(a).cwiseProduct(time_derivative(m, f, order)));
       out.push_back(r);
     }
   }
-  return out;
-}
-
-// The six values of every generalised mode of the motions, in their order, from a by-name list.
-std::vector<Vec6> per_mode(const ModalValues& values, const MotionRaos& m, const std::string& where) {
-  std::vector<Vec6> out;
-  for (size_t k = 6; k < m.dofs.size(); ++k) {
-    auto it = std::find_if(values.begin(), values.end(), [&](const auto& v) { return v.first == m.dofs[k]; });
-    if (it == values.end()) throw InputError(where + " gives no values for generalised mode '" + m.dofs[k] + "'");
-    out.push_back(it->second);
-  }
-  for (const auto& [name, v] : values)
-    if (std::find(m.dofs.begin() + 6, m.dofs.end(), name) == m.dofs.end())
-      throw InputError(where + " gives values for '" + name + "', which is not one of the study's generalised modes");
   return out;
 }
 

@@ -310,15 +310,17 @@ std::vector<HalfSpace> read_region(Section& s, const std::string& key, nlohmann:
   return region;
 }
 
-// A table of six values per generalised mode, `MODE = [v1, ..., v6]`; empty when absent.
-ModalValues read_modal_values(Section& s, const std::string& key, const char* what, nlohmann::json& out) {
-  ModalValues values;
+// A table of N values per generalised mode, `MODE = [v1, ..., vN]`; empty when absent.
+template <int N>
+std::vector<std::pair<std::string, Eigen::Matrix<Real, N, 1>>> read_modal_values(Section& s, const std::string& key, const char* what,
+                                                                                 nlohmann::json& out) {
+  std::vector<std::pair<std::string, Eigen::Matrix<Real, N, 1>>> values;
   auto t = s.optional_table(key);
   if (!t) return values;
   for (const std::string& mode : t->keys()) {
     const std::vector<Real> v = t->number_array(mode);
-    if (v.size() != 6) t->fail(mode, std::string("must list six ") + what + ", found " + std::to_string(v.size()));
-    values.push_back({mode, Eigen::Map<const Vec6>(v.data())});
+    if (v.size() != N) t->fail(mode, std::string("must list ") + (N == 6 ? "six " : "three ") + what + ", found " + std::to_string(v.size()));
+    values.push_back({mode, Eigen::Map<const Eigen::Matrix<Real, N, 1>>(v.data())});
     out[mode] = v;
   }
   t->finish();
@@ -359,9 +361,12 @@ ResponsesSettings read_responses(Section& s, const std::optional<MassModel>& mas
     for (const std::string& q : pt.quantities)
       if (std::find(quantities.begin(), quantities.end(), q) == quantities.end())
         p.fail("quantities", "has '" + q + "'; expected any of motion, velocity, acceleration, relative_motion, relative_velocity");
+    nlohmann::json modal;
+    pt.modal_displacement = read_modal_values<3>(p, "modal_displacement", "displacement components (ux, uy, uz in m per unit modal amplitude)", modal);
     p.finish();
     r.points.push_back(pt);
     out["points"].push_back({{"name", pt.name}, {"position", vec_json(pt.position)}, {"quantities", pt.quantities}});
+    if (!modal.is_null()) out["points"].back()["modal_displacement"] = modal;
   }
   for (Section& c : s.array_of_tables("cuts")) {
     CutRequest request;
@@ -376,7 +381,7 @@ ResponsesSettings read_responses(Section& s, const std::optional<MassModel>& mas
         c.fail("components", "has '" + k + "'; expected any of Fx, Fy, Fz, Mx, My, Mz");
     nlohmann::json bounds, modal;
     cut.bounds = read_region(c, "bounds", bounds);
-    request.modal_loads = read_modal_values(c, "modal_loads", "load components (Fx, Fy, Fz in N, Mx, My, Mz in N m per unit modal amplitude)", modal);
+    request.modal_loads = read_modal_values<6>(c, "modal_loads", "load components (Fx, Fy, Fz in N, Mx, My, Mz in N m per unit modal amplitude)", modal);
     c.finish();
     if (request.modal_loads.empty() && (!mass || mass->items.empty()))
       throw InputError("[" + c.name() + "] needs the mass distribution: give the mass model as [[vessel.mass.items]]", c.where());
@@ -390,7 +395,7 @@ ResponsesSettings read_responses(Section& s, const std::optional<MassModel>& mas
     request.name = t.string_or("name", "");
     unique_name(t, request.name);
     nlohmann::json modal, entry{{"name", request.name}};
-    request.modal_stress = read_modal_values(t, "modal_stress", "stress components (sxx, syy, szz, txy, tyz, tzx in Pa per unit modal amplitude)", modal);
+    request.modal_stress = read_modal_values<6>(t, "modal_stress", "stress components (sxx, syy, szz, txy, tyz, tzx in Pa per unit modal amplitude)", modal);
     if (request.modal_stress.empty()) t.fail("modal_stress", "is required: MODE = [sxx, syy, szz, txy, tyz, tzx] per generalised mode");
     entry["modal_stress"] = modal;
     if (auto sea = t.optional_table("sea_state")) {
@@ -571,6 +576,9 @@ Study load_study(const fs::path& file) {
     for (const CutRequest& c : st.responses->cuts)
       if (!c.modal_loads.empty())
         throw InputError("[[responses.cuts]] '" + c.cut.name + "' gives modal_loads but the study has no [modes]");
+    for (const ResponsePoint& p : st.responses->points)
+      if (!p.modal_displacement.empty())
+        throw InputError("[[responses.points]] '" + p.name + "' gives modal_displacement but the study has no [modes]");
   }
   for (Section& f : top.array_of_tables("fins")) {
     if (!st.responses) throw InputError("[[fins]] needs a [responses] section to apply to", f.where());

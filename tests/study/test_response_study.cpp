@@ -229,6 +229,12 @@ generalized_mass = [20500.0]
 generalized_stiffness = [4.0e5]
 generalized_damping = [1.0e3]
 [responses]
+[[responses.points]]
+name = "bow"
+position = [10.0, 0.0, 1.0]
+quantities = ["motion"]
+[responses.points.modal_displacement]
+bend = [0.0, 0.0, 1.0]
 [[responses.cuts]]
 name = "midship"
 point = [0.0, 0.0, 0.0]
@@ -266,6 +272,16 @@ tz = 6.0
   for (size_t k = 0; k < bend.omega().size(); ++k) {
     EXPECT_NEAR(my.amplitude_grid()[0][0][k], 2.0e5 * bend.amplitude_grid()[0][0][k], 1e-6 * my.amplitude_grid()[0][0][k]);
     EXPECT_NEAR(sxx.amplitude_grid()[0][0][k], 3.0e6 * bend.amplitude_grid()[0][0][k], 1e-6 * sxx.amplitude_grid()[0][0][k]);
+  }
+  // The bow moves with the mode too: u_z = xi3 - (x - x_ref) theta5 + p u_z,bend (reference at the
+  // centre of gravity, x_ref = 0).
+  auto complex_rao = [&](const char* name, size_t k) {
+    const TransferFunction t = read_transfer_function(dir / "out" / "raos" / (std::string(name) + ".csv"));
+    return std::polar(t.amplitude_grid()[0][0][k], t.phase_deg_grid()[0][0][k] * pi / 180);
+  };
+  for (size_t k = 0; k < bend.omega().size(); ++k) {
+    const Complex expected = complex_rao("heave", k) - 10.0 * complex_rao("pitch", k) + complex_rao("bend", k);
+    EXPECT_LT(std::abs(complex_rao("bow_motion_z", k) - expected), 1e-6 * std::abs(expected)) << k;
   }
   // One mode: sigma(t) = p(t) s, so the von Mises stress is |p(t)| sqrt(s^T Q s) and its RMS that
   // times the RMS of p: sqrt(sxx^2 + syy^2 - sxx syy + 3 txy^2) = sqrt(7.75) MPa per unit p.

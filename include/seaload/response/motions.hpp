@@ -58,9 +58,12 @@ Real natural_frequency(const HydroDatabase& db, const MotionModel& model, int do
 // Critical damping of one dof at its natural frequency: 2 sqrt(C_kk (M_kk + A_kk(omega_n))).
 Real critical_damping(const HydroDatabase& db, const MotionModel& model, int dof);
 
-// Motion of the body-fixed point p: u = xi_t + theta x (p - r), per wave direction (rows) and
-// component x, y, z (columns), at frequency index f.
-Eigen::MatrixXcd point_displacement(const MotionRaos& motions, size_t f, const Vec3& point);
+// Motion of the body-fixed point p: u = xi_t + theta x (p - r) + sum_r p_r u_r(p), per wave
+// direction (rows) and component x, y, z (columns), at frequency index f; `modal_displacement`:
+// each generalised mode's displacement at p (from the structural model), one per mode or none
+// (a rigid body).
+Eigen::MatrixXcd point_displacement(const MotionRaos& motions, size_t f, const Vec3& point,
+                                    const std::vector<Vec3>& modal_displacement = {});
 
 // The incident wave's elevation at (p.x, p.y) per wave direction, exp(-i k (x cos beta + y sin beta))
 // with k the (finite-depth) wavenumber of omega[f].
@@ -73,6 +76,6 @@ Eigen::MatrixXcd incident_velocity(const MotionRaos& motions, size_t f, const Ve
 // Relative vertical motion at p: the incident wave elevation minus the point's vertical motion
 // (positive when the water rises relative to the point), per wave direction.
 Eigen::VectorXcd relative_vertical_motion(const MotionRaos& motions, size_t f, const Vec3& point, Real gravity,
-                                          Real water_depth);
+                                          Real water_depth, const std::vector<Vec3>& modal_displacement = {});
 
 }  // namespace seaload

@@ -100,6 +100,8 @@ struct ResponsePoint {
   std::string name;
   Vec3 position = Vec3::Zero();
   std::vector<std::string> quantities = {"motion", "acceleration"};
+  // With generalised modes: each mode's displacement there (m per unit modal amplitude), by name.
+  std::vector<std::pair<std::string, Vec3>> modal_displacement;
 };
 
 // Six values per generalised mode, by mode name, in the order given.
