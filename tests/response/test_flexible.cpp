@@ -1,7 +1,8 @@
 // Generalised modes: a free-free uniform barge with its two-node bending mode (the analytic
 // free-free beam shape): Newman's generalised restoring against rho g B Int w^2 dx and the
 // orthogonality to heave and pitch; a stiff mode leaves the rigid motions as without it; the wet
-// resonance where the structural and hydrodynamic coefficients put it; and a breathing sphere's
+// resonance where the structural and hydrodynamic coefficients put it, the same from the source
+// and the potential formulations; and a breathing sphere's
 // added mass, restoring and wet natural frequency against the image solution.
 #include <gtest/gtest.h>
 
@@ -37,7 +38,7 @@ struct Barge {
   MassProperties mass;
 };
 
-Barge barge(const std::vector<Real>& omega, bool with_mode) {
+Barge barge(const std::vector<Real>& omega, bool with_mode, BemFormulation formulation = BemFormulation::potential) {
   BoxParameters p;
   p.length = L;
   p.beam = B;
@@ -48,6 +49,8 @@ Barge barge(const std::vector<Real>& omega, bool with_mode) {
   b.mesh = generate_box(p, d);
   BemOptions o;
   o.headings_rad = {pi, 0.75 * pi};
+  o.formulation = formulation;
+  o.remove_irregular_frequencies = formulation == BemFormulation::potential;  // the source formulation has no lid
   std::vector<GeneralizedMode> modes;
   if (with_mode) {
     const BemSolver probe(b.mesh, o);
@@ -120,6 +123,24 @@ TEST(FlexibleModes, AStiffModeLeavesTheRigidMotionsAndAFlexibleOneResonatesWet) 
   EXPECT_NEAR(std::arg(lag), -pi / 2, 0.05);
   EXPECT_GT(std::abs(r.motion[2](0, 6)), std::abs(r.motion[0](0, 6)));
   EXPECT_GT(std::abs(r.motion[2](0, 6)), std::abs(r.motion[4](0, 6)));
+}
+
+TEST(FlexibleModes, TheBargesWetNaturalFrequencyAgreesAcrossFormulations) {
+  // The bending mode's generalised added mass and wet natural frequency from two independent
+  // discretisations of its radiation problem: Green's identity for the potential (with the lid)
+  // and a source distribution (no lid; the section's first irregular frequency, K ~ 1.7 m^-1, is
+  // far above these omega^2/g ~ 0.4).
+  const std::vector<Real> omega = {1.6, 1.8, 2.0, 2.2, 2.4};
+  const Barge potential = barge(omega, true), source = barge(omega, true, BemFormulation::source);
+  const Real modal_mass = potential.mass.mass;
+  const MotionModel probe = model_of(potential, modal_mass, 0);
+  const Real w = 2.0, c = w * w * (modal_mass + potential.db.added_mass[2](6, 6)) - probe.stiffness(6, 6);
+  // At the wet frequency the two added masses differ by 0.7 % (0.5 % at half the panel size); the
+  // damping converges more slowly (B77 at 2.4 rad/s: 12 % apart at 0.5 m panels, 5 % at 0.25 m,
+  // from either side), and does not enter the undamped natural frequency.
+  EXPECT_NEAR(source.db.added_mass[2](6, 6) / potential.db.added_mass[2](6, 6), 1.0, 0.01);
+  EXPECT_NEAR(natural_frequency(source.db, model_of(source, modal_mass, c), 6) / natural_frequency(potential.db, model_of(potential, modal_mass, c), 6),
+              1.0, 0.005);
 }
 
 TEST(FlexibleModes, BreathingSphereMatchesTheImageSolution) {

@@ -82,6 +82,27 @@ TEST(SectionalLoads, TheTwoSidesOfACutAreEqualAndOpposite) {
   EXPECT_EQ(largest(none), 0);
 }
 
+TEST(SectionalLoads, VanishInTheLongWaveLimit) {
+  // omega -> 0: the box rides the wave quasi-statically (heave = elevation, pitch = slope -> 0), the
+  // incident pressure rho g eta is the hydrostatic change of the heave, and the weight and buoyancy
+  // of every part stay in balance: the dynamic cut loads per metre of wave go to zero with k.
+  BoxParameters p;
+  p.length = 6;
+  p.beam = 2;
+  p.draft = 1;
+  MeshDensity d;
+  d.target_panels = 400;
+  const Mesh box = generate_box(p, d);
+  const HydroDatabase db = solve_database(box, {0.05, 1.6}, {180, 135});
+  const Hydrostatics h = compute_hydrostatics(box);
+  const std::vector<MassItem> items = box_masses(p, h.water_density * h.volume, -0.3);
+  const Stability s = compute_stability(h, combine_mass_items(items));
+  const MotionModel model = rigid(s.mass_matrix, s.restoring);
+  const auto loads = sectional_loads(db, solve_motions(db, model), model, items, {"midship", {Vec3(0.1, 0, 0), Vec3(1, 0, 0)}, {}});
+  // k L = 0.0015 at omega = 0.05: the loads fall by more than three orders from omega = 1.6.
+  EXPECT_LT(loads[0].cwiseAbs().maxCoeff(), 1e-3 * loads[1].cwiseAbs().maxCoeff());  // measured 2.4e-4
+}
+
 TEST(SectionalLoads, PanelRestoringEqualsTheHydrostaticRestoring) {
   // Two independent integrations over the same flat panels: the hydrostatics module's (waterplane
   // and volume integrals with the m g terms) and the body-axes pressure change on the panels. A
