@@ -147,9 +147,57 @@ struct BemSolver::Impl {
     for (int i = 0; i < L.rows(); ++i) L(i, i) += i < nb ? 2 * pi : -4 * pi;
   }
 
+  // omega -> infinity in finite depth: phi = 0 on z = 0 and dphi/dz = 0 on z = -h make an infinite
+  // row of images beyond the free-surface and sea-bed ones (the Rankine parts): at zeta - 2nh with
+  // sign (-1)^n (n != 0) and at -zeta + 2nh with sign -(-1)^n (n != 0, -1). Taken at the panels'
+  // centroids (they are at least a depth away), n up to +-far_images, the last partial sums
+  // averaged (the series alternates; its terms pair into dipoles, O(1/n^2)).
+  static constexpr int far_images = 24;
+  void add_far_images(std::vector<Eigen::MatrixXd>& S, std::vector<Eigen::MatrixXd>& L) const {
+    const Real h = o.water_depth;
+    const int G = groups();
+#pragma omp parallel for schedule(dynamic, 4)
+    for (int j = 0; j < nb; ++j)
+      for (int g = 0; g < G; ++g) {
+        const FlatPanel& p = panels[g][j];
+        for (int i = 0; i < nb; ++i) {
+          const Vec3& x = collocations[i].point;
+          Real source = 0, normal = 0, last_source = 0, last_normal = 0;
+          for (int n = 1; n <= far_images; ++n) {
+            last_source = source;
+            last_normal = normal;
+            for (int sgn : {1, -1}) {
+              const int k = sgn * n;
+              const Real parity = k % 2 == 0 ? 1.0 : -1.0;
+              // Translated (normal kept) and reflected (normal's z turned) images.
+              for (int reflected = 0; reflected < 2; ++reflected) {
+                if (reflected && (k == 0 || k == -1)) continue;
+                const Real z = reflected ? -p.centroid.z() + 2 * k * h : p.centroid.z() - 2 * k * h;
+                const Real sign = reflected ? -parity : parity;
+                const Vec3 c(p.centroid.x(), p.centroid.y(), z), m(p.normal.x(), p.normal.y(), reflected ? -p.normal.z() : p.normal.z());
+                const Vec3 d = x - c;
+                const Real r = d.norm(), r3 = r * r * r;
+                source += sign * p.area / r;
+                // Potential formulation: -Int dG/dn_xi; source formulation: n_x . grad_x Int G.
+                normal += o.formulation == BemFormulation::potential ? -sign * p.area * m.dot(d) / r3
+                                                                     : -sign * p.area * collocations[i].normal.dot(d) / r3;
+              }
+            }
+          }
+          source = 0.5 * (source + last_source);
+          normal = 0.5 * (normal + last_normal);
+          for (int s = 0; s < G; ++s) {
+            S[s](i, j) += chi[s][g] * source;
+            L[s](i, j) += chi[s][g] * normal;
+          }
+        }
+      }
+  }
+
   Eigen::MatrixXd added_mass_limit(Real image_sign) const {
     std::vector<Eigen::MatrixXd> Sr, Lr;
     rankine_matrices(image_sign, nb, Sr, Lr);
+    if (finite_depth()) add_far_images(Sr, Lr);
     std::vector<Eigen::MatrixXcd> S(groups());
     std::vector<Eigen::MatrixXcd> L(groups());
     std::vector<DenseLU> lu;
@@ -414,13 +462,14 @@ FrequencyResult BemSolver::solve(Real omega, const std::vector<IncidentWave>& wa
 }
 
 Eigen::MatrixXd BemSolver::zero_frequency_added_mass() const {
-  if (impl_->finite_depth()) throw InputError("the zero-frequency added mass is computed in deep water only yet");
+  // In a layer of finite depth the flow of omega -> 0 spreads in two dimensions: a net volume flux
+  // (heave) gives a potential growing like ln R, and the heave added mass grows without bound.
+  if (impl_->finite_depth())
+    throw InputError("the zero-frequency added mass is not finite in finite depth (the heave added mass grows like "
+                     "ln(1/omega)); it is given for deep water");
   return impl_->added_mass_limit(1.0);
 }
-Eigen::MatrixXd BemSolver::infinite_frequency_added_mass() const {
-  if (impl_->finite_depth()) throw InputError("the infinite-frequency added mass is computed in deep water only yet");
-  return impl_->added_mass_limit(-1.0);
-}
+Eigen::MatrixXd BemSolver::infinite_frequency_added_mass() const { return impl_->added_mass_limit(-1.0); }
 
 Eigen::MatrixXd BemSolver::far_field_damping(const FrequencyResult& r) const {
   const Impl& m = *impl_;

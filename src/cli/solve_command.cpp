@@ -88,7 +88,7 @@ void add_solve_command(CLI::App& app) {
   cmd->add_option("--modes", o->modes, "Generalised modes: CSV x,y,z,NAME_ux,NAME_uy,NAME_uz,... at the panel centroids");
   cmd->add_flag("--no-lid", o->no_lid, "Keep the irregular frequencies (no interior free-surface lid)");
   cmd->add_flag("--no-symmetry", o->no_symmetry, "Solve a symmetric full mesh without its symmetry");
-  cmd->add_flag("--limits", o->limits, "Also the added mass at zero and infinite frequency (limits.csv; deep water)");
+  cmd->add_flag("--limits", o->limits, "Also the added mass at zero and infinite frequency (limits.csv; in finite depth infinite frequency only)");
   cmd->add_option("--max-memory", o->max_memory_gib, "Refuse meshes needing more memory than this, GiB (default: the available RAM)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("-o,--output", o->out, "Output folder")->required();
@@ -101,7 +101,6 @@ void add_solve_command(CLI::App& app) {
       b.water_depth = parse_real(o->depth, "--depth");
       if (!(b.water_depth > 0)) throw InputError("--depth: expected a positive depth in m or 'inf', found '" + o->depth + "'");
     }
-    if (o->limits && std::isfinite(b.water_depth)) throw InputError("--limits: the frequency limits are computed in deep water only yet");
     const std::vector<Real> omegas = frequencies(o->omega, o->periods, o->wavenumbers, b.gravity, b.water_depth);
     const std::vector<Real> headings_deg = parse_list(o->headings, "--headings");
     const Mesh mesh = read_mesh_file(o->mesh, {true, true});
@@ -125,11 +124,14 @@ void add_solve_command(CLI::App& app) {
     // The buoyancy part of the restoring about the same point (the mass is not known here).
     if (db.dofs.size() == 6) db.hydrostatic_stiffness = compute_hydrostatics(mesh, {b.water_density, b.gravity, b.reference_point}).buoyancy_restoring;
     if (o->limits) {
-      const Eigen::MatrixXd a0 = solver.zero_frequency_added_mass(), ainf = solver.infinite_frequency_added_mass();
+      // In finite depth the zero-frequency limit is not finite (heave): the infinite one only.
+      const bool deep = !std::isfinite(b.water_depth);
+      const Eigen::MatrixXd a0 = deep ? solver.zero_frequency_added_mass() : Eigen::MatrixXd(),
+                            ainf = solver.infinite_frequency_added_mass();
       write_file_atomically(fs::path(o->out) / "limits.csv", [&](std::ostream& os) {
         os << "limit,radiating_dof,influenced_dof,added_mass\n" << std::setprecision(10);
         for (const auto& [name, a] : {std::pair{"zero_frequency", &a0}, std::pair{"infinite_frequency", &ainf}})
-          for (size_t j = 0; j < db.dofs.size(); ++j)
+          for (size_t j = 0; j < db.dofs.size() && a->size(); ++j)
             for (size_t k = 0; k < db.dofs.size(); ++k) os << name << "," << db.dofs[j] << "," << db.dofs[k] << "," << (*a)(k, j) << "\n";
       });
     }

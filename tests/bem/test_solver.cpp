@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <iomanip>
 #include <map>
 #include <sstream>
@@ -244,6 +245,44 @@ TEST(BemFiniteDepth, DeepWaterAtTenRadiiAndShallowWaterDiffers) {
   EXPECT_NEAR(energy * 2 * pi * std::norm(s.excitation[0][2]) / s.radiation_damping(2, 2), 1.0, 0.01);
   EXPECT_NEAR(energy * pi * std::norm(s.excitation[0][0]) / s.radiation_damping(0, 0), 1.0, 0.01);
   EXPECT_THROW(c.far_field_damping(s), InputError);
+}
+
+TEST(BemFiniteDepth, InfiniteFrequencyAddedMassWithTheSeaBedsImages) {
+  // omega -> infinity in a layer: phi = 0 on the free surface, dphi/dz = 0 on the sea bed, an
+  // infinite row of images. Checked against the frequency-domain finite-depth Green function at
+  // high frequencies, where the free surface acts as phi = 0 on a submerged body and A(omega)
+  // approaches A(inf) like 1/K: a sphere of radius 1 between a free surface and a sea bed each
+  // 0.5 m away (h = 3). The Richardson extrapolation 2 A(K = 48) - A(K = 24) is within 0.03 % of
+  // A(inf) in surge and heave; without the images beyond the sea bed's first it would be 1.2 and
+  // 2.4 % off.
+  SphereParameters p;
+  p.centre_z = -1.5;
+  MeshDensity d;
+  d.target_panels = 800;
+  const Mesh sphere = generate_sphere(p, d);
+  BemOptions o;
+  o.headings_rad = {0.0};
+  o.water_depth = 3.0;
+  o.reference_point = Vec3(0, 0, -1.5);
+  const BemSolver solver(sphere, o);
+  const Eigen::MatrixXd limit = solver.infinite_frequency_added_mass();
+  const FrequencyResult k24 = solver.solve(std::sqrt(24.0 * default_gravity)), k48 = solver.solve(std::sqrt(48.0 * default_gravity));
+  for (int k : {0, 2}) {
+    const Real extrapolated = 2 * k48.added_mass(k, k) - k24.added_mass(k, k);
+    EXPECT_NEAR(extrapolated / limit(k, k), 1.0, 0.002) << k;
+    // ... approached like 1/K: the gap halves from K = 24 to 48.
+    EXPECT_NEAR((limit(k, k) - k24.added_mass(k, k)) / (limit(k, k) - k48.added_mass(k, k)), 2.0, 0.3) << k;
+  }
+  // At h = 10 a the hemisphere's A(inf) is the deep-water one.
+  const Mesh hemi = hemisphere(600);
+  BemOptions deep;
+  deep.headings_rad = {0.0};
+  BemOptions ten = deep;
+  ten.water_depth = 10.0;
+  const Eigen::MatrixXd a = BemSolver(hemi, deep).infinite_frequency_added_mass(), b = BemSolver(hemi, ten).infinite_frequency_added_mass();
+  for (int k : {0, 2}) EXPECT_NEAR(b(k, k) / a(k, k), 1.0, 0.005) << k;
+  // The zero-frequency limit is not finite in a layer.
+  test::expect_input_error([&] { solver.zero_frequency_added_mass(); }, {"zero-frequency", "finite depth"});
 }
 
 TEST(BemFiniteDepth, BottomMountedCylinderMatchesMcCamyFuchs) {

@@ -210,7 +210,11 @@ TEST(Cli, SolveWritesRadiationAndExcitationTables) {
   EXPECT_EQ(limits.rfind("limit,radiating_dof,influenced_dof,added_mass\n", 0), 0u);
   EXPECT_EQ(std::count(limits.begin(), limits.end(), '\n'), 1 + 2 * 36);
   EXPECT_EQ(run_seaload("solve " + (dir / "box.gdf").string() + " --omega 1 --periods 3 -o " + out).status, 2);
-  EXPECT_EQ(run_seaload("solve " + (dir / "box.gdf").string() + " --omega 1 --depth 20 -o " + out).status, 0);
+  EXPECT_EQ(run_seaload("solve " + (dir / "box.gdf").string() + " --omega 1 --depth 20 --limits -o " + out).status, 0);
+  // In finite depth the infinite-frequency limit only (the zero-frequency heave added mass is unbounded).
+  const std::string finite = read_file(dir / "solved" / "limits.csv");
+  EXPECT_EQ(std::count(finite.begin(), finite.end(), '\n'), 1 + 36);
+  EXPECT_EQ(finite.find("zero_frequency"), std::string::npos);
   EXPECT_EQ(run_seaload("solve " + (dir / "box.gdf").string() + " --omega 1 --depth -3 -o " + out).status, 2);
 }
 

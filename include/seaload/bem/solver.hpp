@@ -109,8 +109,9 @@ class BemSolver {
   // frequency and the waves met at it), one factorisation for all.
   FrequencyResult solve(Real omega, const std::vector<IncidentWave>& waves) const;
 
-  // Added mass in the limits omega -> 0 (rigid free surface, dphi/dz = 0) and omega -> infinity
-  // (phi = 0 on the free surface).
+  // Added mass in the limits omega -> 0 (rigid free surface, dphi/dz = 0; deep water only: in
+  // finite depth the heave added mass grows like ln(1/omega), InputError) and omega -> infinity
+  // (phi = 0 on the free surface; in finite depth with the sea bed's images).
   Eigen::MatrixXd zero_frequency_added_mass() const;
   Eigen::MatrixXd infinite_frequency_added_mass() const;
 
