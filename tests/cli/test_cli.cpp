@@ -203,6 +203,23 @@ TEST(Cli, SolveWritesRadiationAndExcitationTables) {
   EXPECT_EQ(std::count(rad.begin(), rad.end(), '\n'), 1 + 2 * 36);
   EXPECT_EQ(std::count(exc.begin(), exc.end(), '\n'), 1 + 2 * 2 * 6);
   EXPECT_TRUE(std::filesystem::exists(dir / "solved" / "hydrodb.nc"));
+  // The same box as a Rhino export writes it (one vertex per line, tabs before the header words):
+  // the same tables.
+  std::ostringstream rhino;
+  rhino << "Rhino->WAMIT file export (mesh)\n1 9.80665 \tULEN GRAV\n0  0 \tISX  ISY\n5\n";
+  for (const std::string& panel : {"-1 -0.5 -0.5  -1 0.5 -0.5  1 0.5 -0.5  1 -0.5 -0.5", "-1 -0.5 -0.5  1 -0.5 -0.5  1 -0.5 0  -1 -0.5 0",
+                                   "-1 0.5 -0.5  -1 0.5 0  1 0.5 0  1 0.5 -0.5", "-1 -0.5 -0.5  -1 -0.5 0  -1 0.5 0  -1 0.5 -0.5",
+                                   "1 -0.5 -0.5  1 0.5 -0.5  1 0.5 0  1 -0.5 0"}) {
+    std::istringstream in(panel);
+    for (int v = 0; v < 4; ++v) {
+      double x, y, z;
+      in >> x >> y >> z;
+      rhino << "  " << x << " " << y << " " << z << "\n";
+    }
+  }
+  seaload::test::write_text(dir / "rhino.gdf", rhino.str());
+  ASSERT_EQ(run_seaload("solve " + (dir / "rhino.gdf").string() + " --omega 1:2:2 --headings 180,90 -o " + (dir / "rhino").string()).status, 0);
+  EXPECT_EQ(read_file(dir / "rhino" / "radiation.csv"), rad);
   // Periods in any order, the lid off; wavenumbers with the limits.
   EXPECT_EQ(run_seaload("solve " + (dir / "box.gdf").string() + " --periods 3,6 --no-lid -o " + out).status, 0);
   EXPECT_EQ(run_seaload("solve " + (dir / "box.gdf").string() + " --wavenumbers 0.5,1 --limits -o " + out).status, 0);
