@@ -1,9 +1,10 @@
-// What the response tests build again and again: a motion model of mass and restoring only, and
-// a database solved on a mesh.
+// What the response tests build again and again: a motion model of mass and restoring only, the
+// box they float, and a database solved on a mesh.
 #pragma once
 #include <vector>
 
 #include "seaload/bem/solver.hpp"
+#include "seaload/mesh/generators.hpp"
 #include "seaload/response/motions.hpp"
 
 namespace seaload::test {
@@ -14,6 +15,20 @@ inline MotionModel rigid(const Eigen::MatrixXd& mass, const Eigen::MatrixXd& sti
   m.mass = mass;
   m.stiffness = stiffness;
   return m;
+}
+
+// The 6 x 2 x 1 m box most response tests float, meshed with about `panels` panels.
+inline BoxParameters box_6x2x1() {
+  BoxParameters p;
+  p.length = 6;
+  p.beam = 2;
+  p.draft = 1;
+  return p;
+}
+inline Mesh box_mesh(const BoxParameters& p, int panels) {
+  MeshDensity d;
+  d.target_panels = panels;
+  return generate_box(p, d);
 }
 
 // The database of `mesh` at the frequencies and headings (deg), about `reference`.

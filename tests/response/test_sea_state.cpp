@@ -28,13 +28,8 @@ std::vector<Real> spectrum(const std::vector<Real>& omega, Real hs, Real wp) {
 }  // namespace
 
 TEST(SeaStateMotions, EqualAFreshSolveAndAreCached) {
-  BoxParameters p;
-  p.length = 6;
-  p.beam = 2;
-  p.draft = 1;
-  MeshDensity d;
-  d.target_panels = 300;
-  const Mesh box = generate_box(p, d);
+  const BoxParameters p = test::box_6x2x1();
+  const Mesh box = test::box_mesh(p, 300);
   const std::vector<Real> omega{0.6, 1.0, 1.4, 1.8, 2.2, 2.6};
   const HydroDatabase db = solve_database(box, omega, {180, 90});
   const Hydrostatics h = compute_hydrostatics(box);

@@ -44,13 +44,8 @@ Real largest(const std::vector<Eigen::MatrixXcd>& loads) {
 }  // namespace
 
 TEST(SectionalLoads, TheTwoSidesOfACutAreEqualAndOpposite) {
-  BoxParameters p;
-  p.length = 6;
-  p.beam = 2;
-  p.draft = 1;
-  MeshDensity d;
-  d.target_panels = 400;
-  const Mesh box = generate_box(p, d);
+  const BoxParameters p = test::box_6x2x1();
+  const Mesh box = test::box_mesh(p, 400);
   const HydroDatabase db = solve_database(box, {0.8, 1.6, 2.4}, {180, 135, 90});
   const Hydrostatics h = compute_hydrostatics(box);
   const std::vector<MassItem> items = box_masses(p, h.water_density * h.volume, -0.3);
@@ -86,13 +81,8 @@ TEST(SectionalLoads, VanishInTheLongWaveLimit) {
   // omega -> 0: the box rides the wave quasi-statically (heave = elevation, pitch = slope -> 0), the
   // incident pressure rho g eta is the hydrostatic change of the heave, and the weight and buoyancy
   // of every part stay in balance: the dynamic cut loads per metre of wave go to zero with k.
-  BoxParameters p;
-  p.length = 6;
-  p.beam = 2;
-  p.draft = 1;
-  MeshDensity d;
-  d.target_panels = 400;
-  const Mesh box = generate_box(p, d);
+  const BoxParameters p = test::box_6x2x1();
+  const Mesh box = test::box_mesh(p, 400);
   const HydroDatabase db = solve_database(box, {0.05, 1.6}, {180, 135});
   const Hydrostatics h = compute_hydrostatics(box);
   const std::vector<MassItem> items = box_masses(p, h.water_density * h.volume, -0.3);

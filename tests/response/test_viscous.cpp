@@ -3,6 +3,8 @@
 // the fin formulas' limits, and an aft fin stiffening pitch at speed but doing nothing at rest.
 #include <gtest/gtest.h>
 
+#include "response/response_fixtures.hpp"
+
 #include <cmath>
 
 #include "seaload/core/errors.hpp"
@@ -23,13 +25,8 @@ struct Floating {
 
 // A 6 x 2 x 1 box, freely floating, solved at the given frequencies in head and beam seas.
 Floating floating_box(const std::vector<Real>& omega) {
-  BoxParameters p;
-  p.length = 6;
-  p.beam = 2;
-  p.draft = 1;
-  MeshDensity d;
-  d.target_panels = 300;
-  const Mesh box = generate_box(p, d);
+  const BoxParameters p = test::box_6x2x1();
+  const Mesh box = test::box_mesh(p, 300);
   BemOptions o;
   o.headings_rad = {pi, pi / 2};
   const BemSolver solver(box, o);
