@@ -124,6 +124,16 @@ Real normal_quantile(Real p) {
   return x;
 }
 
+std::vector<Real> trapezoidal_weights(const std::vector<Real>& x) {
+  std::vector<Real> w(x.size(), 0.0);
+  for (size_t i = 0; i + 1 < x.size(); ++i) {
+    const Real half = 0.5 * (x[i + 1] - x[i]);
+    w[i] += half;
+    w[i + 1] += half;
+  }
+  return w;
+}
+
 Real wavenumber(Real omega, Real gravity, Real h) {
   const Real K = omega * omega / gravity;
   if (std::isinf(h)) return K;

@@ -7,6 +7,7 @@
 
 #include "response/cases.hpp"
 #include "seaload/core/errors.hpp"
+#include "seaload/core/numerics.hpp"
 
 namespace seaload {
 
@@ -199,12 +200,7 @@ void solve_cases(const std::vector<std::vector<MotionCase>>& cases, const Motion
   }
   // A sea state, heading by heading: B_s = 1/2 rho Cd A sqrt(8 / pi) sigma_s, sigma_s^2 = Int |W_s|^2 S d omega0.
   if (lin.spectrum.size() != F) throw InputError("the sea state's spectrum must have one value per wave frequency");
-  std::vector<Real> weight(F, 0.0);  // trapezoidal rule over the wave frequencies
-  for (size_t f = 0; f + 1 < F; ++f) {
-    const Real d = 0.5 * (out.omega[f + 1] - out.omega[f]);
-    weight[f] += d;
-    weight[f + 1] += d;
-  }
+  const std::vector<Real> weight = trapezoidal_weights(out.omega);
   for (size_t h = 0; h < H; ++h) {
     Eigen::VectorXd b = Eigen::VectorXd::Zero(S);
     std::vector<Eigen::VectorXcd> xi(F), relative(F);

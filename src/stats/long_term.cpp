@@ -52,6 +52,10 @@ std::vector<WeightedValue> uniform_headings(const TransferFunction& tf) {
   return h;
 }
 
+SpectrumPtr sea_state_spectrum(const LongTermSetup& setup, Real hs, Real period, PeriodKind kind) {
+  return setup.spectrum == SpectrumFamily::issc ? issc_spectrum(hs, period, kind) : jonswap_spectrum(hs, period, kind, setup.jonswap_gamma);
+}
+
 std::vector<std::vector<LongTermCase>> long_term_cases(const std::vector<TransferFunction>& tfs, const ScatterDiagram& sd,
                                                        const LongTermSetup& setup) {
   auto total = [](const std::vector<WeightedValue>& v) {
@@ -74,10 +78,7 @@ std::vector<std::vector<LongTermCase>> long_term_cases(const std::vector<Transfe
     for (int j = 0; j < sd.counts.cols(); ++j) {
       const Real p = sd.probability(i, j);
       if (p == 0) continue;
-      states.push_back({p, sd.hs[i], sd.period[j],
-                        setup.spectrum == SpectrumFamily::issc
-                            ? issc_spectrum(sd.hs[i], sd.period[j], sd.period_kind)
-                            : jonswap_spectrum(sd.hs[i], sd.period[j], sd.period_kind, setup.jonswap_gamma)});
+      states.push_back({p, sd.hs[i], sd.period[j], sea_state_spectrum(setup, sd.hs[i], sd.period[j], sd.period_kind)});
     }
   std::vector<std::vector<LongTermCase>> out(tfs.size());
   const std::vector<Real>* grid = nullptr;

@@ -151,12 +151,8 @@ std::vector<Real> von_mises_rms_by_direction(const MotionRaos& m, const StressRe
   const SpectrumPtr sea = requested_spectrum(*point.sea_state);
   const std::string what = "[[responses.stresses]] '" + point.name + "'";
   const std::vector<Vec6> values = per_mode(point.modal_stress, m, what);
-  std::vector<Real> weight(m.omega.size(), 0.0);
-  for (size_t f = 0; f + 1 < m.omega.size(); ++f) {
-    const Real d = 0.5 * (m.omega[f + 1] - m.omega[f]);
-    weight[f] += d * sea->density(m.omega[f]);
-    weight[f + 1] += d * sea->density(m.omega[f + 1]);
-  }
+  std::vector<Real> weight = trapezoidal_weights(m.omega);
+  for (size_t f = 0; f < weight.size(); ++f) weight[f] *= sea->density(m.omega[f]);
   std::vector<std::vector<StressVector>> by_frequency;
   for (size_t f = 0; f < m.omega.size(); ++f) by_frequency.push_back(modal_summation(m, f, values, what));
   std::vector<Real> out;
@@ -180,7 +176,8 @@ std::string long_term_per_sea_state(const Study& st, const std::vector<MotionRao
   const StatisticsSettings& s = *st.statistics;
   const ScatterDiagram sd = read_scatter_diagram(st.environment->scatter);
   const Real hours = st.environment->sea_state_hours > 0 ? st.environment->sea_state_hours : sd.duration_hours;
-  const LongTermSetup setup = long_term_setup(st);
+  LongTermSetup setup = long_term_setup(st);  // the headings filled from the first transfer function when not given
+  setup.speeds = speed_probabilities(st, st.speeds_kn);
   const std::vector<Real>& omega = motions_by_speed.front().omega;
   std::vector<SeaStateMotions> seas;
   for (const MotionRaos& m : motions_by_speed) seas.emplace_back(m, model);
@@ -196,8 +193,7 @@ std::string long_term_per_sea_state(const Study& st, const std::vector<MotionRao
     for (int j = 0; j < sd.counts.cols(); ++j) {
       if (sd.counts(i, j) <= 0) continue;
       // The cell's spectrum, as the long-term cases evaluate it, at the wave frequencies.
-      const SpectrumPtr sea = setup.spectrum == SpectrumFamily::issc ? issc_spectrum(sd.hs[i], sd.period[j], sd.period_kind)
-                                                                     : jonswap_spectrum(sd.hs[i], sd.period[j], sd.period_kind, setup.jonswap_gamma);
+      const SpectrumPtr sea = sea_state_spectrum(setup, sd.hs[i], sd.period[j], sd.period_kind);
       std::vector<Real> ordinates;
       for (Real w : omega) ordinates.push_back(sea->density(w));
       // Every asked-for response over the speeds in this sea state.
@@ -228,10 +224,8 @@ std::string long_term_per_sea_state(const Study& st, const std::vector<MotionRao
       cell.counts = Eigen::MatrixXd::Ones(1, 1);
       for (size_t k = 0; k < s.responses.size(); ++k) {
         const TransferFunction tf(s.responses[k], omega, sorted_headings, st.speeds_kn, amplitude[k], phase[k]);
-        LongTermSetup one = setup;
-        if (one.headings.empty()) one.headings = uniform_headings(tf);
-        one.speeds = speed_probabilities(st, st.speeds_kn);
-        for (LongTermCase c : long_term_cases(tf, cell, one)) {
+        if (setup.headings.empty()) setup.headings = uniform_headings(tf);
+        for (LongTermCase c : long_term_cases(tf, cell, setup)) {
           c.probability *= sd.probability(i, j);
           cases[k].push_back(c);
         }

@@ -1,6 +1,7 @@
 // Numerical building blocks: adaptive quadrature, root bracketing, the standard normal law.
 #pragma once
 #include <functional>
+#include <vector>
 
 #include "seaload/core/types.hpp"
 
@@ -9,6 +10,9 @@ namespace seaload {
 // Integral of f over [a, b] by adaptive Gauss-Kronrod (7/15 points), to a relative tolerance
 // `rel_tol` of the whole integral (or `abs_tol`, whichever is larger).
 Real integrate(const std::function<Real(Real)>& f, Real a, Real b, Real rel_tol = 1e-10, Real abs_tol = 0);
+
+// Weights of the trapezoidal rule over the increasing nodes x: Int f dx ~ sum w_i f(x_i).
+std::vector<Real> trapezoidal_weights(const std::vector<Real>& x);
 
 // Root of f in [a, b] where f(a) and f(b) differ in sign (bisection + secant, Brent-like);
 // NumericalError if they do not.

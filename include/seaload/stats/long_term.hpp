@@ -50,6 +50,9 @@ std::vector<WeightedValue> uniform_headings(const TransferFunction& tf);
 // Every (sea state, heading, speed) combination with a non-zero probability; the wave spectrum of a
 // sea state comes from its Hs and the scatter diagram's period.
 std::vector<LongTermCase> long_term_cases(const TransferFunction& tf, const ScatterDiagram& scatter, const LongTermSetup& setup);
+
+// The spectrum the long-term cases give a sea state of the scatter diagram (the setup's family).
+SpectrumPtr sea_state_spectrum(const LongTermSetup& setup, Real hs, Real period, PeriodKind kind);
 // The same for several responses at once: each sea state's spectrum is evaluated once for all
 // responses that share a frequency grid.
 std::vector<std::vector<LongTermCase>> long_term_cases(const std::vector<TransferFunction>& tfs, const ScatterDiagram& scatter,
