@@ -324,7 +324,7 @@ std::vector<std::pair<std::string, Eigen::Matrix<Real, N, 1>>> read_modal_values
     out[mode] = v;
   }
   t->finish();
-  if (values.empty()) s.fail(key, "must give the values of at least one generalised mode (MODE = [six values])");
+  if (values.empty()) s.fail(key, std::string("must give the ") + what + " of at least one generalised mode (MODE = [...])");
   return values;
 }
 
