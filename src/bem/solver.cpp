@@ -171,7 +171,7 @@ struct BemSolver::Impl {
               const Real parity = k % 2 == 0 ? 1.0 : -1.0;
               // Translated (normal kept) and reflected (normal's z turned) images.
               for (int reflected = 0; reflected < 2; ++reflected) {
-                if (reflected && (k == 0 || k == -1)) continue;
+                if (reflected && k == -1) continue;  // the sea-bed image, a Rankine part
                 const Real z = reflected ? -p.centroid.z() + 2 * k * h : p.centroid.z() - 2 * k * h;
                 const Real sign = reflected ? -parity : parity;
                 const Vec3 c(p.centroid.x(), p.centroid.y(), z), m(p.normal.x(), p.normal.y(), reflected ? -p.normal.z() : p.normal.z());
