@@ -11,13 +11,14 @@ endif()
 option(SEALOAD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SEALOAD_BUILD_TESTS "Build the test suite" ON)
 option(SEALOAD_BUILD_BENCH "Build the benchmark programs" ON)
+option(SEALOAD_WARNINGS_AS_ERRORS "Treat compiler warnings in seaload's own code as errors (CI)" OFF)
 
 find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json REQUIRED)
-find_package(CLI11 QUIET)
+find_package(CLI11 REQUIRED)
 find_package(OpenMP REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++ plplot)
@@ -28,6 +29,9 @@ pkg_check_modules(OPENBLAS REQUIRED IMPORTED_TARGET openblas)
 
 # Warnings apply to our code only.
 set(SEALOAD_WARNINGS -Wall -Wextra -Wpedantic)
+if(SEALOAD_WARNINGS_AS_ERRORS)
+  list(APPEND SEALOAD_WARNINGS -Werror)
+endif()
 if(SEALOAD_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -73,6 +77,7 @@ seaload_module(hydrostatics
 seaload_module(response
   SOURCES src/response/motions.cpp src/response/sectional_loads.cpp src/response/forward_speed.cpp src/response/viscous.cpp
           src/response/flexible.cpp src/response/stress.cpp src/response/sea_state.cpp
+          src/response/motion_model.cpp src/response/named_responses.cpp
   DEPS seaload_bem seaload_hydrodb seaload_hydrostatics)
 seaload_module(environment
   SOURCES src/environment/spectrum.cpp src/environment/spreading.cpp src/environment/scatter.cpp
@@ -82,11 +87,12 @@ seaload_module(stats
   SOURCES src/stats/transfer_function.cpp src/stats/short_term.cpp src/stats/long_term.cpp
   DEPS seaload_environment)
 seaload_module(report
-  SOURCES src/report/plot.cpp src/report/report_dir.cpp
+  SOURCES src/report/plot.cpp src/report/report_dir.cpp src/report/page.cpp
   DEPS seaload_core PkgConfig::PLPLOT)
 seaload_module(study
-  SOURCES src/study/study.cpp src/study/schema.cpp src/study/runner.cpp src/study/results_json.cpp src/study/environment_stage.cpp
-          src/study/hydrodynamics_stage.cpp src/study/response_stage.cpp
+  SOURCES src/study/study.cpp src/study/schema.cpp src/study/settings.cpp src/study/runner.cpp src/study/results_json.cpp
+          src/study/vessel_stage.cpp src/study/environment_stage.cpp src/study/hydrodynamics_stage.cpp src/study/response_stage.cpp
+          src/study/statistics_stage.cpp
   DEPS seaload_hydrostatics seaload_mesh seaload_bem seaload_hydrodb seaload_response seaload_stats seaload_report PkgConfig::TOMLPP
        nlohmann_json::nlohmann_json)
 
@@ -95,9 +101,7 @@ add_executable(seaload src/cli/main.cpp src/cli/mesh_commands.cpp src/cli/hydros
 target_include_directories(seaload PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_compile_options(seaload PRIVATE ${SEALOAD_WARNINGS})
 target_link_libraries(seaload PRIVATE seaload_study seaload_bem seaload_hydrodb nlohmann_json::nlohmann_json)
-if(TARGET CLI11::CLI11)
-  target_link_libraries(seaload PRIVATE CLI11::CLI11)
-endif()
+target_link_libraries(seaload PRIVATE CLI11::CLI11)
 
 if(SEALOAD_BUILD_TESTS)
   enable_testing()

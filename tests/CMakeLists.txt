@@ -24,14 +24,15 @@ seaload_test(test_bem SOURCES bem/test_hemisphere.cpp bem/test_solver.cpp DEPS s
 seaload_test(test_response SOURCES response/test_motions.cpp response/test_sectional_loads.cpp response/test_forward_speed.cpp response/test_viscous.cpp response/test_flexible.cpp response/test_stress.cpp response/test_sea_state.cpp
              DEPS seaload_response seaload_bem seaload_environment)
 seaload_test(test_hydrodb SOURCES hydrodb/test_hydrodb.cpp DEPS seaload_hydrodb PkgConfig::NETCDF)
-seaload_test(test_core SOURCES core/test_files.cpp core/test_numerics.cpp DEPS seaload_core)
+seaload_test(test_core SOURCES core/test_files.cpp core/test_numerics.cpp core/test_vocabulary.cpp DEPS seaload_core)
+seaload_test(test_report SOURCES report/test_page.cpp DEPS seaload_report)
 seaload_test(test_environment SOURCES environment/test_spectrum.cpp environment/test_spreading.cpp
                                       environment/test_scatter.cpp environment/test_contour.cpp environment/test_fit.cpp
              DEPS seaload_environment)
 seaload_test(test_stats SOURCES stats/test_short_term.cpp stats/test_response.cpp stats/test_long_term.cpp
              DEPS seaload_stats)
 seaload_test(test_study SOURCES study/test_study.cpp study/test_run.cpp study/test_environment_study.cpp study/test_hydrodynamics_study.cpp
-                               study/test_response_study.cpp
+                               study/test_response_study.cpp study/test_cache_key.cpp
              DEPS seaload_study PkgConfig::NETCDF)
 add_dependencies(test_study seaload)
 seaload_test(test_cli SOURCES cli/test_cli.cpp DEPS seaload_core)

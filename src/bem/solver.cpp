@@ -11,6 +11,7 @@
 #include "bem/influence.hpp"
 #include "seaload/core/errors.hpp"
 #include "seaload/core/numerics.hpp"
+#include "seaload/core/progress.hpp"
 #include "seaload/green/rankine.hpp"
 #include "seaload/green/wave_term.hpp"
 #include "seaload/mesh/operations.hpp"
@@ -61,7 +62,7 @@ struct BemSolver::Impl {
   std::vector<std::vector<Real>> chi;
   std::vector<std::vector<FlatPanel>> panels, images;  // [g][j], j over body then lid panels
   std::vector<std::vector<FlatPanel>> bottom_images;   // [g][j] in finite depth: images in the sea bed
-  bool finite_depth() const { return std::isfinite(o.water_depth); }
+  bool finite_depth() const { return std::isfinite(o.water.depth); }
   std::vector<Eigen::MatrixXd> rankine_source, rankine_normal;  // per sub-problem, n x n
   // Full body surface, index g * nb + j.
   std::vector<Vec3> centroids, normals;
@@ -154,7 +155,7 @@ struct BemSolver::Impl {
   // averaged (the series alternates; its terms pair into dipoles, O(1/n^2)).
   static constexpr int far_images = 24;
   void add_far_images(std::vector<Eigen::MatrixXd>& S, std::vector<Eigen::MatrixXd>& L) const {
-    const Real h = o.water_depth;
+    const Real h = o.water.depth;
     const int G = groups();
 #pragma omp parallel for schedule(dynamic, 4)
     for (int j = 0; j < nb; ++j)
@@ -210,14 +211,14 @@ struct BemSolver::Impl {
     const Eigen::MatrixXcd phi = potentials(dof_normals.cast<Complex>(), S, lu);
     // A_kj = -rho Int phi_j n_k dS (the potentials are real in both limits).
     const Eigen::MatrixXd weighted = dof_normals.transpose() * Eigen::Map<const Eigen::VectorXd>(areas.data(), full()).asDiagonal();
-    return -o.water_density * (weighted * phi.real());
+    return -o.water.density * (weighted * phi.real());
   }
 };
 
 BemSolver::BemSolver(const Mesh& wetted, const BemOptions& options, std::vector<GeneralizedMode> modes) : impl_(new Impl) {
   Impl& m = *impl_;
   m.o = options;
-  if (!(options.water_depth > 0)) throw InputError("the water depth must be positive (or infinite)");
+  if (!(options.water.depth > 0)) throw InputError("the water depth must be positive (or infinite)");
   if (options.remove_irregular_frequencies && options.formulation == BemFormulation::source)
     throw InputError("the interior lid (irregular-frequency removal) works with the potential formulation only: "
                      "use the potential formulation, or switch the lid off (--no-lid)");
@@ -279,7 +280,7 @@ BemSolver::BemSolver(const Mesh& wetted, const BemOptions& options, std::vector<
     }
     std::vector<FlatPanel> bottom;
     if (m.finite_depth())
-      for (const FlatPanel& q : p) bottom.push_back(reflected_in_horizontal_plane(q, -options.water_depth));
+      for (const FlatPanel& q : p) bottom.push_back(reflected_in_horizontal_plane(q, -options.water.depth));
     m.panels.push_back(std::move(p));
     m.images.push_back(std::move(im));
     m.bottom_images.push_back(std::move(bottom));
@@ -326,7 +327,7 @@ Complex incident_wave_potential(const IncidentWave& wave, const Vec3& x, Real gr
 
 FrequencyResult BemSolver::solve(Real omega) const {
   // Zero speed: the waves of the options' headings at this frequency.
-  const Real k0 = wavenumber(omega, impl_->o.gravity, impl_->o.water_depth);
+  const Real k0 = wavenumber(omega, impl_->o.water.gravity, impl_->o.water.depth);
   std::vector<IncidentWave> waves;
   for (Real b : impl_->o.headings_rad) waves.push_back({k0, b, omega});
   return solve(omega, waves);
@@ -338,14 +339,14 @@ FrequencyResult BemSolver::solve(Real omega, const std::vector<IncidentWave>& wa
   if (!(omega > 0)) throw InputError("the wave frequency must be positive");
   for (const IncidentWave& w : waves)
     if (!(w.wavenumber > 0) || !(std::abs(w.omega0) > 0)) throw InputError("an incident wave needs a positive wavenumber and a non-zero frequency");
-  const Real K = omega * omega / o.gravity;
+  const Real K = omega * omega / o.water.gravity;
   const int G = m.groups(), n = m.n, F = m.full();
   FrequencyResult out;
   out.omega = omega;
   auto t0 = std::chrono::steady_clock::now();
   // Finite depth: the depth correction of the Green function tabulated for this frequency.
   std::unique_ptr<FiniteDepthCorrection> depth;
-  if (m.finite_depth()) depth = std::make_unique<FiniteDepthCorrection>(K, o.water_depth);
+  if (m.finite_depth()) depth = std::make_unique<FiniteDepthCorrection>(K, o.water.depth);
   // Wave parts of every (collocation point, image panel) pair, summed into each sub-problem with
   // its characters; rows are independent (one thread per block of collocation points).
   // Written once per entry, Rankine part included, by the thread that owns the column (the
@@ -398,7 +399,7 @@ FrequencyResult BemSolver::solve(Real omega, const std::vector<IncidentWave>& wa
   // h^2 / (12 T GM) off).
   const int H = static_cast<int>(waves.size()), D = static_cast<int>(m.dof_normals.cols());
   auto incident = [&](const IncidentWave& wave, const Vec3& x, Real* slope) {
-    return incident_wave_potential(wave, x, o.gravity, o.water_depth, slope);
+    return incident_wave_potential(wave, x, o.water.gravity, o.water.depth, slope);
   };
   out.incident_potential.resize(F, H);
   out.incident_moment.resize(F, 3 * H);
@@ -434,14 +435,14 @@ FrequencyResult BemSolver::solve(Real omega, const std::vector<IncidentWave>& wa
   const Eigen::MatrixXcd weighted = (m.dof_normals.transpose() * area.asDiagonal()).cast<Complex>();  // dofs x panels
   // Radiation: F_k = i omega rho Int phi_j n_k dS = -(i omega A_kj + B_kj) per unit velocity.
   const Eigen::MatrixXcd force = weighted * out.radiation_potential;
-  out.added_mass = -o.water_density * force.real();
-  out.radiation_damping = o.water_density * omega * force.imag();
-  const Complex iwr(0, omega * o.water_density);
+  out.added_mass = -o.water.density * force.real();
+  out.radiation_damping = o.water.density * omega * force.imag();
+  const Complex iwr(0, omega * o.water.density);
   // Froude-Krylov: the incident wave's pressure -i omega0 rho phi0 (= rho g e^{k0 z} e^{-i k0 x.d}
   // per unit amplitude, whatever the frame).
   Eigen::MatrixXcd fk(D, H);
   for (int h = 0; h < H; ++h) {
-    const Complex iwr0(0, waves[h].omega0 * o.water_density);
+    const Complex iwr0(0, waves[h].omega0 * o.water.density);
     fk.col(h) = iwr0 * (weighted * out.incident_potential.col(h));
     for (int i = 0; i < F; ++i)  // the rigid rotations' moment arms vary over the panel
       fk.block<3, 1>(3, h) += iwr0 * complex_cross(out.incident_moment.block<1, 3>(i, 3 * h).transpose(), m.normals[i].cast<Complex>());
@@ -474,7 +475,7 @@ Eigen::MatrixXd BemSolver::infinite_frequency_added_mass() const { return impl_-
 Eigen::MatrixXd BemSolver::far_field_damping(const FrequencyResult& r) const {
   const Impl& m = *impl_;
   if (m.finite_depth()) throw InputError("the far-field (Kochin) damping is computed in deep water only yet");
-  const Real K = r.omega * r.omega / m.o.gravity;
+  const Real K = r.omega * r.omega / m.o.water.gravity;
   const int F = m.full(), D = static_cast<int>(m.dof_normals.cols());
   const int directions = 360;  // the trapezoidal rule is spectrally accurate for the periodic integrand
   Eigen::MatrixXd B = Eigen::MatrixXd::Zero(D, D);
@@ -490,7 +491,7 @@ Eigen::MatrixXd BemSolver::far_field_damping(const FrequencyResult& r) const {
     }
     B += (H * H.adjoint()).real() * (2 * pi / directions);
   }
-  return m.o.water_density * r.omega * K / (4 * pi) * B;
+  return m.o.water.density * r.omega * K / (4 * pi) * B;
 }
 
 const BemOptions& BemSolver::options() const { return impl_->o; }
@@ -523,10 +524,8 @@ double BemSolver::memory_estimate_bytes() const { return bem_memory_estimate(imp
 
 HydroDatabase make_hydro_database(const BemSolver& solver, const BemOptions& o, const std::vector<FrequencyResult>& results) {
   HydroDatabase db;
-  db.water_density = o.water_density;
-  db.gravity = o.gravity;
+  db.water = o.water;
   db.rotation_center = o.reference_point;
-  db.water_depth = o.water_depth;
   db.wave_direction = o.headings_rad;
   db.dofs = solver.dof_names();
   const int H = static_cast<int>(o.headings_rad.size()), D = static_cast<int>(db.dofs.size());
@@ -551,6 +550,17 @@ HydroDatabase make_hydro_database(const BemSolver& solver, const BemOptions& o, 
   db.panels.area = solver.panel_areas();
   db.panels.second_moment = solver.panel_second_moments();
   return db;
+}
+
+HydroDatabase solve_database(const BemSolver& solver, const std::vector<Real>& omega) {
+  std::vector<FrequencyResult> results;
+  Progress progress("frequencies solved", static_cast<int>(omega.size()));
+  for (Real w : omega) {
+    results.push_back(solver.solve(w));
+    progress.step();
+  }
+  progress.finish();
+  return make_hydro_database(solver, solver.options(), results);
 }
 
 FrequencyResult solve_frequency(const Mesh& mesh, Real omega, const BemOptions& options) {

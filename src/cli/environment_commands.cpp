@@ -1,4 +1,5 @@
 // seaload spectrum | contour | fit
+#include <algorithm>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -19,20 +20,6 @@ namespace seaload::cli {
 
 namespace {
 
-// "FROM:TO:N" -> N evenly spaced values.
-std::vector<Real> parse_range(const std::string& text, const std::string& what) {
-  std::vector<std::string> parts;
-  std::stringstream ss(text);
-  for (std::string p; std::getline(ss, p, ':');) parts.push_back(p);
-  if (parts.size() != 3) throw InputError(what + ": expected FROM:TO:N, found '" + text + "'");
-  const Real a = parse_real(parts[0], what), b = parse_real(parts[1], what), n = parse_real(parts[2], what);
-  if (!(a >= 0) || !(b > a) || n < 2 || n != std::floor(n) || n > 1e6)
-    throw InputError(what + ": expected 0 <= FROM < TO and an integer N >= 2, found '" + text + "'");
-  std::vector<Real> v;
-  for (int i = 0; i < static_cast<int>(n); ++i) v.push_back(a + (b - a) * i / (n - 1));
-  return v;
-}
-
 void add_spectrum(CLI::App& app) {
   struct Options {
     std::string type, omega = "0.05:3.0:120", csv, normalisation = "exact", ochi;
@@ -50,7 +37,7 @@ void add_spectrum(CLI::App& app) {
   cmd->add_option("--t1", o->t1, "Mean period, s")->excludes(tp)->excludes(tz);
   cmd->add_option("--gamma", o->gamma, "JONSWAP peak enhancement (0: DNV-RP-C205 default from Tp/sqrt(Hs))")->capture_default_str();
   cmd->add_option("--normalisation", o->normalisation, "JONSWAP: exact (m0 = Hs^2/16) or dnv (1 - 0.287 ln gamma)")
-      ->check(CLI::IsMember({"exact", "dnv"}))
+      ->check(CLI::IsMember(enum_names<JonswapNormalisation>()))
       ->capture_default_str();
   cmd->add_option("--ochi-hubble", o->ochi, "Ochi-Hubble: HS1,WM1,LAMBDA1,HS2,WM2,LAMBDA2 (m, rad/s)");
   cmd->add_option("--omega", o->omega, "Frequencies FROM:TO:N (rad/s) for the table")->capture_default_str();
@@ -58,42 +45,25 @@ void add_spectrum(CLI::App& app) {
   cmd->add_flag("--json", o->json, "JSON on stdout");
   cmd->callback([o] {
     SpectrumPtr s;
-    auto period = [&](PeriodKind& kind) {
-      if (o->tp > 0) return kind = PeriodKind::peak, o->tp;
-      if (o->tz > 0) return kind = PeriodKind::zero_crossing, o->tz;
-      if (o->t1 > 0) return kind = PeriodKind::mean, o->t1;
-      throw InputError("give the period as --tp, --tz or --t1 (a positive number of seconds)");
-    };
-    auto need_hs = [&] {
-      if (!(o->hs > 0)) throw InputError("--hs must be a positive height in metres, found " + std::to_string(o->hs));
-    };
-    PeriodKind kind = PeriodKind::peak;
-    if (o->type == "issc") {
-      need_hs();
-      const Real t = period(kind);
-      s = issc_spectrum(o->hs, t, kind);
-    } else if (o->type == "pierson-moskowitz") {
-      need_hs();
-      if (!(o->tp > 0)) throw InputError("the Pierson-Moskowitz spectrum takes --tp");
-      s = pierson_moskowitz_spectrum(o->hs, o->tp);
-    } else if (o->type == "jonswap") {
-      need_hs();
-      const Real t = period(kind);
-      s = jonswap_spectrum(o->hs, t, kind, o->gamma, o->normalisation == "dnv" ? JonswapNormalisation::dnv : JonswapNormalisation::exact);
-    } else if (o->type == "torsethaugen") {
-      need_hs();
-      if (!(o->tp > 0)) throw InputError("the Torsethaugen spectrum takes --tp");
-      s = torsethaugen_spectrum(o->hs, o->tp);
-    } else if (o->type == "ochi-hubble") {
-      std::vector<Real> v;
-      std::stringstream ss(o->ochi);
-      for (std::string p; std::getline(ss, p, ',');) v.push_back(parse_real(p, "--ochi-hubble"));
+    if (o->type == "ochi-hubble") {
+      const std::vector<Real> v = parse_list(o->ochi, "--ochi-hubble");
       if (v.size() != 6) throw InputError("--ochi-hubble needs six numbers HS1,WM1,LAMBDA1,HS2,WM2,LAMBDA2");
       s = ochi_hubble_spectrum({v[0], v[1], v[2]}, {v[3], v[4], v[5]});
     } else if (lowercase_extension(o->type) == "csv") {
       s = read_tabulated_spectrum(o->type);
     } else {
-      throw InputError("unknown spectrum '" + o->type + "': expected issc, pierson-moskowitz, jonswap, torsethaugen, ochi-hubble or a .csv file");
+      SpectrumRequest r;
+      const std::vector<std::string> names = enum_names<SpectrumType>();
+      if (std::find(names.begin(), names.end(), o->type) == names.end())
+        throw InputError("unknown spectrum '" + o->type + "': expected " + list_of_names(names) + ", ochi-hubble or a .csv file");
+      r.type = enum_from_string<SpectrumType>(o->type, "TYPE");
+      r.hs = o->hs;
+      r.period = o->tp > 0 ? o->tp : o->tz > 0 ? o->tz : o->t1;
+      r.period_kind = o->tp > 0 ? PeriodKind::peak : o->tz > 0 ? PeriodKind::zero_crossing : PeriodKind::mean;
+      if (!(r.period > 0)) throw InputError("give the period as --tp, --tz or --t1 (a positive number of seconds)");
+      r.gamma = o->gamma;
+      r.normalisation = enum_from_string<JonswapNormalisation>(o->normalisation, "--normalisation");
+      s = make_spectrum(r);
     }
     const SpectralMoments m = spectral_moments(*s);
     const std::vector<Real> omega = parse_range(o->omega, "--omega");
@@ -127,7 +97,7 @@ void add_contour(CLI::App& app) {
   cmd->add_option("--model", o->model, "dnv-north-atlantic | dnv-world-wide | vbg2012 | MODEL.toml")->required();
   cmd->add_option("--return-period-years", o->years, "Return period, years")->required();
   cmd->add_option("--duration-hours", o->hours, "Sea-state duration, hours")->capture_default_str();
-  cmd->add_option("--method", o->method, "iform | isorm | hdc")->check(CLI::IsMember({"iform", "isorm", "hdc"}))->capture_default_str();
+  cmd->add_option("--method", o->method, "iform | isorm | hdc")->check(CLI::IsMember(enum_names<ContourMethod>()))->capture_default_str();
   cmd->add_option("--points", o->points, "Points on the contour")->check(CLI::Range(8, 100000))->capture_default_str();
   cmd->add_option("--csv", o->csv, "Write the contour as hs_m,t_s to this CSV file");
   cmd->add_flag("--json", o->json, "JSON on stdout");

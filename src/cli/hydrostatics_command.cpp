@@ -32,8 +32,8 @@ void add_hydrostatics_command(CLI::App& app) {
     MassProperties mass;
     mass.centre_of_gravity = parse_vec3(o->cog, "--cog");
     HydrostaticsOptions h;
-    h.water_density = o->rho;
-    h.gravity = o->g;
+    h.water.density = o->rho;
+    h.water.gravity = o->g;
     h.reference_point = o->ref.empty() ? mass.centre_of_gravity : parse_vec3(o->ref, "--ref");
     const Hydrostatics hs = compute_hydrostatics(mesh, h);
     mass.mass = o->mass > 0 ? o->mass : o->rho * hs.volume;

@@ -21,7 +21,7 @@ void add_longterm_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("longterm", "Long-term design value of a response over a scatter diagram");
   cmd->add_option("--rao", o->rao, "RAO CSV: omega,heading_deg,speed_kn,amplitude,phase_deg")->required();
   cmd->add_option("--scatter", o->scatter, "Scatter diagram CSV")->required();
-  cmd->add_option("--spectrum", o->spectrum, "issc | jonswap")->check(CLI::IsMember({"issc", "jonswap"}))->capture_default_str();
+  cmd->add_option("--spectrum", o->spectrum, "issc | jonswap")->check(CLI::IsMember(enum_names<SpectrumFamily>()))->capture_default_str();
   cmd->add_option("--gamma", o->gamma, "JONSWAP peak enhancement (0: DNV default)")->capture_default_str();
   cmd->add_option("--headings", o->headings, "uniform (equally likely: 30 deg apart, or the RAO's own headings when they do not span the circle) or a CSV heading_deg,probability")->capture_default_str();
   cmd->add_option("--speeds", o->speeds, "CSV speed_kn,probability (default: the RAO's speeds, equally likely)");
@@ -35,19 +35,14 @@ void add_longterm_command(CLI::App& app) {
     setup.spectrum = spectrum_family_from_string(o->spectrum);
     setup.jonswap_gamma = o->gamma;
     setup.headings = o->headings == "uniform" ? uniform_headings(tf) : read_weighted_values(o->headings, "heading_deg,probability");
-    if (o->speeds.empty())
-      for (Real s : tf.speed_kn()) setup.speeds.push_back({s, 1.0 / tf.speed_kn().size()});
-    else
-      setup.speeds = read_weighted_values(o->speeds, "speed_kn,probability");
-    const LongTermStatistics lt(long_term_cases(tf, sd, setup), sd.duration_hours);
-    Real q = o->probability > 0 ? o->probability : 1e-8;
+    setup.speeds = o->speeds.empty() ? equally_likely(tf.speed_kn()) : read_weighted_values(o->speeds, "speed_kn,probability");
     if (o->probability < 0 || o->probability >= 1) throw InputError("--probability must be between 0 and 1");
-    if (o->years != 0) {
-      if (!(o->years * hours_per_year > sd.duration_hours))
-        throw InputError("--return-period-years must be longer than the sea-state duration (" + std::to_string(sd.duration_hours) + " h)");
-      q = 1 / lt.cycles(o->years);
-    }
-    const Real x = lt.value_at_probability(q);
+    DesignLevel level;
+    if (o->years != 0) level.return_period_years = o->years;
+    else level.probability = o->probability > 0 ? o->probability : 1e-8;
+    const DesignValue design = design_value(long_term_cases(tf, sd, setup), sd.duration_hours, level);
+    const LongTermStatistics& lt = design.statistics;
+    const Real q = design.probability, x = design.value;
     const auto w = lt.weibull_fit();
     auto shares = [](const std::vector<Contribution>& c) {
       nlohmann::json a = nlohmann::json::array();

@@ -25,14 +25,6 @@ namespace seaload::cli {
 
 namespace {
 
-std::vector<Real> parse_list(const std::string& text, const std::string& what) {
-  std::vector<Real> v;
-  std::stringstream ss(text);
-  for (std::string p; std::getline(ss, p, ',');) v.push_back(parse_real(p, what));
-  if (v.empty()) throw InputError(what + ": expected a comma-separated list of numbers");
-  return v;
-}
-
 // Frequencies from exactly one of --omega, --periods, --wavenumbers (the dispersion relation
 // omega^2 = g k tanh(k h) gives omega).
 std::vector<Real> frequencies(const std::string& omega, const std::string& periods, const std::string& wavenumbers, Real g, Real depth) {
@@ -41,16 +33,7 @@ std::vector<Real> frequencies(const std::string& omega, const std::string& perio
                      "--wavenumbers K1,K2,... (rad/m)");
   std::vector<Real> w;
   if (!omega.empty()) {
-    std::vector<std::string> parts;
-    std::stringstream ss(omega);
-    for (std::string p; std::getline(ss, p, ':');) parts.push_back(p);
-    if (parts.size() == 3) {
-      const Real a = parse_real(parts[0], "--omega"), b = parse_real(parts[1], "--omega"), n = parse_real(parts[2], "--omega");
-      if (!(a > 0) || !(b >= a) || n < 1 || n != std::floor(n)) throw InputError("--omega: expected 0 < FROM <= TO and an integer N >= 1");
-      for (int i = 0; i < static_cast<int>(n); ++i) w.push_back(n == 1 ? a : a + (b - a) * i / (n - 1));
-    } else {
-      w = parse_list(omega, "--omega");
-    }
+    w = parse_range_or_list(omega, "--omega");
   } else if (!periods.empty()) {
     for (Real t : parse_list(periods, "--periods")) w.push_back(2 * pi / t);
   } else {
@@ -82,9 +65,7 @@ void add_solve_command(CLI::App& app) {
   cmd->add_option("--rho", o->rho, "Water density, kg/m^3")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--g", o->g, "Acceleration of gravity, m/s^2")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--ref", o->ref, "Reference point X,Y,Z of the rotational modes, m")->capture_default_str();
-  cmd->add_option("--formulation", o->formulation, "potential (default) or source")
-      ->check(CLI::IsMember({"potential", "source"}))
-      ->capture_default_str();
+  cmd->add_option("--formulation", o->formulation, "potential (default) or source")->check(CLI::IsMember(enum_names<BemFormulation>()))->capture_default_str();
   cmd->add_option("--modes", o->modes, "Generalised modes: CSV x,y,z,NAME_ux,NAME_uy,NAME_uz,... at the panel centroids");
   cmd->add_flag("--no-lid", o->no_lid, "Keep the irregular frequencies (no interior free-surface lid)");
   cmd->add_flag("--no-symmetry", o->no_symmetry, "Solve a symmetric full mesh without its symmetry");
@@ -94,17 +75,16 @@ void add_solve_command(CLI::App& app) {
   cmd->add_option("-o,--output", o->out, "Output folder")->required();
   cmd->callback([o] {
     BemOptions b;
-    b.water_density = o->rho;
-    b.gravity = o->g;
+    b.water = {o->rho, o->g};
     b.reference_point = parse_vec3(o->ref, "--ref");
     if (o->depth != "inf") {
-      b.water_depth = parse_real(o->depth, "--depth");
-      if (!(b.water_depth > 0)) throw InputError("--depth: expected a positive depth in m or 'inf', found '" + o->depth + "'");
+      b.water.depth = parse_real(o->depth, "--depth");
+      if (!(b.water.depth > 0)) throw InputError("--depth: expected a positive depth in m or 'inf', found '" + o->depth + "'");
     }
-    const std::vector<Real> omegas = frequencies(o->omega, o->periods, o->wavenumbers, b.gravity, b.water_depth);
+    const std::vector<Real> omegas = frequencies(o->omega, o->periods, o->wavenumbers, b.water.gravity, b.water.depth);
     const std::vector<Real> headings_deg = parse_list(o->headings, "--headings");
     const Mesh mesh = read_mesh_file(o->mesh, {true, true});
-    b.formulation = o->formulation == "source" ? BemFormulation::source : BemFormulation::potential;
+    b.formulation = enum_from_string<BemFormulation>(o->formulation, "--formulation");
     b.remove_irregular_frequencies = !o->no_lid;
     b.use_symmetry = !o->no_symmetry;
     b.max_memory_bytes = o->max_memory_gib * 1024.0 * 1024 * 1024;
@@ -113,19 +93,12 @@ void add_solve_command(CLI::App& app) {
     fs::create_directories(o->out, ec);
     if (ec) throw InputError("cannot create the output folder '" + o->out + "': " + ec.message());
     const BemSolver solver(mesh, b, o->modes.empty() ? std::vector<GeneralizedMode>{} : read_mode_shapes_csv(o->modes));
-    std::vector<FrequencyResult> results;
-    Progress progress("frequencies solved", static_cast<int>(omegas.size()));
-    for (Real w : omegas) {
-      results.push_back(solver.solve(w));
-      progress.step();
-    }
-    progress.finish();
-    HydroDatabase db = make_hydro_database(solver, b, results);
+    HydroDatabase db = solve_database(solver, omegas);
     // The buoyancy part of the restoring about the same point (the mass is not known here).
-    if (db.dofs.size() == 6) db.hydrostatic_stiffness = compute_hydrostatics(mesh, {b.water_density, b.gravity, b.reference_point}).buoyancy_restoring;
+    if (db.dofs.size() == 6) db.hydrostatic_stiffness = compute_hydrostatics(mesh, {b.water, b.reference_point}).buoyancy_restoring;
     if (o->limits) {
       // In finite depth the zero-frequency limit is not finite (heave): the infinite one only.
-      const bool deep = !std::isfinite(b.water_depth);
+      const bool deep = !std::isfinite(b.water.depth);
       const Eigen::MatrixXd a0 = deep ? solver.zero_frequency_added_mass() : Eigen::MatrixXd(),
                             ainf = solver.infinite_frequency_added_mass();
       write_file_atomically(fs::path(o->out) / "limits.csv", [&](std::ostream& os) {

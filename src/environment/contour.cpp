@@ -10,12 +10,7 @@
 
 namespace seaload {
 
-ContourMethod contour_method_from_string(const std::string& s) {
-  if (s == "iform") return ContourMethod::iform;
-  if (s == "isorm") return ContourMethod::isorm;
-  if (s == "hdc") return ContourMethod::highest_density;
-  throw InputError("contour method must be iform, isorm or hdc, found '" + s + "'");
-}
+ContourMethod contour_method_from_string(const std::string& s) { return enum_from_string<ContourMethod>(s, "contour method"); }
 
 namespace {
 

@@ -14,11 +14,21 @@ namespace seaload {
 
 Real WaveSpectrum::upper_frequency() const { return 12.0 * peak_frequency_hint(); }
 
-PeriodKind period_kind_from_string(const std::string& s) {
-  if (s == "tp") return PeriodKind::peak;
-  if (s == "t1") return PeriodKind::mean;
-  if (s == "tz") return PeriodKind::zero_crossing;
-  throw InputError("period must be tp, t1 or tz, found '" + s + "'");
+PeriodKind period_kind_from_string(const std::string& s) { return enum_from_string<PeriodKind>(s, "period"); }
+
+SpectrumPtr make_spectrum(const SpectrumRequest& r) {
+  const std::string name = enum_name(r.type);
+  if (!(r.hs > 0)) throw InputError("the " + name + " spectrum needs a positive Hs (m)");
+  if (!(r.period > 0)) throw InputError("the " + name + " spectrum needs a positive period (s)");
+  const bool peak_only = r.type == SpectrumType::pierson_moskowitz || r.type == SpectrumType::torsethaugen;
+  if (peak_only && r.period_kind != PeriodKind::peak) throw InputError("the " + name + " spectrum takes the peak period Tp");
+  switch (r.type) {
+    case SpectrumType::issc: return issc_spectrum(r.hs, r.period, r.period_kind);
+    case SpectrumType::pierson_moskowitz: return pierson_moskowitz_spectrum(r.hs, r.period);
+    case SpectrumType::jonswap: return jonswap_spectrum(r.hs, r.period, r.period_kind, r.gamma, r.normalisation);
+    case SpectrumType::torsethaugen: return torsethaugen_spectrum(r.hs, r.period);
+  }
+  throw Error("unknown spectrum type");
 }
 
 Real spectral_moment(const WaveSpectrum& s, int n) {

@@ -142,9 +142,9 @@ void write_hydrodb_netcdf(const fs::path& path, const HydroDatabase& db) {
     v_pd = define("diffraction_potential", NC_DOUBLE, {d_complex, d_omega, d_dir, d_panel}, "m2/s per m");
     v_pm = define("incident_moment", NC_DOUBLE, {d_complex, d_omega, d_dir, d_panel, d_xyz}, "m5/s per m");
   }
-  ok(nc_put_att_double(nc, NC_GLOBAL, "rho", NC_DOUBLE, 1, &db.water_density), "rho");
-  ok(nc_put_att_double(nc, NC_GLOBAL, "g", NC_DOUBLE, 1, &db.gravity), "g");
-  ok(nc_put_att_double(nc, NC_GLOBAL, "water_depth", NC_DOUBLE, 1, &db.water_depth), "water_depth");
+  ok(nc_put_att_double(nc, NC_GLOBAL, "rho", NC_DOUBLE, 1, &db.water.density), "rho");
+  ok(nc_put_att_double(nc, NC_GLOBAL, "g", NC_DOUBLE, 1, &db.water.gravity), "g");
+  ok(nc_put_att_double(nc, NC_GLOBAL, "water_depth", NC_DOUBLE, 1, &db.water.depth), "water_depth");
   ok(nc_put_att_double(nc, NC_GLOBAL, "rotation_center", NC_DOUBLE, 3, db.rotation_center.data()), "rotation_center");
   text_attribute(NC_GLOBAL, "time_convention", "exp(+i omega t)");
   text_attribute(NC_GLOBAL, "source", "seaload panel solver");
@@ -153,7 +153,7 @@ void write_hydrodb_netcdf(const fs::path& path, const HydroDatabase& db) {
   std::vector<double> period, wavenumbers;
   for (Real w : db.omega) {
     period.push_back(2 * pi / w);
-    wavenumbers.push_back(wavenumber(w, db.gravity, db.water_depth));
+    wavenumbers.push_back(wavenumber(w, db.water.gravity, db.water.depth));
   }
   ok(nc_put_var_double(nc, v_omega, db.omega.data()), "omega");
   ok(nc_put_var_double(nc, v_period, period.data()), "period");
@@ -369,9 +369,9 @@ HydroDatabase read_hydrodb_netcdf(const fs::path& path) {
   ok(nc_open(path.c_str(), NC_NOWRITE, &file.id), "cannot open as NetCDF");
   const Reader r{file.id, path.string(), ok};
   HydroDatabase db;
-  r.scalar("rho", db.water_density);
-  r.scalar("g", db.gravity);
-  r.scalar("water_depth", db.water_depth);
+  r.scalar("rho", db.water.density);
+  r.scalar("g", db.water.gravity);
+  r.scalar("water_depth", db.water.depth);
   double centre[3];
   if (nc_get_att_double(file.id, NC_GLOBAL, "rotation_center", centre) == NC_NOERR) db.rotation_center = Vec3(centre[0], centre[1], centre[2]);
   // exp(+i omega t) only when the file says so; Capytaine's are exp(-i omega t).

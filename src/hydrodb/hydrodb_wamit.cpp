@@ -64,10 +64,10 @@ HydroDatabase read_wamit(const fs::path& first_file, const WamitOptions& o) {
   fs::path stem = first_file;
   stem.replace_extension();
   HydroDatabase db;
-  db.water_density = o.water_density;
-  db.gravity = o.gravity;
-  db.water_depth = o.water_depth;
-  const Real rho = o.water_density, g = o.gravity, L = o.length;
+  db.water.density = o.water.density;
+  db.water.gravity = o.water.gravity;
+  db.water.depth = o.water.depth;
+  const Real rho = o.water.density, g = o.water.gravity, L = o.length;
   // .1: PER I J Abar Bbar.
   const fs::path f1 = fs::path(stem.string() + ".1");
   std::map<Real, std::map<std::pair<int, int>, std::pair<Real, Real>>> radiation;

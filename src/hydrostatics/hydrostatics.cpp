@@ -22,8 +22,8 @@ Hydrostatics compute_hydrostatics(const Mesh& input, const HydrostaticsOptions& 
   const Mesh mesh = input.symmetry.any() ? expand_symmetry(input) : input;
   Hydrostatics h;
   h.reference_point = o.reference_point;
-  h.water_density = o.water_density;
-  h.gravity = o.gravity;
+  h.water.density = o.water.density;
+  h.water.gravity = o.water.gravity;
   // Surface integrals over the wetted surface S (normal n into the fluid). With the waterplane
   // closing S, Gauss gives V = Int x n_x = Int y n_y = Int z n_z, V x_B = Int x^2/2 n_x, ..., and
   // for any f(x, y): Int_wp f dA = -Int_S f n_z dS.
@@ -55,7 +55,7 @@ Hydrostatics compute_hydrostatics(const Mesh& input, const HydrostaticsOptions& 
   if (!(h.volume > 0)) throw InputError("the mesh encloses no volume below the waterline (check its normals)");
   for (int a = 0; a < 3; ++a) h.centre_of_buoyancy[a] = moment[a] / vol[a];
   h.waterplane_area = awp;
-  const Real rg = o.water_density * o.gravity;
+  const Real rg = o.water.density * o.water.gravity;
   const Vec3 r = o.reference_point;
   if (awp > 0) {
     h.waterplane_centroid = {sx / awp, sy / awp};

@@ -49,7 +49,7 @@ Stability compute_stability(const Hydrostatics& h, const MassProperties& m) {
   if (!(m.mass > 0)) throw InputError("the mass must be positive");
   Stability s;
   const Vec3 g = m.centre_of_gravity - h.reference_point;
-  const Real mg = m.mass * h.gravity;
+  const Real mg = m.mass * h.water.gravity;
   s.restoring = h.buoyancy_restoring;
   s.restoring(3, 3) -= mg * g.z();
   s.restoring(4, 4) -= mg * g.z();
@@ -59,7 +59,7 @@ Stability compute_stability(const Hydrostatics& h, const MassProperties& m) {
   s.gm_transverse = zb + h.bm_transverse - zg;
   s.gm_longitudinal = zb + h.bm_longitudinal - zg;
   s.mass_matrix = rigid_body_mass_matrix(m, h.reference_point);
-  const Real buoyant_mass = h.water_density * h.volume;
+  const Real buoyant_mass = h.water.density * h.volume;
   s.mass_imbalance = (m.mass - buoyant_mass) / buoyant_mass;
   s.cog_cob_offset = {m.centre_of_gravity.x() - h.centre_of_buoyancy.x(),
                       m.centre_of_gravity.y() - h.centre_of_buoyancy.y()};

@@ -12,6 +12,7 @@
 #include "report/plot_guard.hpp"
 #include "seaload/core/errors.hpp"
 #include "seaload/core/files.hpp"
+#include "seaload/report/page.hpp"
 
 namespace fs = std::filesystem;
 
@@ -133,7 +134,7 @@ class PlotSession {
       pls_->line(2, lx, ly);
       pls_->width(1.0);
       pls_->col0(1);
-      pls_->ptex(x + 0.05, y, 1.0, 0.0, 0.0, text.c_str());
+      pls_->ptex(x + 0.05, y, 1.0, 0.0, 0.0, plot_text(text).c_str());
       y -= step;
     }
   }
@@ -161,7 +162,7 @@ void plot_mesh_views(const std::vector<Polygon3>& wetted, const std::vector<Poly
   pls->wind(0.0, 1.0, 0.0, 1.0);
   pls->col0(1);
   pls->schr(0, 1.1);
-  pls->ptex(0.5, 0.955, 1.0, 0.0, 0.5, title.c_str());
+  pls->ptex(0.5, 0.955, 1.0, 0.0, 0.5, plot_text(title).c_str());
   pls->schr(0, 0.75);
   std::vector<std::pair<int, std::string>> entries = {{9, "wetted panels"}};
   if (!lid.empty()) entries.push_back({10, "lid (interior free-surface) panels"});
@@ -194,7 +195,7 @@ void draw_frame(PlotSession& pls, const std::vector<Curve>& curves, const PlotLa
   pls->box("g", 0, 0, "g", 0, 0);
   pls->col0(1);
   pls->box("bcnst", 0, 0, "bcnstv", 0, 0);
-  pls->lab(labels.x_label.c_str(), labels.y_label.c_str(), labels.title.c_str());
+  pls->lab(plot_text(labels.x_label).c_str(), plot_text(labels.y_label).c_str(), plot_text(labels.title).c_str());
   std::vector<std::pair<int, std::string>> entries;
   for (size_t i = 0; i < curves.size(); ++i) {
     pls->col0(PlotSession::curve_colour(i));
@@ -230,7 +231,7 @@ void plot_amplitude_and_phase(const std::vector<TransferFunctionAxis>& columns, 
   pls->wind(0.0, 1.0, 0.0, 1.0);
   pls->schr(0, 1.0);
   pls->col0(1);
-  pls->ptex(0.5, 0.95, 1.0, 0.0, 0.5, title.c_str());
+  pls->ptex(0.5, 0.95, 1.0, 0.0, 0.5, plot_text(title).c_str());
 }
 
 void plot_scatter_diagram(const ScatterPlot& sp, const fs::path& file) {
@@ -272,7 +273,7 @@ void plot_scatter_diagram(const ScatterPlot& sp, const fs::path& file) {
   pls->schr(0, 0.85);
   pls->col0(1);
   pls->box("bcnst", 0, 0, "bcnstv", 0, 0);
-  pls->lab(sp.labels.x_label.c_str(), sp.labels.y_label.c_str(), sp.labels.title.c_str());
+  pls->lab(plot_text(sp.labels.x_label).c_str(), plot_text(sp.labels.y_label).c_str(), plot_text(sp.labels.title).c_str());
   std::vector<std::pair<int, std::string>> entries;
   for (size_t i = 0; i < sp.overlays.size(); ++i) {
     const Curve& c = sp.overlays[i];

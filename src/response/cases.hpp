@@ -30,7 +30,8 @@ struct MotionCase {
 };
 
 struct Environment {
-  Real speed = 0, water_density = 0, gravity = 0, water_depth = 0;
+  Real speed = 0;
+  WaterProperties water;
 };
 
 // The cases of a MotionRaos as solved (its `solved` member).

@@ -77,7 +77,7 @@ MotionRaos solve_motions_at_speed(const BemSolver& solver, const std::vector<Rea
   std::vector<std::vector<Encounter>> met(omega0.size());
   for (size_t f = 0; f < omega0.size(); ++f)
     for (size_t h = 0; h < headings.size(); ++h) {
-      met[f].push_back(encounter(omega0[f], headings[h], U, o.gravity, o.water_depth));
+      met[f].push_back(encounter(omega0[f], headings[h], U, o.water.gravity, o.water.depth));
       by_frequency[met[f][h].solve_omega].push_back({f, h});
     }
   out.encounter_frequency.assign(omega0.size(), Eigen::VectorXd::Zero(headings.size()));
@@ -102,7 +102,7 @@ MotionRaos solve_motions_at_speed(const BemSolver& solver, const std::vector<Rea
     }
   }
   progress.finish();
-  detail::solve_motion_cases(std::move(cases), model, {U, o.water_density, o.gravity, o.water_depth}, out);
+  detail::solve_motion_cases(std::move(cases), model, {U, o.water}, out);
   return out;
 }
 

@@ -46,7 +46,7 @@ MotionRaos solve_motions(const HydroDatabase& db, const MotionModel& model) {
   std::vector<std::vector<detail::MotionCase>> cases(db.omega.size());
   const PanelPotentials& pp = db.panels;
   for (size_t f = 0; f < db.omega.size(); ++f) {
-    const Real w = db.omega[f], k = wavenumber(w, db.gravity, db.water_depth);
+    const Real w = db.omega[f], k = wavenumber(w, db.water.gravity, db.water.depth);
     const Eigen::MatrixXcd force = db.excitation(f);
     const auto radiation = pp.empty() ? nullptr : std::make_shared<const Eigen::MatrixXcd>(pp.radiation[f]);
     for (size_t h = 0; h < db.wave_direction.size(); ++h) {
@@ -57,7 +57,7 @@ MotionRaos solve_motions(const HydroDatabase& db, const MotionModel& model) {
                           force.row(h).transpose(), potentials});
     }
   }
-  detail::solve_motion_cases(std::move(cases), model, {0.0, db.water_density, db.gravity, db.water_depth}, out);
+  detail::solve_motion_cases(std::move(cases), model, {0.0, db.water}, out);
   return out;
 }
 

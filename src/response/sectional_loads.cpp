@@ -93,7 +93,7 @@ CutLoads::CutLoads(const HydroDatabase& db, const MotionRaos& motions, const Mot
   const std::vector<size_t> panels = panels_of(pp, cut);
   const MassProperties mass = part_mass(items_of(mass_items, cut));
   const Vec3 r = db.rotation_center;
-  const Real rho = db.water_density, g = db.gravity, depth = db.water_depth, U = solved->environment.speed;
+  const Real rho = db.water.density, g = db.water.gravity, depth = db.water.depth, U = solved->environment.speed;
   const Eigen::MatrixXcd inertia = (mass.mass > 0 ? rigid_body_mass_matrix(mass, r) : Mat6::Zero()).cast<Complex>();
   const Eigen::MatrixXcd restoring = part_restoring(pp, panels, mass, r, rho, g).cast<Complex>();
   // W: generalised normals times areas of the part's panels, 6 x panels; F_pressure = -W p.
@@ -203,7 +203,7 @@ Vec6 still_water_sectional_load(const HydroDatabase& db, const std::vector<MassI
   // External loads on the part: pressure -rho g z (force -Int p n dA, exact with second moments
   // for the moment) and the weight; the cut carries minus their sum.
   Vec6 external = Vec6::Zero();
-  const Real rg = db.water_density * db.gravity;
+  const Real rg = db.water.density * db.water.gravity;
   for (size_t i : panels_of(pp, cut)) {
     const Vec3 d = pp.centroid[i] - o;
     const Real a = pp.area[i], p = -rg * pp.centroid[i].z();
@@ -211,7 +211,7 @@ Vec6 still_water_sectional_load(const HydroDatabase& db, const std::vector<MassI
     // Int p (x - o) dA = A p(c) d + Sigma grad p, grad p = (0, 0, -rho g).
     external.tail<3>() -= (a * p * d + pp.second_moment[i] * Vec3(0, 0, -rg)).cross(pp.normal[i]);
   }
-  const Vec3 weight(0, 0, -mass.mass * db.gravity);
+  const Vec3 weight(0, 0, -mass.mass * db.water.gravity);
   external.head<3>() += weight;
   external.tail<3>() += (mass.centre_of_gravity - o).cross(weight);
   return -external;
@@ -222,7 +222,7 @@ Eigen::MatrixXd panel_restoring_matrix(const HydroDatabase& db, const MassProper
   std::vector<size_t> all(db.panels.area.size());
   for (size_t i = 0; i < all.size(); ++i) all[i] = i;
   Eigen::MatrixXd c = Eigen::MatrixXd::Zero(db.dofs.size(), db.dofs.size());
-  c.topLeftCorner<6, 6>() = part_restoring(db.panels, all, mass, db.rotation_center, db.water_density, db.gravity);
+  c.topLeftCorner<6, 6>() = part_restoring(db.panels, all, mass, db.rotation_center, db.water.density, db.water.gravity);
   return c;
 }
 

@@ -124,10 +124,10 @@ void solve_cases(const std::vector<std::vector<MotionCase>>& cases, const Motion
   const Eigen::MatrixXd extra = model.damping.size() ? model.damping : Eigen::MatrixXd::Zero(D, D);
   std::vector<Eigen::VectorXd> strip_n;
   for (const DragStrip& s : model.drag) strip_n.push_back(generalised_direction(s.position, s.direction, r, D));
-  const FinTerms fin = fin_terms(model.fins, env.speed, env.water_density, r, D);
+  const FinTerms fin = fin_terms(model.fins, env.speed, env.water.density, r, D);
   const Eigen::MatrixXd &fin_damping = fin.damping, &fin_stiffness = fin.stiffness;
   std::vector<std::pair<Real, Eigen::VectorXd>> fins;  // c and N of each fin, for its excitation c w_wave N
-  for (const Fin& f : model.fins) fins.push_back({fin_coefficient(f, env.speed, env.water_density), generalised_direction(f.position, Vec3::UnitZ(), r, D)});
+  for (const Fin& f : model.fins) fins.push_back({fin_coefficient(f, env.speed, env.water.density), generalised_direction(f.position, Vec3::UnitZ(), r, D)});
   std::vector<std::vector<Prepared>> prepared(F, std::vector<Prepared>(H));
   for (size_t f = 0; f < F; ++f)
     for (size_t h = 0; h < H; ++h) {
@@ -138,8 +138,8 @@ void solve_cases(const std::vector<std::vector<MotionCase>>& cases, const Motion
                  Complex(0, w) * (c.damping + extra + fin_damping).cast<Complex>();
       p.force = c.excitation;
       for (size_t k = 0; k < model.fins.size(); ++k)
-        p.force += fins[k].first * orbital_velocity(c.wave, model.fins[k].position, env.gravity, env.water_depth)[2] * fins[k].second.cast<Complex>();
-      for (const DragStrip& s : model.drag) p.strip_wave.push_back(s.direction.cast<Complex>().dot(orbital_velocity(c.wave, s.position, env.gravity, env.water_depth)));
+        p.force += fins[k].first * orbital_velocity(c.wave, model.fins[k].position, env.water.gravity, env.water.depth)[2] * fins[k].second.cast<Complex>();
+      for (const DragStrip& s : model.drag) p.strip_wave.push_back(s.direction.cast<Complex>().dot(orbital_velocity(c.wave, s.position, env.water.gravity, env.water.depth)));
     }
   // Solves one case with strip dampings b; returns xi and the strips' relative velocities.
   auto solve_case = [&](size_t f, size_t h, const Eigen::VectorXd& b, Eigen::VectorXcd& relative) {
@@ -156,7 +156,7 @@ void solve_cases(const std::vector<std::vector<MotionCase>>& cases, const Motion
     for (size_t s = 0; s < S; ++s) relative[s] = iw * strip_n[s].cast<Complex>().dot(xi) - p.strip_wave[s];  // a.dot(b) conjugates a: real here
     return xi;
   };
-  const Real half_rho = 0.5 * env.water_density;
+  const Real half_rho = 0.5 * env.water.density;
   const DragLinearization& lin = model.linearization;
   out.motion.assign(F, Eigen::MatrixXcd::Zero(H, D));
   out.drag_damping.assign(S ? F : 0, Eigen::MatrixXd::Zero(H, S));

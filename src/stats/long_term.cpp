@@ -24,11 +24,7 @@ std::string number(Real v) {
 
 Real LongTermCase::upcrossing_rate() const { return std::sqrt(m2 / m0) / (2 * pi); }
 
-SpectrumFamily spectrum_family_from_string(const std::string& s) {
-  if (s == "issc") return SpectrumFamily::issc;
-  if (s == "jonswap") return SpectrumFamily::jonswap;
-  throw InputError("spectrum must be issc or jonswap, found '" + s + "'");
-}
+SpectrumFamily spectrum_family_from_string(const std::string& s) { return enum_from_string<SpectrumFamily>(s, "spectrum"); }
 
 std::vector<WeightedValue> read_weighted_values(const std::filesystem::path& file, const std::string& header) {
   const TwoColumnTable table = read_two_column_csv(file, {header});
@@ -123,6 +119,49 @@ std::vector<std::vector<LongTermCase>> long_term_cases(const std::vector<Transfe
 
 std::vector<LongTermCase> long_term_cases(const TransferFunction& tf, const ScatterDiagram& sd, const LongTermSetup& setup) {
   return long_term_cases(std::vector<TransferFunction>{tf}, sd, setup).front();
+}
+
+std::vector<WeightedValue> equally_likely(const std::vector<Real>& values) {
+  std::vector<WeightedValue> out;
+  for (Real v : values) out.push_back({v, 1.0 / values.size()});
+  return out;
+}
+
+std::vector<std::vector<LongTermCase>> long_term_cases_per_sea_state(
+    const ScatterDiagram& sd, const LongTermSetup& setup,
+    const std::function<std::vector<TransferFunction>(const WaveSpectrum& sea_state)>& in_sea_state) {
+  std::vector<std::vector<LongTermCase>> out;
+  for (int i = 0; i < sd.counts.rows(); ++i)
+    for (int j = 0; j < sd.counts.cols(); ++j) {
+      if (sd.counts(i, j) <= 0) continue;
+      const std::vector<TransferFunction> tfs = in_sea_state(*sea_state_spectrum(setup, sd.hs[i], sd.period[j], sd.period_kind));
+      out.resize(tfs.size());
+      // This cell alone, then weighted by its probability.
+      ScatterDiagram cell = sd;
+      cell.hs = {sd.hs[i]};
+      cell.period = {sd.period[j]};
+      cell.counts = Eigen::MatrixXd::Ones(1, 1);
+      for (size_t k = 0; k < tfs.size(); ++k) {
+        LongTermSetup one = setup;
+        if (one.headings.empty()) one.headings = uniform_headings(tfs[k]);
+        for (LongTermCase c : long_term_cases(tfs[k], cell, one)) {
+          c.probability *= sd.probability(i, j);
+          out[k].push_back(c);
+        }
+      }
+    }
+  return out;
+}
+
+DesignValue design_value(std::vector<LongTermCase> cases, Real duration_hours, const DesignLevel& level) {
+  if (level.probability.has_value() == level.return_period_years.has_value())
+    throw InputError("a design value needs either a probability per cycle or a return period");
+  if (level.return_period_years && !(*level.return_period_years * hours_per_year > duration_hours))
+    throw InputError("the return period must be longer than the sea-state duration (" + number(duration_hours) + " h)");
+  DesignValue d{LongTermStatistics(std::move(cases), duration_hours), 0, 0};
+  d.probability = level.probability ? *level.probability : 1 / d.statistics.cycles(*level.return_period_years);
+  d.value = d.statistics.value_at_probability(d.probability);
+  return d;
 }
 
 LongTermStatistics::LongTermStatistics(std::vector<LongTermCase> cases, Real duration_hours)

@@ -26,8 +26,8 @@ nlohmann::json hydrostatics_json(const Hydrostatics& h) {
           {"waterplane_product", h.waterplane_product},
           {"bm_transverse", h.bm_transverse},
           {"bm_longitudinal", h.bm_longitudinal},
-          {"rho", h.water_density},
-          {"g", h.gravity},
+          {"rho", h.water.density},
+          {"g", h.water.gravity},
           {"reference_point", to_json(h.reference_point)},
           {"restoring_matrix", to_json(h.buoyancy_restoring)}};
 }

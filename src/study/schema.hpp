@@ -9,6 +9,7 @@
 #include <toml++/toml.h>
 
 #include "seaload/core/errors.hpp"
+#include "seaload/core/names.hpp"
 #include "seaload/core/types.hpp"
 
 namespace seaload::detail {
@@ -42,6 +43,12 @@ class Section {
   std::optional<Eigen::MatrixXd> optional_matrix(const std::string& key, int size);  // size x size
   std::vector<Real> number_array(const std::string& key, Range range = Range::any());  // [] when absent
   std::vector<std::string> string_array(const std::string& key);                      // [] when absent
+  // An option chosen by name (core/names.hpp): its names are the valid values.
+  template <class E>
+  E enum_or(const std::string& key, E fallback) {
+    const auto v = optional_string(key, enum_names<E>());
+    return v ? enum_from_string<E>(*v, qualified(key)) : fallback;
+  }
   std::optional<Section> optional_table(const std::string& key);
   std::vector<Section> array_of_tables(const std::string& key);
 

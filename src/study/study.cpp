@@ -6,6 +6,8 @@
 
 #include "seaload/core/errors.hpp"
 #include "seaload/core/files.hpp"
+#include "seaload/core/names.hpp"
+#include "seaload/core/parse.hpp"
 #include "seaload/core/version.hpp"
 #include "study/schema.hpp"
 
@@ -20,8 +22,6 @@ using detail::Section;
 
 // Stages that later versions add; a study naming them is rejected rather than half-run.
 const std::vector<std::string> future_sections = {"design", "operability"};
-
-nlohmann::json vec_json(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
 MassItem read_mass_item(Section& s) {
   MassItem it;
@@ -39,7 +39,7 @@ MassItem read_mass_item(Section& s) {
   return it;
 }
 
-MassModel read_mass(Section& s, nlohmann::json& out) {
+MassModel read_mass(Section& s) {
   MassModel m;
   auto items = s.array_of_tables("items");
   const auto mass = s.optional_number("mass", Range::positive());
@@ -54,8 +54,6 @@ MassModel read_mass(Section& s, nlohmann::json& out) {
     m.mass = total.mass;
     m.centre_of_gravity = total.centre_of_gravity;
     m.inertia_about_cog = total.inertia_about_cog;
-    out["items"] = nlohmann::json::array();
-    for (const MassItem& it : m.items) out["items"].push_back({{"name", it.name}, {"mass", it.mass}, {"position", vec_json(it.position)}});
   } else {
     if (!cog) throw InputError("missing required key 'cog' in [" + s.name() + "] (centre of gravity [x, y, z] in m)", s.where());
     if (radii && inertia) s.fail("inertia", "and 'radii_of_gyration' cannot both be given");
@@ -65,38 +63,27 @@ MassModel read_mass(Section& s, nlohmann::json& out) {
     m.centre_of_gravity = *cog;
     m.radii_of_gyration = radii;
     if (inertia) m.inertia_about_cog = *inertia;
-    if (radii) out["radii_of_gyration"] = vec_json(*radii);
-    if (inertia) out["inertia"] = {{(*inertia)(0, 0), (*inertia)(0, 1), (*inertia)(0, 2)},
-                                   {(*inertia)(1, 0), (*inertia)(1, 1), (*inertia)(1, 2)},
-                                   {(*inertia)(2, 0), (*inertia)(2, 1), (*inertia)(2, 2)}};
   }
-  out["mass"] = m.mass ? nlohmann::json(*m.mass) : nlohmann::json("rho * displaced volume");
-  out["cog"] = vec_json(m.centre_of_gravity);
   s.finish();
   return m;
 }
 
-void read_generator(Section& g, VesselDefinition& v, nlohmann::json& out) {
+void read_generator(Section& g, VesselDefinition& v) {
   const std::string shape = g.string_or("shape", "", {"sphere", "cylinder", "box", "swath"});
   if (shape.empty()) throw InputError("missing required key 'shape' in [" + g.name() + "] (sphere, cylinder, box or swath)", g.where());
   v.generator = shape;
-  out["shape"] = shape;
   const auto panels = g.optional_integer("panels", Range::between(4, 200000));
   const auto size = g.optional_number("panel_size", Range::positive());
   if (panels && size) g.fail("panel_size", "and 'panels' cannot both be given");
   v.density.target_panels = panels.value_or(size ? 0 : 1000);
   v.density.panel_size = size.value_or(0);
-  if (v.density.target_panels) out["panels"] = v.density.target_panels;
-  else out["panel_size"] = v.density.panel_size;
   const Range pos = Range::positive();
   // Each shape reads its own keys; the keys of the other shapes are unknown for it.
   auto num = [&](const char* key, Real& field, Range range) {
     field = g.number_or(key, field, range);
-    out[key] = field;
   };
   auto flag = [&](const char* key, bool& field) {
     field = g.boolean_or(key, field);
-    out[key] = field;
   };
   if (shape == "sphere") {
     num("radius", v.sphere.radius, pos);
@@ -120,19 +107,16 @@ void read_generator(Section& g, VesselDefinition& v, nlohmann::json& out) {
     num("tail_length", p.tail_length, pos);
     p.nose_shape = g.string_or("nose_shape", p.nose_shape, {"ellipsoidal", "parabolic", "conical"});
     p.tail_shape = g.string_or("tail_shape", p.tail_shape, {"ellipsoidal", "parabolic", "conical"});
-    out["nose_shape"] = p.nose_shape;
-    out["tail_shape"] = p.tail_shape;
     num("hull_spacing", p.hull_spacing, pos);
     num("draft", p.draft, pos);
     num("strut_length", p.strut_length, pos);
     num("strut_thickness", p.strut_thickness, pos);
     num("strut_end_length", p.strut_end_length, pos);
     p.strut_end_shape = g.string_or("strut_end_shape", p.strut_end_shape, {"elliptic", "parabolic"});
-    out["strut_end_shape"] = p.strut_end_shape;
     num("strut_x_offset", p.strut_x_offset, Range::any());
     if (p.hull_diameter > 0 && g.has("target_displacement"))
       g.fail("target_displacement", "and a non-zero 'hull_diameter' cannot both be given");
-    if (p.hull_diameter > 0) p.target_displacement = 0, out["target_displacement"] = 0;
+    if (p.hull_diameter > 0) p.target_displacement = 0;
   }
   g.finish();
 }
@@ -145,8 +129,9 @@ fs::path existing_file(Section& s, const std::string& key, const std::string& va
 
 SpectrumRequest read_spectrum_request(Section& sp) {
   SpectrumRequest r;
-  r.type = sp.string_or("type", "", {"issc", "pierson-moskowitz", "jonswap", "torsethaugen"});
-  if (r.type.empty()) throw InputError("missing required key 'type' in [" + sp.name() + "]", sp.where());
+  const auto type = sp.optional_string("type", enum_names<SpectrumType>());
+  if (!type) throw InputError("missing required key 'type' in [" + sp.name() + "] (" + list_of_names(enum_names<SpectrumType>()) + ")", sp.where());
+  r.type = enum_from_string<SpectrumType>(*type, "type");
   r.hs = sp.number("hs", Range::positive());
   const auto tp = sp.optional_number("tp", Range::positive()), tz = sp.optional_number("tz", Range::positive()),
              t1 = sp.optional_number("t1", Range::positive());
@@ -154,26 +139,20 @@ SpectrumRequest read_spectrum_request(Section& sp) {
     throw InputError("[" + sp.name() + "] needs exactly one of 'tp', 'tz', 't1' (s)", sp.where());
   r.period = tp ? *tp : tz ? *tz : *t1;
   r.period_kind = tp ? PeriodKind::peak : tz ? PeriodKind::zero_crossing : PeriodKind::mean;
-  if ((r.type == "torsethaugen" || r.type == "pierson-moskowitz") && !tp) sp.fail("tp", "is the period the " + r.type + " spectrum takes");
+  if ((r.type == SpectrumType::torsethaugen || r.type == SpectrumType::pierson_moskowitz) && !tp)
+    sp.fail("tp", "is the period the " + *type + " spectrum takes");
   r.gamma = sp.number_or("gamma", 3.3, Range::non_negative());
   sp.finish();
   return r;
 }
 
-nlohmann::json spectrum_json(const SpectrumRequest& r) {
-  return {{"type", r.type}, {"hs", r.hs}, {"period", r.period}, {"period_kind", period_name(r.period_kind)}, {"gamma", r.gamma}};
-}
-
-EnvironmentSettings read_environment(Section& e, const fs::path& base, nlohmann::json& out) {
+EnvironmentSettings read_environment(Section& e, const fs::path& base) {
   EnvironmentSettings env;
   if (auto scatter = e.optional_string("scatter")) {
     env.scatter = existing_file(e, "scatter", *scatter, base);
-    out["scatter"] = *scatter;
   }
-  env.spectrum = spectrum_family_from_string(e.string_or("spectrum", "issc", {"issc", "jonswap"}));
+  env.spectrum = e.enum_or("spectrum", env.spectrum);
   env.gamma = e.number_or("gamma", env.gamma, Range::non_negative());
-  out["spectrum"] = env.spectrum == SpectrumFamily::issc ? "issc" : "jonswap";
-  out["gamma"] = env.gamma;
   if (auto model = e.optional_string("joint_model")) {
     env.joint_model = *model;
     const auto names = predefined_joint_model_names();
@@ -183,61 +162,41 @@ EnvironmentSettings read_environment(Section& e, const fs::path& base, nlohmann:
       env.joint_model_file = existing_file(e, "joint_model", *model, base);
       read_joint_model(env.joint_model_file);  // reject a bad model file now, not after other stages ran
     }
-    out["joint_model"] = *model;
   }
-  const std::string method = e.string_or("contour_method", "iform", {"iform", "isorm", "hdc"});
-  env.contour_method = contour_method_from_string(method);
-  out["contour_method"] = method;
+  env.contour_method = e.enum_or("contour_method", env.contour_method);
   for (Real y : e.number_array("contour_return_periods_years", Range::positive())) env.return_periods_years.push_back(y);
   if (!env.return_periods_years.empty() && env.joint_model.empty())
     e.fail("contour_return_periods_years", "needs a 'joint_model' to draw contours of");
-  out["contour_return_periods_years"] = env.return_periods_years;
   env.sea_state_hours = e.number_or("sea_state_hours", 0.0, Range::non_negative());
-  out["sea_state_hours"] = env.sea_state_hours;
   const std::string spreading = e.string_or("spreading", "none", {"none", "cos2s", "cosn"});
   const Real exponent = e.number_or("spreading_exponent", 2.0, Range::positive());
   env.spreading_directions = e.integer_or("spreading_directions", 9, Range::between(1, 181));
   if (spreading != "none") env.spreading = Spreading{spreading == "cos2s" ? SpreadingKind::cos_2s : SpreadingKind::cos_n, exponent};
-  out["spreading"] = spreading;
-  out["spreading_exponent"] = exponent;
-  out["spreading_directions"] = env.spreading_directions;
-  for (Section& sp : e.array_of_tables("spectra")) {
-    env.spectra.push_back(read_spectrum_request(sp));
-    out["spectra"].push_back(spectrum_json(env.spectra.back()));
-  }
+  for (Section& sp : e.array_of_tables("spectra")) env.spectra.push_back(read_spectrum_request(sp));
   e.finish();
   return env;
 }
 
-StatisticsSettings read_statistics(Section& s, const fs::path& base, nlohmann::json& out) {
+StatisticsSettings read_statistics(Section& s, const fs::path& base) {
   StatisticsSettings st;
-  for (const std::string& r : s.string_array("raos")) {
-    st.raos.push_back(existing_file(s, "raos", r, base));
-    out["raos"].push_back(r);
-  }
+  for (const std::string& r : s.string_array("raos")) st.raos.push_back(existing_file(s, "raos", r, base));
   st.responses = s.string_array("responses");
-  if (!st.responses.empty()) out["responses"] = st.responses;
   if (st.raos.empty() && st.responses.empty())
     throw InputError("[statistics] needs 'raos = [\"FILE.csv\", ...]' (RAO tables per metre of wave amplitude) or 'responses = "
                      "[\"NAME\", ...]' (the study's own, the drag linearized in each sea state)", s.where());
   const std::string headings = s.string_or("headings", "uniform");
   if (headings != "uniform") st.headings_file = existing_file(s, "headings", headings, base);
-  out["headings"] = headings;
-  if (auto speeds = s.optional_string("speeds")) {
-    st.speeds_file = existing_file(s, "speeds", *speeds, base);
-    out["speeds"] = *speeds;
-  }
-  st.probability = s.optional_number("probability", {0.0, 1.0, true});
-  st.return_period_years = s.optional_number("return_period_years", Range::positive());
-  if (st.probability && st.return_period_years) s.fail("return_period_years", "and 'probability' cannot both be given");
-  if (!st.probability && !st.return_period_years) st.probability = 1e-8;
-  if (st.probability) out["probability"] = *st.probability;
-  if (st.return_period_years) out["return_period_years"] = *st.return_period_years;
+  if (auto speeds = s.optional_string("speeds")) st.speeds_file = existing_file(s, "speeds", *speeds, base);
+  DesignLevel& level = st.level;
+  level.probability = s.optional_number("probability", {0.0, 1.0, true});
+  level.return_period_years = s.optional_number("return_period_years", Range::positive());
+  if (level.probability && level.return_period_years) s.fail("return_period_years", "and 'probability' cannot both be given");
+  if (!level.probability && !level.return_period_years) level.probability = 1e-8;
   s.finish();
   return st;
 }
 
-HydrodynamicsSettings read_hydrodynamics(Section& s, const fs::path& base, nlohmann::json& out) {
+HydrodynamicsSettings read_hydrodynamics(Section& s, const fs::path& base, Real& depth) {
   HydrodynamicsSettings h;
   if (auto file = s.optional_string("database")) {
     // A database from a file: the solver's settings do not apply.
@@ -247,10 +206,8 @@ HydrodynamicsSettings read_hydrodynamics(Section& s, const fs::path& base, nlohm
       s.fail("database", "must be a NetCDF database (.nc) or WAMIT output (.1, .2, .3, .hst), found '" + *file + "'");
     h.wamit_length = s.number_or("wamit_length", 1.0, Range::positive());
     if (auto o = s.optional_vec3("wamit_origin")) h.wamit_origin = *o;
-    h.water_depth = s.number_or("depth", h.water_depth, Range::positive());
+    depth = s.number_or("depth", depth, Range::positive());
     s.finish();
-    out = {{"database", *file}, {"wamit_length", h.wamit_length}, {"wamit_origin", vec_json(h.wamit_origin)},
-           {"depth", std::isfinite(h.water_depth) ? nlohmann::json(h.water_depth) : nlohmann::json("inf")}};
     return h;
   }
   const int given = s.has("omega") + s.has("omega_range") + s.has("periods");
@@ -262,28 +219,26 @@ HydrodynamicsSettings read_hydrodynamics(Section& s, const fs::path& base, nlohm
     for (Real t : s.number_array("periods", Range::positive())) h.omega.push_back(2 * pi / t);
   if (s.has("omega_range")) {
     const std::vector<Real> r = s.number_array("omega_range", Range::positive());
-    if (r.size() != 3 || !(r[1] >= r[0]) || r[2] != std::floor(r[2]))
-      s.fail("omega_range", "must be [from, to, count] with 0 < from <= to and a whole count >= 1");
-    const int n = static_cast<int>(r[2]);
-    for (int i = 0; i < n; ++i) h.omega.push_back(n == 1 ? r[0] : r[0] + (r[1] - r[0]) * i / (n - 1));
+    if (r.size() != 3) s.fail("omega_range", "must be [from, to, count]");
+    try {
+      h.omega = evenly_spaced(r[0], r[1], r[2], "[from, to, count]");
+    } catch (const InputError& e) {
+      s.fail("omega_range", std::string("must be ") + e.what());
+    }
   }
   if (h.omega.empty()) throw InputError("[hydrodynamics]: no frequencies given", s.where());
   std::sort(h.omega.begin(), h.omega.end());
   h.omega.erase(std::unique(h.omega.begin(), h.omega.end()), h.omega.end());
   if (s.has("headings_deg")) h.headings_deg = s.number_array("headings_deg");
   if (h.headings_deg.empty()) s.fail("headings_deg", "must list at least one wave heading (deg, 180 = head seas)");
-  h.water_depth = s.number_or("depth", h.water_depth, Range::positive());  // m, or inf (the default)
+  depth = s.number_or("depth", depth, Range::positive());  // m, or inf (the default)
   h.lid = s.boolean_or("lid", h.lid);
   h.symmetry = s.boolean_or("symmetry", h.symmetry);
-  const std::string formulation = s.string_or("formulation", "potential", {"potential", "source"});
-  h.formulation = formulation == "source" ? BemFormulation::source : BemFormulation::potential;
+  h.formulation = s.enum_or("formulation", h.formulation);
   if (h.formulation == BemFormulation::source && h.lid)
     s.fail("formulation", "'source' works without the lid only: add 'lid = false' (or use the potential formulation)");
   h.max_memory_gib = s.number_or("max_memory_gib", 0.0, Range::non_negative());
   s.finish();
-  out = {{"omega", h.omega}, {"headings_deg", h.headings_deg},
-         {"depth", std::isfinite(h.water_depth) ? nlohmann::json(h.water_depth) : nlohmann::json("inf")}, {"lid", h.lid}, {"symmetry", h.symmetry},
-         {"formulation", formulation}, {"max_memory_gib", h.max_memory_gib}};
   return h;
 }
 
@@ -298,22 +253,19 @@ HalfSpace read_half_space(Section& s) {
   return h;
 }
 
-// An array of half-spaces [[SECTION.key]] (point, normal each), with their settings in `out`.
-std::vector<HalfSpace> read_region(Section& s, const std::string& key, nlohmann::json& out) {
+// An array of half-spaces [[SECTION.key]] (point, normal each).
+std::vector<HalfSpace> read_region(Section& s, const std::string& key) {
   std::vector<HalfSpace> region;
-  out = nlohmann::json::array();
   for (Section& b : s.array_of_tables(key)) {
     region.push_back(read_half_space(b));
     b.finish();
-    out.push_back({{"point", vec_json(region.back().point)}, {"normal", vec_json(region.back().normal)}});
   }
   return region;
 }
 
 // A table of N values per generalised mode, `MODE = [v1, ..., vN]`; empty when absent.
 template <int N>
-std::vector<std::pair<std::string, Eigen::Matrix<Real, N, 1>>> read_modal_values(Section& s, const std::string& key, const char* what,
-                                                                                 nlohmann::json& out) {
+std::vector<std::pair<std::string, Eigen::Matrix<Real, N, 1>>> read_modal_values(Section& s, const std::string& key, const char* what) {
   std::vector<std::pair<std::string, Eigen::Matrix<Real, N, 1>>> values;
   auto t = s.optional_table(key);
   if (!t) return values;
@@ -321,105 +273,90 @@ std::vector<std::pair<std::string, Eigen::Matrix<Real, N, 1>>> read_modal_values
     const std::vector<Real> v = t->number_array(mode);
     if (v.size() != N) t->fail(mode, std::string("must list ") + (N == 6 ? "six " : "three ") + what + ", found " + std::to_string(v.size()));
     values.push_back({mode, Eigen::Map<const Eigen::Matrix<Real, N, 1>>(v.data())});
-    out[mode] = v;
   }
   t->finish();
   if (values.empty()) s.fail(key, std::string("must give the ") + what + " of at least one generalised mode (MODE = [...])");
   return values;
 }
 
-ResponsesSettings read_responses(Section& s, const std::optional<MassModel>& mass, nlohmann::json& out) {
-  ResponsesSettings r;
-  r.roll_damping_fraction = s.number_or("roll_damping_fraction", 0.0, Range::between(0, 1));
-  out["roll_damping_fraction"] = r.roll_damping_fraction;
-  if (auto k = s.optional_matrix("external_stiffness", 6)) r.external_stiffness = *k;
-  if (auto b = s.optional_matrix("external_damping", 6)) r.external_damping = *b;
-  for (const auto& [key, m] : {std::pair{"external_stiffness", &r.external_stiffness}, std::pair{"external_damping", &r.external_damping}})
-    if (m->size()) {
-      out[key] = nlohmann::json::array();
-      for (int i = 0; i < 6; ++i) {
-        std::vector<Real> row;
-        for (int j = 0; j < 6; ++j) row.push_back((*m)(i, j));
-        out[key].push_back(row);
-      }
-    }
-  const std::vector<std::string> quantities = {"motion", "velocity", "acceleration", "relative_motion", "relative_velocity"};
-  std::set<std::string> names;
-  auto unique_name = [&](Section& t, const std::string& name) {
+// [[responses.points]], [[responses.cuts]] and [[responses.stresses]] have names that name files,
+// unique among them.
+class ResponseNames {
+ public:
+  void add(Section& t, const std::string& name) {
     if (name.empty() || name.find_first_of("/\\ ,") != std::string::npos)
       t.fail("name", "must be a plain name without spaces, commas or slashes (it names files), found '" + name + "'");
-    if (!names.insert(name).second) t.fail("name", "'" + name + "' is used twice in [responses]");
-  };
-  for (Section& p : s.array_of_tables("points")) {
-    ResponsePoint pt;
-    pt.name = p.string_or("name", "");
-    unique_name(p, pt.name);
-    const auto at = p.optional_vec3("position");
-    if (!at) throw InputError("missing required key 'position' in [" + p.name() + "] ([x, y, z] in m)", p.where());
-    pt.position = *at;
-    if (p.has("quantities")) pt.quantities = p.string_array("quantities");
-    for (const std::string& q : pt.quantities)
-      if (std::find(quantities.begin(), quantities.end(), q) == quantities.end())
-        p.fail("quantities", "has '" + q + "'; expected any of motion, velocity, acceleration, relative_motion, relative_velocity");
-    nlohmann::json modal;
-    pt.modal_displacement = read_modal_values<3>(p, "modal_displacement", "displacement components (ux, uy, uz in m per unit modal amplitude)", modal);
-    p.finish();
-    r.points.push_back(pt);
-    out["points"].push_back({{"name", pt.name}, {"position", vec_json(pt.position)}, {"quantities", pt.quantities}});
-    if (!modal.is_null()) out["points"].back()["modal_displacement"] = modal;
+    if (!names_.insert(name).second) t.fail("name", "'" + name + "' is used twice in [responses]");
   }
-  for (Section& c : s.array_of_tables("cuts")) {
-    CutRequest request;
-    Cut& cut = request.cut;
-    cut.name = c.string_or("name", "");
-    unique_name(c, cut.name);
-    cut.plane = read_half_space(c);
-    if (c.has("components")) request.components = c.string_array("components");
-    const std::vector<std::string> components = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
-    for (const std::string& k : request.components)
-      if (std::find(components.begin(), components.end(), k) == components.end())
-        c.fail("components", "has '" + k + "'; expected any of Fx, Fy, Fz, Mx, My, Mz");
-    nlohmann::json bounds, modal;
-    cut.bounds = read_region(c, "bounds", bounds);
-    request.modal_loads = read_modal_values<6>(c, "modal_loads", "load components (Fx, Fy, Fz in N, Mx, My, Mz in N m per unit modal amplitude)", modal);
-    c.finish();
-    if (request.modal_loads.empty() && (!mass || mass->items.empty()))
-      throw InputError("[" + c.name() + "] needs the mass distribution: give the mass model as [[vessel.mass.items]]", c.where());
-    r.cuts.push_back(request);
-    out["cuts"].push_back({{"name", cut.name}, {"point", vec_json(cut.plane.point)}, {"normal", vec_json(cut.plane.normal)},
-                           {"bounds", bounds}, {"components", request.components}});
-    if (!modal.is_null()) out["cuts"].back()["modal_loads"] = modal;
-  }
+
+ private:
+  std::set<std::string> names_;
+};
+
+ResponsePoint read_point(Section& p, ResponseNames& names) {
+  ResponsePoint pt;
+  pt.name = p.string_or("name", "");
+  names.add(p, pt.name);
+  const auto at = p.optional_vec3("position");
+  if (!at) throw InputError("missing required key 'position' in [" + p.name() + "] ([x, y, z] in m)", p.where());
+  pt.position = *at;
+  if (p.has("quantities")) pt.quantities = p.string_array("quantities");
+  const std::vector<std::string>& valid = point_quantities();
+  for (const std::string& q : pt.quantities)
+    if (std::find(valid.begin(), valid.end(), q) == valid.end())
+      p.fail("quantities", "has '" + q + "'; expected any of " + list_of_names(valid));
+  pt.modal_displacement = read_modal_values<3>(p, "modal_displacement", "displacement components (ux, uy, uz in m per unit modal amplitude)");
+  p.finish();
+  return pt;
+}
+
+CutRequest read_cut(Section& c, ResponseNames& names, const std::optional<MassModel>& mass) {
+  CutRequest request;
+  Cut& cut = request.cut;
+  cut.name = c.string_or("name", "");
+  names.add(c, cut.name);
+  cut.plane = read_half_space(c);
+  if (c.has("components")) request.components = c.string_array("components");
+  const std::vector<std::string>& valid = load_components();
+  for (const std::string& k : request.components)
+    if (std::find(valid.begin(), valid.end(), k) == valid.end()) c.fail("components", "has '" + k + "'; expected any of " + list_of_names(valid));
+  cut.bounds = read_region(c, "bounds");
+  request.modal_loads = read_modal_values<6>(c, "modal_loads", "load components (Fx, Fy, Fz in N, Mx, My, Mz in N m per unit modal amplitude)");
+  c.finish();
+  if (request.modal_loads.empty() && (!mass || mass->items.empty()))
+    throw InputError("[" + c.name() + "] needs the mass distribution: give the mass model as [[vessel.mass.items]]", c.where());
+  return request;
+}
+
+ResponsesSettings read_responses(Section& s, const std::optional<MassModel>& mass) {
+  ResponsesSettings r;
+  r.roll_damping_fraction = s.number_or("roll_damping_fraction", 0.0, Range::between(0, 1));
+  if (auto k = s.optional_matrix("external_stiffness", 6)) r.external_stiffness = *k;
+  if (auto b = s.optional_matrix("external_damping", 6)) r.external_damping = *b;
+  ResponseNames names;
+  for (Section& p : s.array_of_tables("points")) r.requests.points.push_back(read_point(p, names));
+  for (Section& c : s.array_of_tables("cuts")) r.requests.cuts.push_back(read_cut(c, names, mass));
   for (Section& t : s.array_of_tables("stresses")) {
     StressRequest request;
     request.name = t.string_or("name", "");
-    unique_name(t, request.name);
-    nlohmann::json modal, entry{{"name", request.name}};
-    request.modal_stress = read_modal_values<6>(t, "modal_stress", "stress components (sxx, syy, szz, txy, tyz, tzx in Pa per unit modal amplitude)", modal);
+    names.add(t, request.name);
+    request.modal_stress = read_modal_values<6>(t, "modal_stress", "stress components (sxx, syy, szz, txy, tyz, tzx in Pa per unit modal amplitude)");
     if (request.modal_stress.empty()) t.fail("modal_stress", "is required: MODE = [sxx, syy, szz, txy, tyz, tzx] per generalised mode");
-    entry["modal_stress"] = modal;
-    if (auto sea = t.optional_table("sea_state")) {
-      request.sea_state = read_spectrum_request(*sea);
-      entry["sea_state"] = spectrum_json(*request.sea_state);
-    }
+    if (auto sea = t.optional_table("sea_state")) r.stress_sea_states.push_back({request.name, read_spectrum_request(*sea)});
     t.finish();
-    r.stresses.push_back(request);
-    out["stresses"].push_back(entry);
+    r.requests.stresses.push_back(request);
   }
   s.finish();
   return r;
 }
 
-ViscousSettings read_viscous(Section& s, nlohmann::json& out) {
+ViscousSettings read_viscous(Section& s) {
   ViscousSettings v;
   v.strip_length = s.number_or("strip_length", 0.0, Range::non_negative());
-  const std::string kind = s.string_or("linearization", "regular", {"regular", "sea_state"});
-  v.linearization = kind == "regular" ? DragLinearization::Kind::regular : DragLinearization::Kind::sea_state;
+  v.linearization = s.enum_or("linearization", v.linearization);
   v.wave_amplitude = s.number_or("wave_amplitude", 1.0, Range::positive());
-  out = {{"strip_length", v.strip_length}, {"linearization", kind}, {"wave_amplitude", v.wave_amplitude}};
   if (auto sea = s.optional_table("sea_state")) {
     v.sea_state = read_spectrum_request(*sea);
-    out["sea_state"] = spectrum_json(v.sea_state);
   } else if (v.linearization == DragLinearization::Kind::sea_state) {
     throw InputError("[viscous] linearization = \"sea_state\" needs a [viscous.sea_state] (type, hs, tp/tz/t1)", s.where());
   }
@@ -428,21 +365,16 @@ ViscousSettings read_viscous(Section& s, nlohmann::json& out) {
     d.name = c.string_or("name", c.name());
     d.cd_vertical = c.number_or("cd_vertical", d.cd_vertical, Range::non_negative());
     d.cd_lateral = c.number_or("cd_lateral", d.cd_lateral, Range::non_negative());
-    nlohmann::json region;
-    d.region = read_region(c, "region", region);
+    d.region = read_region(c, "region");
     c.finish();
     v.components.push_back(d);
-    out["components"].push_back({{"name", d.name}, {"cd_vertical", d.cd_vertical}, {"cd_lateral", d.cd_lateral}, {"region", region}});
   }
-  if (v.components.empty()) {
-    v.components.push_back({"hull", {}, 1.0, 1.0});
-    out["components"].push_back({{"name", "hull"}, {"cd_vertical", 1.0}, {"cd_lateral", 1.0}, {"region", nlohmann::json::array()}});
-  }
+  if (v.components.empty()) v.components.push_back({"hull", {}, 1.0, 1.0});
   s.finish();
   return v;
 }
 
-ModesSettings read_modes(Section& s, const fs::path& base, nlohmann::json& out) {
+ModesSettings read_modes(Section& s, const fs::path& base) {
   ModesSettings m;
   const auto file = s.optional_string("shapes");
   if (!file) throw InputError("[modes] needs 'shapes = \"FILE.csv\"' (x,y,z,NAME_ux,NAME_uy,NAME_uz,... at the panel centroids)", s.where());
@@ -453,11 +385,10 @@ ModesSettings read_modes(Section& s, const fs::path& base, nlohmann::json& out) 
                           b = s.number_array("generalized_damping", Range::non_negative());
   for (const auto& [key, v] : {std::pair{"generalized_mass", &a}, std::pair{"generalized_stiffness", &c}})
     if (v->size() != shapes.size())
-      s.fail(key, "must give one value per mode of " + file->substr(0) + " (" + std::to_string(shapes.size()) + "), found " + std::to_string(v->size()));
+      s.fail(key, "must give one value per mode of " + *file + " (" + std::to_string(shapes.size()) + "), found " + std::to_string(v->size()));
   if (!b.empty() && b.size() != shapes.size()) s.fail("generalized_damping", "must give one value per mode (or be left out: none)");
   for (size_t k = 0; k < shapes.size(); ++k) m.structure.push_back({shapes[k].name, a[k], c[k], b.empty() ? 0.0 : b[k]});
   s.finish();
-  out = {{"shapes", *file}, {"generalized_mass", a}, {"generalized_stiffness", c}, {"generalized_damping", b}};
   return m;
 }
 
@@ -473,6 +404,105 @@ Fin read_fin(Section& s) {
   f.body_radius = s.number_or("body_radius", 0.0, Range::non_negative());
   s.finish();
   return f;
+}
+
+VesselDefinition read_vessel(Section& vessel, const std::string& study_name, const fs::path& base) {
+  VesselDefinition v;
+  v.name = vessel.string_or("name", study_name);
+  const auto mesh = vessel.optional_string("mesh");
+  auto generator = vessel.optional_table("generator");
+  if (mesh && generator) vessel.fail("generator", "and 'mesh' cannot both be given: the vessel is either read or generated");
+  if (!mesh && !generator) throw InputError("[vessel] needs 'mesh = \"FILE\"' or a [vessel.generator] section", vessel.where());
+  if (mesh) v.mesh_file = existing_file(vessel, "mesh", *mesh, base);
+  if (generator) read_generator(*generator, v);
+  if (auto mass = vessel.optional_table("mass")) v.mass = read_mass(*mass);
+  vessel.finish();
+  return v;
+}
+
+// [hydrostatics]: the water's density and gravity, and the reference point (default: the CoG).
+void read_hydrostatics(Section& top, Study& st) {
+  HydrostaticsOptions& h = st.hydrostatics;
+  if (auto hs = top.optional_table("hydrostatics")) {
+    h.water.density = hs->number_or("rho", h.water.density, Range::positive());
+    h.water.gravity = hs->number_or("g", h.water.gravity, Range::positive());
+    if (auto ref = hs->optional_vec3("reference_point")) {
+      h.reference_point = *ref;
+      st.reference_point_given = true;
+    }
+    hs->finish();
+  }
+  if (!st.reference_point_given && st.vessel->mass) h.reference_point = st.vessel->mass->centre_of_gravity;
+}
+
+// The sections that apply to the responses: [speeds], [viscous], [[fins]].
+void read_response_options(Section& top, Study& st) {
+  if (auto sp = top.optional_table("speeds")) {
+    if (!st.responses) throw InputError("[speeds] needs a [responses] section to apply to", sp->where());
+    st.speeds_kn = sp->number_array("knots", Range::non_negative());
+    if (st.speeds_kn.empty()) sp->fail("knots", "must list at least one speed (kn, 0 for zero speed)");
+    sp->finish();
+    std::sort(st.speeds_kn.begin(), st.speeds_kn.end());
+    st.speeds_kn.erase(std::unique(st.speeds_kn.begin(), st.speeds_kn.end()), st.speeds_kn.end());
+  }
+  if (auto vs = top.optional_table("viscous")) {
+    if (!st.responses) throw InputError("[viscous] needs a [responses] section to apply to", vs->where());
+    st.viscous = read_viscous(*vs);
+  }
+  for (Section& f : top.array_of_tables("fins")) {
+    if (!st.responses) throw InputError("[[fins]] needs a [responses] section to apply to", f.where());
+    st.fins.push_back(read_fin(f));
+  }
+}
+
+// What needs generalised modes needs a [modes] section.
+void check_modal_requests(const Study& st) {
+  if (st.statistics && !st.statistics->responses.empty() && !st.responses)
+    throw InputError("[statistics] responses = [...] names the study's own responses: it needs a [responses] section");
+  if (!st.responses || st.modes) return;
+  const ResponseRequests& r = st.responses->requests;
+  if (!r.stresses.empty()) throw InputError("[[responses.stresses]] '" + r.stresses.front().name + "' needs generalised modes: a [modes] section");
+  for (const CutRequest& c : r.cuts)
+    if (!c.modal_loads.empty()) throw InputError("[[responses.cuts]] '" + c.cut.name + "' gives modal_loads but the study has no [modes]");
+  for (const ResponsePoint& p : r.points)
+    if (!p.modal_displacement.empty())
+      throw InputError("[[responses.points]] '" + p.name + "' gives modal_displacement but the study has no [modes]");
+}
+
+// The sections of a study with a vessel.
+void read_vessel_sections(Section& top, Section& vessel, Study& st, const fs::path& base) {
+  st.vessel = read_vessel(vessel, st.name, base);
+  if (auto hd = top.optional_table("hydrodynamics")) st.hydrodynamics = read_hydrodynamics(*hd, base, st.hydrostatics.water.depth);
+  if (auto rs = top.optional_table("responses")) {
+    if (!st.hydrodynamics) throw InputError("[responses] needs a [hydrodynamics] section (the database they come from)", rs->where());
+    if (!st.vessel->mass) throw InputError("[responses] needs the vessel's mass model: [vessel.mass]", rs->where());
+    st.responses = read_responses(*rs, st.vessel->mass);
+  }
+  read_response_options(top, st);
+  if (auto md = top.optional_table("modes")) {
+    if (!st.hydrodynamics || !st.hydrodynamics->database.empty())
+      throw InputError("[modes] needs a [hydrodynamics] section that solves (the modes' radiation)", md->where());
+    st.modes = read_modes(*md, base);
+  }
+  check_modal_requests(st);
+  read_hydrostatics(top, st);
+}
+
+// seaload_study, name, description and the sections not supported yet.
+void read_header(Section& top, Study& st, const std::string& source) {
+  const auto schema = top.optional_integer("seaload_study");
+  if (!schema) throw InputError("missing 'seaload_study = " + std::to_string(study_schema_version) + "' (the schema version)", {source, 1, 1});
+  if (*schema != study_schema_version)
+    top.fail("seaload_study", "is " + std::to_string(*schema) + ", this seaload reads version " + std::to_string(study_schema_version));
+  const auto name = top.optional_string("name");
+  if (!name || name->empty()) throw InputError("missing required key 'name' (names the report folder)", {source, 1, 1});
+  if (name->find_first_of("/\\") != std::string::npos || *name == "." || *name == "..")
+    top.fail("name", "must be a plain folder name, found '" + *name + "'");
+  st.name = *name;
+  st.description = top.string_or("description", "");
+  for (const auto& s : future_sections)
+    if (top.has(s)) throw InputError("section [" + s + "] is not supported yet by seaload " + std::string(version()), top.where(s));
+  for (const auto& s : future_sections) top.accept(s);
 }
 
 }  // namespace
@@ -491,116 +521,24 @@ Study load_study(const fs::path& file) {
   st.file = fs::absolute(file);
   const fs::path base = st.file.parent_path();
   Section top(root, "", source);
-  const auto schema = top.optional_integer("seaload_study");
-  if (!schema) throw InputError("missing 'seaload_study = " + std::to_string(study_schema_version) + "' (the schema version)", {source, 1, 1});
-  if (*schema != study_schema_version)
-    top.fail("seaload_study", "is " + std::to_string(*schema) + ", this seaload reads version " + std::to_string(study_schema_version));
-  const auto name = top.optional_string("name");
-  if (!name || name->empty()) throw InputError("missing required key 'name' (names the report folder)", {source, 1, 1});
-  if (name->find_first_of("/\\") != std::string::npos || *name == "." || *name == "..")
-    top.fail("name", "must be a plain folder name, found '" + *name + "'");
-  st.name = *name;
-  st.description = top.string_or("description", "");
-  for (const auto& s : future_sections)
-    if (top.has(s)) throw InputError("section [" + s + "] is not supported yet by seaload " + std::string(version()), top.where(s));
-  for (const auto& s : future_sections) top.accept(s);
-  nlohmann::json& settings = st.settings;
-  settings["seaload_study"] = *schema;
-  settings["name"] = st.name;
-  settings["description"] = st.description;
-
-  if (auto env = top.optional_table("environment")) st.environment = read_environment(*env, base, settings["environment"]);
+  read_header(top, st, source);
+  if (auto env = top.optional_table("environment")) st.environment = read_environment(*env, base);
   if (auto stats = top.optional_table("statistics")) {
-    st.statistics = read_statistics(*stats, base, settings["statistics"]);
+    st.statistics = read_statistics(*stats, base);
     if (!st.environment || st.environment->scatter.empty())
       throw InputError("[statistics] needs a scatter diagram: 'scatter' in [environment]", stats->where());
   }
-  auto vessel = top.optional_table("vessel");
-  if (!vessel && !st.environment) throw InputError("a study needs a [vessel] or an [environment] section", {source, 1, 1});
-  if (!vessel) {
-    HydrostaticsOptions& h = st.hydrostatics;
+  if (auto vessel = top.optional_table("vessel")) {
+    read_vessel_sections(top, *vessel, st, base);
+  } else {
+    if (!st.environment) throw InputError("a study needs a [vessel] or an [environment] section", {source, 1, 1});
     for (const char* section : {"hydrostatics", "hydrodynamics", "responses", "speeds", "viscous", "fins", "modes"}) {
       if (top.has(section)) throw InputError("[" + std::string(section) + "] needs a [vessel] to apply to", top.where(section));
       top.accept(section);
     }
-    settings["hydrostatics"] = {{"rho", h.water_density}, {"g", h.gravity}};
-    top.finish();
-    return st;
   }
-  st.vessel.emplace();
-  VesselDefinition& v = *st.vessel;
-  v.name = vessel->string_or("name", st.name);
-  settings["vessel"]["name"] = v.name;
-  const auto mesh = vessel->optional_string("mesh");
-  auto generator = vessel->optional_table("generator");
-  if (mesh && generator) vessel->fail("generator", "and 'mesh' cannot both be given: the vessel is either read or generated");
-  if (!mesh && !generator) throw InputError("[vessel] needs 'mesh = \"FILE\"' or a [vessel.generator] section", vessel->where());
-  if (mesh) {
-    v.mesh_file = fs::absolute(base / *mesh).lexically_normal();
-    if (!fs::is_regular_file(v.mesh_file)) vessel->fail("mesh", "names '" + v.mesh_file.string() + "', which does not exist");
-    settings["vessel"]["mesh"] = *mesh;
-  }
-  if (generator) read_generator(*generator, v, settings["vessel"]["generator"]);
-  if (auto mass = vessel->optional_table("mass")) v.mass = read_mass(*mass, settings["vessel"]["mass"]);
-  vessel->finish();
-
-  if (auto hd = top.optional_table("hydrodynamics")) st.hydrodynamics = read_hydrodynamics(*hd, base, settings["hydrodynamics"]);
-  if (auto rs = top.optional_table("responses")) {
-    if (!st.hydrodynamics) throw InputError("[responses] needs a [hydrodynamics] section (the database they come from)", rs->where());
-    if (!v.mass) throw InputError("[responses] needs the vessel's mass model: [vessel.mass]", rs->where());
-    st.responses = read_responses(*rs, v.mass, settings["responses"]);
-  }
-  if (auto sp = top.optional_table("speeds")) {
-    if (!st.responses) throw InputError("[speeds] needs a [responses] section to apply to", sp->where());
-    st.speeds_kn = sp->number_array("knots", Range::non_negative());
-    if (st.speeds_kn.empty()) sp->fail("knots", "must list at least one speed (kn, 0 for zero speed)");
-    sp->finish();
-    std::sort(st.speeds_kn.begin(), st.speeds_kn.end());
-    st.speeds_kn.erase(std::unique(st.speeds_kn.begin(), st.speeds_kn.end()), st.speeds_kn.end());
-  }
-  settings["speeds"]["knots"] = st.speeds_kn;
-  if (auto vs = top.optional_table("viscous")) {
-    if (!st.responses) throw InputError("[viscous] needs a [responses] section to apply to", vs->where());
-    st.viscous = read_viscous(*vs, settings["viscous"]);
-  }
-  if (auto md = top.optional_table("modes")) {
-    if (!st.hydrodynamics || !st.hydrodynamics->database.empty())
-      throw InputError("[modes] needs a [hydrodynamics] section that solves (the modes' radiation)", md->where());
-    st.modes = read_modes(*md, base, settings["modes"]);
-  }
-  if (st.statistics && !st.statistics->responses.empty() && !st.responses)
-    throw InputError("[statistics] responses = [...] names the study's own responses: it needs a [responses] section");
-  if (st.responses && !st.modes) {
-    if (!st.responses->stresses.empty())
-      throw InputError("[[responses.stresses]] '" + st.responses->stresses.front().name + "' needs generalised modes: a [modes] section");
-    for (const CutRequest& c : st.responses->cuts)
-      if (!c.modal_loads.empty())
-        throw InputError("[[responses.cuts]] '" + c.cut.name + "' gives modal_loads but the study has no [modes]");
-    for (const ResponsePoint& p : st.responses->points)
-      if (!p.modal_displacement.empty())
-        throw InputError("[[responses.points]] '" + p.name + "' gives modal_displacement but the study has no [modes]");
-  }
-  for (Section& f : top.array_of_tables("fins")) {
-    if (!st.responses) throw InputError("[[fins]] needs a [responses] section to apply to", f.where());
-    st.fins.push_back(read_fin(f));
-    const Fin& x = st.fins.back();
-    settings["fins"].push_back({{"name", x.name}, {"position", vec_json(x.position)}, {"area", x.area}, {"span", x.span},
-                                {"sweep_deg", x.sweep_deg}, {"body_radius", x.body_radius}});
-  }
-  HydrostaticsOptions& h = st.hydrostatics;
-  if (auto hs = top.optional_table("hydrostatics")) {
-    h.water_density = hs->number_or("rho", h.water_density, Range::positive());
-    h.gravity = hs->number_or("g", h.gravity, Range::positive());
-    if (auto ref = hs->optional_vec3("reference_point")) {
-      h.reference_point = *ref;
-      st.reference_point_given = true;
-    }
-    hs->finish();
-  }
-  if (!st.reference_point_given && v.mass) h.reference_point = v.mass->centre_of_gravity;
-  settings["hydrostatics"] = {{"rho", h.water_density}, {"g", h.gravity}, {"reference_point", vec_json(h.reference_point)},
-                              {"reference_point_is", st.reference_point_given ? "given" : (v.mass ? "cog" : "origin")}};
   top.finish();
+  st.settings = settings_json(st);
   return st;
 }
 

@@ -41,10 +41,10 @@ NonDimensional solve_hemisphere(int panels, Real ka, FrequencyResult* full = nul
   const Mesh m = generate_sphere(p, d);
   BemOptions o;
   o.headings_rad = {0.0};
-  const Real w = std::sqrt(ka * o.gravity), scale = o.water_density * 2 * pi / 3;
+  const Real w = std::sqrt(ka * o.water.gravity), scale = o.water.density * 2 * pi / 3;
   const FrequencyResult r = solve_frequency(m, w, o);
   if (full) *full = r;
-  const Real rg = o.water_density * o.gravity;
+  const Real rg = o.water.density * o.water.gravity;
   return {r.added_mass(2, 2) / scale, r.radiation_damping(2, 2) / (scale * w), r.added_mass(0, 0) / scale,
           r.radiation_damping(0, 0) / (scale * w), std::abs(r.excitation[0][2]) / rg, std::abs(r.haskind[0][2]) / rg,
           std::abs(r.excitation[0][0]) / rg};

@@ -219,8 +219,8 @@ TEST(BemFiniteDepth, DeepWaterAtTenRadiiAndShallowWaterDiffers) {
   BemOptions deep;
   deep.headings_rad = {0.0};
   BemOptions ten = deep, two = deep;
-  ten.water_depth = 10.0;
-  two.water_depth = 2.0;
+  ten.water.depth = 10.0;
+  two.water.depth = 2.0;
   const BemSolver a(m, deep), b(m, ten), c(m, two);
   for (Real ka : {1.0, 2.0}) {
     const Real w = std::sqrt(ka * default_gravity);
@@ -239,9 +239,9 @@ TEST(BemFiniteDepth, DeepWaterAtTenRadiiAndShallowWaterDiffers) {
   // exciting force implies, B_jj = k0 / (8 pi rho g c_g) Int |X_j(beta)|^2 d beta (Newman 1962) with
   // the finite-depth group velocity c_g = omega / (2 k0) (1 + 2 k0 h / sinh 2 k0 h); for the
   // hemisphere X3 does not depend on beta and X1 goes as cos beta.
-  const Real k0 = wavenumber(w, default_gravity, two.water_depth), kh2 = 2 * k0 * two.water_depth;
+  const Real k0 = wavenumber(w, default_gravity, two.water.depth), kh2 = 2 * k0 * two.water.depth;
   const Real group_velocity = w / (2 * k0) * (1 + kh2 / std::sinh(kh2));
-  const Real energy = k0 / (8 * pi * two.water_density * default_gravity * group_velocity);
+  const Real energy = k0 / (8 * pi * two.water.density * default_gravity * group_velocity);
   EXPECT_NEAR(energy * 2 * pi * std::norm(s.excitation[0][2]) / s.radiation_damping(2, 2), 1.0, 0.01);
   EXPECT_NEAR(energy * pi * std::norm(s.excitation[0][0]) / s.radiation_damping(0, 0), 1.0, 0.01);
   EXPECT_THROW(c.far_field_damping(s), InputError);
@@ -262,7 +262,7 @@ TEST(BemFiniteDepth, InfiniteFrequencyAddedMassWithTheSeaBedsImages) {
   const Mesh sphere = generate_sphere(p, d);
   BemOptions o;
   o.headings_rad = {0.0};
-  o.water_depth = 3.0;
+  o.water.depth = 3.0;
   o.reference_point = Vec3(0, 0, -1.5);
   const BemSolver solver(sphere, o);
   const Eigen::MatrixXd limit = solver.infinite_frequency_added_mass();
@@ -278,7 +278,7 @@ TEST(BemFiniteDepth, InfiniteFrequencyAddedMassWithTheSeaBedsImages) {
   BemOptions deep;
   deep.headings_rad = {0.0};
   BemOptions ten = deep;
-  ten.water_depth = 10.0;
+  ten.water.depth = 10.0;
   const Eigen::MatrixXd a = BemSolver(hemi, deep).infinite_frequency_added_mass(), b = BemSolver(hemi, ten).infinite_frequency_added_mass();
   for (int k : {0, 2}) EXPECT_NEAR(b(k, k) / a(k, k), 1.0, 0.005) << k;
   // The zero-frequency limit is not finite in a layer.
@@ -305,7 +305,7 @@ TEST(BemFiniteDepth, BottomMountedCylinderMatchesMcCamyFuchs) {
     m.faces = wall;
     BemOptions o;
     o.headings_rad = {0.0};
-    o.water_depth = h;
+    o.water.depth = h;
     const BemSolver solver(m, o);
     for (int i = 0; i < 4; ++i) {
       const Real w = std::sqrt(default_gravity * kR[i] * std::tanh(kR[i] * h));

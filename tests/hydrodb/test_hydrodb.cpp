@@ -15,8 +15,8 @@ namespace {
 
 HydroDatabase sample() {
   HydroDatabase db;
-  db.water_density = 1000;
-  db.gravity = 9.8;
+  db.water.density = 1000;
+  db.water.gravity = 9.8;
   db.rotation_center = Vec3(1, 0, -0.5);
   db.omega = {0.5, 1.0, 1.5};
   db.wave_direction = {0.0, pi / 2};
@@ -94,9 +94,9 @@ TEST(HydroDb, OurFileRoundTrips) {
   EXPECT_FALSE(std::filesystem::exists(dir / ("hydrodb.nc.tmp-" + std::to_string(::getpid()))));
   const HydroDatabase back = read_hydrodb_netcdf(dir / "hydrodb.nc");
   expect_same(db, back);
-  EXPECT_EQ(back.water_density, 1000);
-  EXPECT_EQ(back.gravity, 9.8);
-  EXPECT_TRUE(std::isinf(back.water_depth));
+  EXPECT_EQ(back.water.density, 1000);
+  EXPECT_EQ(back.water.gravity, 9.8);
+  EXPECT_TRUE(std::isinf(back.water.depth));
   EXPECT_EQ(back.rotation_center, db.rotation_center);
   EXPECT_EQ(back.hydrostatic_stiffness, db.hydrostatic_stiffness);
   EXPECT_EQ(back.inertia_matrix.size(), 0);
@@ -175,9 +175,9 @@ TEST(HydroDb, ReadsCapytainesLayoutAndConjugatesItsTimeConvention) {
   check(nc_put_var_double(nc, v_depth, &depth));
   check(nc_close(nc));
   const HydroDatabase db = read_hydrodb_netcdf(file);
-  EXPECT_EQ(db.water_density, 1023);
-  EXPECT_EQ(db.gravity, 9.81);
-  EXPECT_EQ(db.water_depth, 30);
+  EXPECT_EQ(db.water.density, 1023);
+  EXPECT_EQ(db.water.gravity, 9.81);
+  EXPECT_EQ(db.water.depth, 30);
   ASSERT_EQ(db.dofs, std::vector<std::string>{"Heave"});
   EXPECT_EQ(db.added_mass[1](0, 0), 20);
   EXPECT_EQ(db.radiation_damping[0](0, 0), 1);
@@ -226,8 +226,8 @@ TEST(HydroDb, ReadsWamitOutputWithItsNonDimensionalisation) {
   test::write_text(dir / "b.hst", "   3   3  7.85E-01\n   5   5  1.2E-01\n");
   WamitOptions o;
   o.length = 2;
-  o.water_density = 1000;
-  o.gravity = 9.81;
+  o.water.density = 1000;
+  o.water.gravity = 9.81;
   const HydroDatabase db = read_wamit(dir / "b.1", o);
   ASSERT_EQ(db.omega.size(), 2u);
   EXPECT_NEAR(db.omega[0], 1.0, 1e-6);  // increasing frequency

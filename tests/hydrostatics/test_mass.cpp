@@ -43,13 +43,13 @@ TEST(Stability, RestoringIsRhoGVTimesGmAndMetacentricHeights) {
   o.reference_point = Vec3(0, 0, 0.2);  // at the CoG
   const Hydrostatics h = compute_hydrostatics(mesh, o);
   MassProperties m;
-  m.mass = h.water_density * h.volume;
+  m.mass = h.water.density * h.volume;
   m.centre_of_gravity = Vec3(0, 0, 0.2);
   const Stability s = compute_stability(h, m);
   // GM = KB + BM - KG with KB, KG from the keel: 0.5 + (L B^3/12)/V - 1.2.
   EXPECT_NEAR(s.gm_transverse, 0.5 + (4.0 * 8 / 12) / 8 - 1.2, 1e-12);
   EXPECT_NEAR(s.gm_longitudinal, 0.5 + (2.0 * 64 / 12) / 8 - 1.2, 1e-12);
-  const Real rgv = h.water_density * h.gravity * h.volume;
+  const Real rgv = h.water.density * h.water.gravity * h.volume;
   EXPECT_NEAR(s.restoring(3, 3), rgv * s.gm_transverse, 1e-6);
   EXPECT_NEAR(s.restoring(4, 4), rgv * s.gm_longitudinal, 1e-6);
   EXPECT_NEAR(s.mass_imbalance, 0.0, 1e-14);
@@ -64,6 +64,6 @@ TEST(Stability, RestoringIsRhoGVTimesGmAndMetacentricHeights) {
   EXPECT_NEAR(s3.mass_imbalance, 0.1, 1e-12);
   EXPECT_NEAR(s3.cog_cob_offset.x(), 0.3, 1e-12);
   EXPECT_NEAR(s3.cog_cob_offset.y(), -0.1, 1e-12);
-  EXPECT_NEAR(s3.restoring(3, 5), m.mass * h.gravity * 0.3, 1e-6);  // -rho g V xB + m g xG (xB = 0)
-  EXPECT_NEAR(s3.restoring(4, 5), m.mass * h.gravity * -0.1, 1e-6);
+  EXPECT_NEAR(s3.restoring(3, 5), m.mass * h.water.gravity * 0.3, 1e-6);  // -rho g V xB + m g xG (xB = 0)
+  EXPECT_NEAR(s3.restoring(4, 5), m.mass * h.water.gravity * -0.1, 1e-6);
 }

@@ -64,7 +64,7 @@ Barge barge(const std::vector<Real>& omega, bool with_mode, BemFormulation formu
   for (Real w : omega) results.push_back(solver.solve(w));
   b.db = make_hydro_database(solver, o, results);
   const Hydrostatics h = compute_hydrostatics(b.mesh);
-  b.mass.mass = h.water_density * h.volume;
+  b.mass.mass = h.water.density * h.volume;
   b.mass.centre_of_gravity = Vec3(0, 0, -0.3);
   b.mass.inertia_about_cog = inertia_from_radii_of_gyration(b.mass.mass, {0.7, 0.29 * L, 0.29 * L});
   return b;
@@ -78,7 +78,7 @@ MotionModel model_of(const Barge& b, Real modal_mass, Real modal_stiffness) {
   m.mass.topLeftCorner<6, 6>() = rigid_body_mass_matrix(b.mass, b.db.rotation_center);
   m.stiffness.topLeftCorner<6, 6>() = panel_restoring_matrix(b.db, b.mass).topLeftCorner<6, 6>();
   if (D > 6) {
-    m.stiffness += generalized_restoring(b.db.panels, b.modes, b.db.rotation_center, b.db.water_density, b.db.gravity);
+    m.stiffness += generalized_restoring(b.db.panels, b.modes, b.db.rotation_center, b.db.water.density, b.db.water.gravity);
     m.mass(6, 6) = modal_mass;
     m.stiffness(6, 6) += modal_stiffness;
   }
@@ -89,8 +89,8 @@ MotionModel model_of(const Barge& b, Real modal_mass, Real modal_stiffness) {
 
 TEST(FlexibleModes, NewmansRestoringOfTheBargesBendingMode) {
   const Barge b = barge({1.0}, true);
-  const Eigen::MatrixXd c = generalized_restoring(b.db.panels, b.modes, b.db.rotation_center, b.db.water_density, b.db.gravity);
-  const Real rg = b.db.water_density * b.db.gravity;
+  const Eigen::MatrixXd c = generalized_restoring(b.db.panels, b.modes, b.db.rotation_center, b.db.water.density, b.db.water.gravity);
+  const Real rg = b.db.water.density * b.db.water.gravity;
   // Vertical displacement on the bottom only (the walls' normals are horizontal): rho g B Int w^2 = rho g B L.
   EXPECT_NEAR(c(6, 6) / (rg * B * L), 1.0, 0.005);
   // The symmetric bending mode does not couple with heave or pitch hydrostatically (Int w = Int x w = 0).
@@ -171,7 +171,7 @@ TEST(FlexibleModes, BreathingSphereMatchesTheImageSolution) {
   shapes.displacement.push_back(breathing.displacement);
   shapes.divergence.push_back(std::vector<Real>(breathing.displacement.size(), 3 / a));
   const BemSolver solver(sphere, o, {breathing});
-  const Real rho = o.water_density, unbounded = 4 * pi * rho * a * a * a;
+  const Real rho = o.water.density, unbounded = 4 * pi * rho * a * a * a;
   EXPECT_NEAR(solver.infinite_frequency_added_mass()(6, 6) / (unbounded * (1 - a / (2 * d))), 1.0, 0.002);
   EXPECT_NEAR(solver.zero_frequency_added_mass()(6, 6) / (unbounded * (1 + a / (2 * d))), 1.0, 0.002);
   // Wet natural frequency near 10 rad/s (K d = 51: the free surface acts as phi = 0).
@@ -179,8 +179,8 @@ TEST(FlexibleModes, BreathingSphereMatchesTheImageSolution) {
   std::vector<FrequencyResult> results;
   for (Real w : omega) results.push_back(solver.solve(w));
   const HydroDatabase db = make_hydro_database(solver, o, results);
-  const Eigen::MatrixXd c = generalized_restoring(db.panels, shapes, db.rotation_center, rho, db.gravity);
-  const Real c77 = 12 * pi * rho * db.gravity * a * d;
+  const Eigen::MatrixXd c = generalized_restoring(db.panels, shapes, db.rotation_center, rho, db.water.gravity);
+  const Real c77 = 12 * pi * rho * db.water.gravity * a * d;
   EXPECT_NEAR(c(6, 6) / c77, 1.0, 1e-6);  // exact on the polyhedron: u . n and the integrand are linear over each flat panel
   const Real modal_mass = unbounded, modal_stiffness = 40 * unbounded;  // wet ~9.9 rad/s
   MotionModel model;

@@ -30,7 +30,7 @@ Mesh box_mesh(Real length, Real beam, Real draft, int panels) {
 MotionModel floating(const Mesh& mesh) {
   const Hydrostatics h = compute_hydrostatics(mesh);
   MassProperties m;
-  m.mass = h.water_density * h.volume;
+  m.mass = h.water.density * h.volume;
   m.centre_of_gravity = h.centre_of_buoyancy + Vec3(0, 0, 0.1);
   m.inertia_about_cog = inertia_from_radii_of_gyration(m.mass, {0.8, 1.5, 1.5});
   const Stability s = compute_stability(h, m);

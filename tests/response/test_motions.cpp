@@ -26,7 +26,7 @@ namespace {
 MotionModel free_floating(const Mesh& mesh, Real rise, const Vec3& radii, MassProperties* out = nullptr) {
   const Hydrostatics h = compute_hydrostatics(mesh);
   MassProperties m;
-  m.mass = h.water_density * h.volume;
+  m.mass = h.water.density * h.volume;
   m.centre_of_gravity = h.centre_of_buoyancy + Vec3(0, 0, rise);
   m.inertia_about_cog = inertia_from_radii_of_gyration(m.mass, radii);
   if (out) *out = m;

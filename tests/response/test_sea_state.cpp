@@ -34,7 +34,7 @@ TEST(SeaStateMotions, EqualAFreshSolveAndAreCached) {
   const HydroDatabase db = solve_database(box, omega, {180, 90});
   const Hydrostatics h = compute_hydrostatics(box);
   MassProperties mass;
-  mass.mass = h.water_density * h.volume;
+  mass.mass = h.water.density * h.volume;
   mass.centre_of_gravity = Vec3(0, 0, -0.2);
   mass.inertia_about_cog = inertia_from_radii_of_gyration(mass.mass, {0.7, 1.7, 1.7});
   const Stability s = compute_stability(h, mass);

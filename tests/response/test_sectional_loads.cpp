@@ -48,7 +48,7 @@ TEST(SectionalLoads, TheTwoSidesOfACutAreEqualAndOpposite) {
   const Mesh box = test::box_mesh(p, 400);
   const HydroDatabase db = solve_database(box, {0.8, 1.6, 2.4}, {180, 135, 90});
   const Hydrostatics h = compute_hydrostatics(box);
-  const std::vector<MassItem> items = box_masses(p, h.water_density * h.volume, -0.3);
+  const std::vector<MassItem> items = box_masses(p, h.water.density * h.volume, -0.3);
   const MassProperties mass = combine_mass_items(items);
   const Stability s = compute_stability(h, mass);
   const MotionModel model = rigid(s.mass_matrix, s.restoring);
@@ -85,7 +85,7 @@ TEST(SectionalLoads, VanishInTheLongWaveLimit) {
   const Mesh box = test::box_mesh(p, 400);
   const HydroDatabase db = solve_database(box, {0.05, 1.6}, {180, 135});
   const Hydrostatics h = compute_hydrostatics(box);
-  const std::vector<MassItem> items = box_masses(p, h.water_density * h.volume, -0.3);
+  const std::vector<MassItem> items = box_masses(p, h.water.density * h.volume, -0.3);
   const Stability s = compute_stability(h, combine_mass_items(items));
   const MotionModel model = rigid(s.mass_matrix, s.restoring);
   const auto loads = sectional_loads(db, solve_motions(db, model), model, items, {"midship", {Vec3(0.1, 0, 0), Vec3(1, 0, 0)}, {}});
@@ -110,7 +110,7 @@ TEST(SectionalLoads, PanelRestoringEqualsTheHydrostaticRestoring) {
   ho.reference_point = o.reference_point;
   const Hydrostatics h = compute_hydrostatics(hemisphere, ho);
   MassProperties mass;
-  mass.mass = h.water_density * h.volume;
+  mass.mass = h.water.density * h.volume;
   mass.centre_of_gravity = Vec3(h.centre_of_buoyancy.x(), h.centre_of_buoyancy.y(), -0.2);
   const Mat6 expected = compute_stability(h, mass).restoring;
   const Eigen::MatrixXd got = panel_restoring_matrix(db, mass);
@@ -131,10 +131,10 @@ TEST(SectionalLoads, StillWaterShearAndMomentOfABoxFollowBeamStatics) {
   d.panel_size = 0.5;  // a panel edge at the cut
   const Mesh box = generate_box(p, d);
   const HydroDatabase db = solve_database(box, {1.0}, {180});
-  const Real rg = db.water_density * db.gravity, disp = db.water_density * p.length * p.beam * p.draft;
+  const Real rg = db.water.density * db.water.gravity, disp = db.water.density * p.length * p.beam * p.draft;
   const std::vector<MassItem> items{{"aft", disp / 2, {-2, 0, -0.2}, Mat3::Zero()}, {"fore", disp / 2, {2, 0, -0.2}, Mat3::Zero()}};
   const Vec6 load = still_water_sectional_load(db, items, {"x = L/8", {Vec3(1, 0, 0), Vec3(1, 0, 0)}, {}});
-  const Real buoyancy = rg * p.beam * p.draft * 3.0, weight = disp / 2 * db.gravity, end = rg * p.beam * p.draft * p.draft / 2;
+  const Real buoyancy = rg * p.beam * p.draft * 3.0, weight = disp / 2 * db.water.gravity, end = rg * p.beam * p.draft * p.draft / 2;
   EXPECT_NEAR(load[0], end, 1e-9 * buoyancy);
   EXPECT_NEAR(load[1], 0, 1e-9 * buoyancy);
   EXPECT_NEAR(load[2], -(buoyancy - weight), 1e-9 * buoyancy);
@@ -156,7 +156,7 @@ TEST(SectionalLoads, TwinHullCentreplaneLoadsInHeadSeasFollowTheMirrorSymmetry) 
   const Mesh swath = generate_swath(p, d).mesh;
   const HydroDatabase db = solve_database(swath, {0.5, 0.8, 1.1}, {180, 90});
   const Hydrostatics h = compute_hydrostatics(swath);
-  const Real total = h.water_density * h.volume, xb = h.centre_of_buoyancy.x();
+  const Real total = h.water.density * h.volume, xb = h.centre_of_buoyancy.x();
   std::vector<MassItem> items;
   for (Real y : {-p.hull_spacing / 2, p.hull_spacing / 2}) {
     items.push_back({"hull", 0.35 * total, {xb, y, -6.0}, inertia_from_radii_of_gyration(0.35 * total, {1.5, 18, 18})});
@@ -209,7 +209,7 @@ TEST(SectionalLoads, AtSpeedThePartsStillAddUpToTheEquationsOfMotion) {
   for (Real w : omega) results.push_back(solver.solve(w));
   const HydroDatabase db = make_hydro_database(solver, o, results);
   const Hydrostatics h = compute_hydrostatics(swath);
-  const Real total = h.water_density * h.volume, xb = h.centre_of_buoyancy.x();
+  const Real total = h.water.density * h.volume, xb = h.centre_of_buoyancy.x();
   std::vector<MassItem> items;
   for (Real y : {-p.hull_spacing / 2, p.hull_spacing / 2})
     for (Real dx : {-15.0, 15.0}) {

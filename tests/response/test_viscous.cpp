@@ -35,7 +35,7 @@ Floating floating_box(const std::vector<Real>& omega) {
   Floating out{make_hydro_database(solver, o, results), {}};
   const Hydrostatics h = compute_hydrostatics(box);
   MassProperties m;
-  m.mass = h.water_density * h.volume;
+  m.mass = h.water.density * h.volume;
   m.centre_of_gravity = Vec3(0, 0, -0.4);
   m.inertia_about_cog = inertia_from_radii_of_gyration(m.mass, {0.7, 1.6, 1.7});
   const Stability s = compute_stability(h, m);

@@ -146,7 +146,7 @@ TEST(ResponseStudy, RunsFromADatabaseFileOursOrWamits) {
   test::write_text(dir / "a.toml", solved);
   run_study(load_study(dir / "a.toml"), {dir / "a", {}});
   const HydroDatabase db = read_hydrodb_netcdf(dir / "a" / "hydrodb.nc");
-  const Real L = 2, rho = db.water_density, g = db.gravity;
+  const Real L = 2, rho = db.water.density, g = db.water.gravity;
   std::ofstream one(dir / "w.1"), three(dir / "w.3");
   one << std::setprecision(17);
   three << std::setprecision(17);

@@ -45,8 +45,8 @@ TEST(Study, ValidStudyLoadsWithDefaults) {
   EXPECT_EQ(s.vessel->density.target_panels, 600);
   ASSERT_TRUE(s.vessel->mass.has_value());
   EXPECT_FALSE(s.vessel->mass->mass.has_value());  // rho * volume, resolved later
-  EXPECT_EQ(s.hydrostatics.water_density, 1000.0);
-  EXPECT_EQ(s.hydrostatics.gravity, default_gravity);
+  EXPECT_EQ(s.hydrostatics.water.density, 1000.0);
+  EXPECT_EQ(s.hydrostatics.water.gravity, default_gravity);
   EXPECT_EQ(s.hydrostatics.reference_point, Vec3(0, 0, 1));  // the CoG when none is given
   EXPECT_EQ(s.settings["hydrostatics"]["g"], default_gravity);
   EXPECT_FALSE(s.vessel->box.lid);

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "seaload/core/names.hpp"
 #include "seaload/core/types.hpp"
 #include "seaload/hydrodb/hydrodb.hpp"
 #include "seaload/mesh/mesh.hpp"
@@ -22,12 +23,17 @@ namespace seaload {
 // at 400 / 1600 panels (first order), potential 1.3 % / 0.35 % low (second order, the
 // inscribed volume's deficit): the potential formulation is the default.
 enum class BemFormulation { potential, source };
+template <>
+struct EnumNames<BemFormulation> {
+  static const std::vector<std::pair<BemFormulation, const char*>>& list() {
+    static const std::vector<std::pair<BemFormulation, const char*>> v = {{BemFormulation::potential, "potential"}, {BemFormulation::source, "source"}};
+    return v;
+  }
+};
 
 struct BemOptions {
   BemFormulation formulation = BemFormulation::potential;
-  Real water_density = default_water_density;
-  Real gravity = default_gravity;
-  Real water_depth = std::numeric_limits<Real>::infinity();  // m; the sea bed at z = -water_depth
+  WaterProperties water;
   Vec3 reference_point = Vec3::Zero();  // rotation centre of modes 4-6
   std::vector<Real> headings_rad;       // diffraction problems (wave direction, DESIGN.md)
   // Irregular frequencies removed by the extended boundary integral equation with an interior
@@ -146,6 +152,10 @@ double bem_memory_estimate(long long base_unknowns, int subproblems);
 // The database of a run: the results of increasing frequencies, with the solver's dof names,
 // headings, density, gravity and reference point, and the panels with their potentials.
 HydroDatabase make_hydro_database(const BemSolver& solver, const BemOptions& options, const std::vector<FrequencyResult>& results);
+
+// The database of the solver at the increasing frequencies `omega` (rad/s), one solve each, the
+// frequencies solved shown as progress: what `seaload solve` and a study's [hydrodynamics] run.
+HydroDatabase solve_database(const BemSolver& solver, const std::vector<Real>& omega);
 
 // One frequency on a mesh: BemSolver(mesh, options).solve(omega).
 FrequencyResult solve_frequency(const Mesh& mesh, Real omega, const BemOptions& options);

@@ -2,6 +2,7 @@
 #pragma once
 #include <Eigen/Dense>
 #include <complex>
+#include <limits>
 
 namespace seaload {
 
@@ -24,5 +25,12 @@ constexpr Real hours_per_year = 365.25 * 24;  // Julian year, for return periods
 // Defaults for sea water and gravity; every stage takes them as settings.
 constexpr Real default_water_density = 1025.0;  // kg/m^3
 constexpr Real default_gravity = 9.81;          // m/s^2
+
+// The water a body floats in, as every stage takes it (solver, hydrostatics, database files).
+struct WaterProperties {
+  Real density = default_water_density;               // kg/m^3
+  Real gravity = default_gravity;                     // m/s^2
+  Real depth = std::numeric_limits<Real>::infinity();  // m; the sea bed at z = -depth
+};
 
 }  // namespace seaload

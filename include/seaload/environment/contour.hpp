@@ -10,6 +10,13 @@
 namespace seaload {
 
 enum class ContourMethod { iform, isorm, highest_density };
+template <>
+struct EnumNames<ContourMethod> {
+  static const std::vector<std::pair<ContourMethod, const char*>>& list() {
+    static const std::vector<std::pair<ContourMethod, const char*>> v = {{ContourMethod::iform, "iform"}, {ContourMethod::isorm, "isorm"}, {ContourMethod::highest_density, "hdc"}};
+    return v;
+  }
+};
 ContourMethod contour_method_from_string(const std::string& s);  // iform | isorm | hdc
 
 struct EnvironmentalContour {

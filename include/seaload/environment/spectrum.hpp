@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "seaload/core/names.hpp"
 #include "seaload/core/types.hpp"
 
 namespace seaload {
@@ -30,12 +31,26 @@ using SpectrumPtr = std::shared_ptr<const WaveSpectrum>;
 
 // Which period a two-parameter spectrum is given by.
 enum class PeriodKind { peak, mean, zero_crossing };  // Tp, T1, Tz
+template <>
+struct EnumNames<PeriodKind> {
+  static const std::vector<std::pair<PeriodKind, const char*>>& list() {
+    static const std::vector<std::pair<PeriodKind, const char*>> v = {{PeriodKind::peak, "tp"}, {PeriodKind::mean, "t1"}, {PeriodKind::zero_crossing, "tz"}};
+    return v;
+  }
+};
 PeriodKind period_kind_from_string(const std::string& s);  // "tp", "t1", "tz"
 
 SpectrumPtr issc_spectrum(Real hs, Real period, PeriodKind kind);
 SpectrumPtr pierson_moskowitz_spectrum(Real hs, Real tp);
 
 enum class JonswapNormalisation { exact, dnv };  // exact: m0 = Hs^2/16; dnv: factor 1 - 0.287 ln(gamma)
+template <>
+struct EnumNames<JonswapNormalisation> {
+  static const std::vector<std::pair<JonswapNormalisation, const char*>>& list() {
+    static const std::vector<std::pair<JonswapNormalisation, const char*>> v = {{JonswapNormalisation::exact, "exact"}, {JonswapNormalisation::dnv, "dnv"}};
+    return v;
+  }
+};
 // gamma <= 0: the DNV-RP-C205 default from Tp/sqrt(Hs). A period other than Tp is converted to
 // the Tp that gives it for this gamma (solved numerically).
 SpectrumPtr jonswap_spectrum(Real hs, Real period, PeriodKind kind, Real gamma = 3.3,
@@ -60,6 +75,26 @@ SpectrumPtr ochi_hubble_spectrum(const OchiHubbleComponent& first, const OchiHub
 // either "omega_rad_s,S_m2s_rad" or "f_hz,S_m2_hz"; linear between points, zero outside.
 SpectrumPtr read_tabulated_spectrum(const std::filesystem::path& file);
 SpectrumPtr tabulated_spectrum(std::vector<Real> omega, std::vector<Real> density, std::string name);
+
+// A parametric spectrum chosen by name, as study files and the command line give it.
+enum class SpectrumType { issc, pierson_moskowitz, jonswap, torsethaugen };
+template <>
+struct EnumNames<SpectrumType> {
+  static const std::vector<std::pair<SpectrumType, const char*>>& list() {
+    static const std::vector<std::pair<SpectrumType, const char*>> v = {{SpectrumType::issc, "issc"}, {SpectrumType::pierson_moskowitz, "pierson-moskowitz"}, {SpectrumType::jonswap, "jonswap"}, {SpectrumType::torsethaugen, "torsethaugen"}};
+    return v;
+  }
+};
+struct SpectrumRequest {
+  SpectrumType type = SpectrumType::issc;
+  Real hs = 0, period = 0;  // m, s
+  PeriodKind period_kind = PeriodKind::peak;
+  Real gamma = 3.3;         // JONSWAP
+  JonswapNormalisation normalisation = JonswapNormalisation::exact;
+};
+// InputError when Hs or the period is not positive, or the type does not take that period
+// (Pierson-Moskowitz and Torsethaugen take Tp).
+SpectrumPtr make_spectrum(const SpectrumRequest& request);
 
 struct SpectralMoments {
   Real m0 = 0, m1 = 0, m2 = 0;  // m_n = Int omega^n S d omega

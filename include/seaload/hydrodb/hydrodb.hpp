@@ -25,9 +25,7 @@ struct PanelPotentials {
 };
 
 struct HydroDatabase {
-  Real water_density = default_water_density;  // kg/m^3
-  Real gravity = default_gravity;              // m/s^2
-  Real water_depth = std::numeric_limits<Real>::infinity();  // m
+  WaterProperties water;                       // what it was solved in
   Vec3 rotation_center = Vec3::Zero();         // m, reference point of the rotational modes
   std::vector<Real> omega;                     // rad/s
   std::vector<Real> wave_direction;            // rad (DESIGN.md convention)
@@ -85,9 +83,7 @@ void write_rao_netcdf(const std::filesystem::path& path, const std::vector<Real>
 // Froude-Krylov part. InputError naming the file and line.
 struct WamitOptions {
   Real length = 1.0;  // ULEN, m
-  Real water_density = default_water_density;
-  Real gravity = default_gravity;
-  Real water_depth = std::numeric_limits<Real>::infinity();
+  WaterProperties water;
 };
 HydroDatabase read_wamit(const std::filesystem::path& file, const WamitOptions& options = {});
 

@@ -16,8 +16,7 @@
 namespace seaload {
 
 struct HydrostaticsOptions {
-  Real water_density = default_water_density;  // kg/m^3
-  Real gravity = default_gravity;              // m/s^2
+  WaterProperties water;                       // density and gravity (the depth does not matter here)
   Vec3 reference_point = Vec3::Zero();         // m, the point the restoring matrix is taken about
 };
 
@@ -35,7 +34,7 @@ struct Hydrostatics {
   Real bm_transverse = 0, bm_longitudinal = 0;  // m, I / V
   Vec3 reference_point = Vec3::Zero();
   Mat6 buoyancy_restoring = Mat6::Zero();    // restoring matrix without the m g terms, SI
-  Real water_density = default_water_density, gravity = default_gravity;
+  WaterProperties water;
 };
 
 Hydrostatics compute_hydrostatics(const Mesh& mesh, const HydrostaticsOptions& options = {});

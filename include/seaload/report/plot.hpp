@@ -1,4 +1,5 @@
 // Plots for reports, drawn with PLplot's cairo drivers (PNG or SVG by the file's extension).
+// Titles, axis labels and legend entries are label markup (page.hpp): "m/s^2", Unicode allowed.
 #pragma once
 #include <filesystem>
 #include <string>

@@ -23,7 +23,4 @@ class ReportDirectory {
   bool committed_ = false;
 };
 
-// Text made safe for HTML.
-std::string html_escape(const std::string& text);
-
 }  // namespace seaload

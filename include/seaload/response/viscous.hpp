@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "seaload/core/names.hpp"
 #include "seaload/hydrodb/hydrodb.hpp"
 #include "seaload/response/region.hpp"
 
@@ -75,6 +76,13 @@ struct DragLinearization {
   std::vector<Real> spectrum;  // sea state: S at each wave frequency of the grid
   Real tolerance = 1e-6;       // relative change of every strip's damping between iterations
   int max_iterations = 200;
+};
+template <>
+struct EnumNames<DragLinearization::Kind> {
+  static const std::vector<std::pair<DragLinearization::Kind, const char*>>& list() {
+    static const std::vector<std::pair<DragLinearization::Kind, const char*>> v = {{DragLinearization::Kind::regular, "regular"}, {DragLinearization::Kind::sea_state, "sea_state"}};
+    return v;
+  }
 };
 
 }  // namespace seaload

@@ -7,6 +7,7 @@
 #pragma once
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,13 @@ struct WeightedValue {
 };
 
 enum class SpectrumFamily { issc, jonswap };
+template <>
+struct EnumNames<SpectrumFamily> {
+  static const std::vector<std::pair<SpectrumFamily, const char*>>& list() {
+    static const std::vector<std::pair<SpectrumFamily, const char*>> v = {{SpectrumFamily::issc, "issc"}, {SpectrumFamily::jonswap, "jonswap"}};
+    return v;
+  }
+};
 SpectrumFamily spectrum_family_from_string(const std::string& s);  // issc | jonswap
 
 struct LongTermSetup {
@@ -42,6 +50,9 @@ struct LongTermSetup {
 // Reads a CSV of "VALUE,probability" rows under `header` ("heading_deg,probability" or
 // "speed_kn,probability"); the probabilities must sum to 1. Errors name the file and line.
 std::vector<WeightedValue> read_weighted_values(const std::filesystem::path& file, const std::string& header);
+
+// The values given, equally likely (the speeds of a study without speed probabilities).
+std::vector<WeightedValue> equally_likely(const std::vector<Real>& values);
 
 // Headings equally likely: 0, 30, ..., 330 deg when the RAO's headings span the circle, otherwise
 // the RAO's own headings (e.g. 0..180 deg for a vessel symmetric about its centreplane).
@@ -57,6 +68,14 @@ SpectrumPtr sea_state_spectrum(const LongTermSetup& setup, Real hs, Real period,
 // responses that share a frequency grid.
 std::vector<std::vector<LongTermCase>> long_term_cases(const std::vector<TransferFunction>& tfs, const ScatterDiagram& scatter,
                                                        const LongTermSetup& setup);
+
+// RAOs that depend on the sea state (the drag linearized in each): every populated cell of the
+// scatter diagram gets the transfer functions `in_sea_state` gives for its spectrum (as
+// sea_state_spectrum makes it), one per response; the cases of each response, weighted by the
+// cell's probability, as long_term_cases would give them for RAOs fixed at the cell's.
+std::vector<std::vector<LongTermCase>> long_term_cases_per_sea_state(
+    const ScatterDiagram& scatter, const LongTermSetup& setup,
+    const std::function<std::vector<TransferFunction>(const WaveSpectrum& sea_state)>& in_sea_state);
 
 struct Contribution {
   std::string what;  // "Hs 5.5 m, Tz 9.5 s" / "heading 180 deg" / "speed 10 kn"
@@ -92,5 +111,20 @@ class LongTermStatistics {
   Real duration_h_;
   Real rate_ = 0;
 };
+
+// The level of a design value: a probability of exceedance per cycle, or a return period
+// (Q = 1 / cycles in that many years).
+struct DesignLevel {
+  std::optional<Real> probability;
+  std::optional<Real> return_period_years;
+};
+
+struct DesignValue {
+  LongTermStatistics statistics;
+  Real probability = 0;  // per cycle
+  Real value = 0;        // x with Q(x) = probability
+};
+// InputError when the level gives neither or both, or a return period not longer than a sea state.
+DesignValue design_value(std::vector<LongTermCase> cases, Real duration_hours, const DesignLevel& level);
 
 }  // namespace seaload

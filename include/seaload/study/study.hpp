@@ -17,6 +17,7 @@
 #include "seaload/hydrostatics/mass.hpp"
 #include "seaload/mesh/generators.hpp"
 #include "seaload/response/flexible.hpp"
+#include "seaload/response/named_responses.hpp"
 #include "seaload/response/sectional_loads.hpp"
 
 namespace seaload {
@@ -44,14 +45,6 @@ struct VesselDefinition {
   std::optional<MassModel> mass;
 };
 
-// A spectrum the report shows and tabulates ([[environment.spectra]]).
-struct SpectrumRequest {
-  std::string type;  // issc | pierson-moskowitz | jonswap | torsethaugen
-  Real hs = 0, period = 0;
-  PeriodKind period_kind = PeriodKind::peak;
-  Real gamma = 3.3;
-};
-
 struct EnvironmentSettings {
   std::filesystem::path scatter;           // absolute; empty when none
   SpectrumFamily spectrum = SpectrumFamily::issc;  // for the sea states of the scatter diagram
@@ -62,7 +55,7 @@ struct EnvironmentSettings {
   std::vector<Real> return_periods_years;  // contours to draw
   Real sea_state_hours = 0;                // 0: the scatter diagram's duration (3 h without one)
   std::optional<Spreading> spreading;      // short-crested seas when given
-  int spreading_directions = 9;
+  int spreading_directions = 9;           // also written to the settings without spreading
   std::vector<SpectrumRequest> spectra;
 };
 
@@ -73,12 +66,11 @@ struct StatisticsSettings {
   std::vector<std::string> responses;
   std::filesystem::path headings_file;      // empty: 12 headings, equally likely
   std::filesystem::path speeds_file;        // empty: the RAOs' speeds, equally likely
-  std::optional<Real> probability;          // per cycle
-  std::optional<Real> return_period_years;
+  DesignLevel level;                        // default: 1e-8 per cycle
 };
 
 // [hydrodynamics]: the panel solver's frequencies, headings and options (rho, g and the
-// reference point come from [hydrostatics]).
+// reference point come from [hydrostatics], the depth goes to Study::hydrostatics.water).
 struct HydrodynamicsSettings {
   // A database from a file instead of the solver: ours or Capytaine's NetCDF (.nc), or WAMIT's
   // output (.1, with .3/.2 and .hst beside it; ULEN wamit_length, coefficients about wamit_origin).
@@ -87,42 +79,10 @@ struct HydrodynamicsSettings {
   Vec3 wamit_origin = Vec3::Zero();
   std::vector<Real> omega;                  // rad/s, increasing
   std::vector<Real> headings_deg = {180.0};
-  Real water_depth = std::numeric_limits<Real>::infinity();  // m
   bool lid = true;                          // irregular-frequency removal
   bool symmetry = true;                     // symmetric sub-problems when the mesh allows
   BemFormulation formulation = BemFormulation::potential;
   Real max_memory_gib = 0;                  // 0: the available memory
-};
-
-// A point whose motion the report gives: any of motion, velocity, acceleration (x, y, z each),
-// relative_motion and relative_velocity (vertical, against the incident wave).
-struct ResponsePoint {
-  std::string name;
-  Vec3 position = Vec3::Zero();
-  std::vector<std::string> quantities = {"motion", "acceleration"};
-  // With generalised modes: each mode's displacement there (m per unit modal amplitude), by name.
-  std::vector<std::pair<std::string, Vec3>> modal_displacement;
-};
-
-// Six values per generalised mode, by mode name, in the order given.
-using ModalValues = std::vector<std::pair<std::string, Vec6>>;
-
-// A cut and which of its load components Fx, Fy, Fz, Mx, My, Mz the report gives. With
-// generalised modes the loads are the modal summation of the structural model's modal loads at
-// the cut (N, N m per unit modal amplitude); without, pressure integration over the part.
-struct CutRequest {
-  Cut cut;
-  std::vector<std::string> components = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
-  ModalValues modal_loads;
-};
-
-// A stress point: the structural model's stress components (sxx, syy, szz, txy, tyz, tzx, Pa per
-// unit modal amplitude) of each generalised mode there; with a sea state, the RMS von Mises stress
-// from the components' covariance (response/stress.hpp).
-struct StressRequest {
-  std::string name;
-  ModalValues modal_stress;
-  std::optional<SpectrumRequest> sea_state;
 };
 
 // [responses]: what transfer functions to compute from the database and the mass model.
@@ -130,9 +90,10 @@ struct ResponsesSettings {
   Real roll_damping_fraction = 0;      // linear roll damping added, as a fraction of critical
   Eigen::MatrixXd external_stiffness;  // 6 x 6 (moorings), empty: none
   Eigen::MatrixXd external_damping;    // 6 x 6, empty: none
-  std::vector<ResponsePoint> points;
-  std::vector<CutRequest> cuts;        // sectional loads (need [[vessel.mass.items]])
-  std::vector<StressRequest> stresses; // need [modes]
+  ResponseRequests requests;           // points, cuts (need [[vessel.mass.items]]), stresses (need [modes])
+  // A stress point's sea state ([responses.stresses.sea_state]), by its name: the report gives the
+  // RMS von Mises stress there.
+  std::vector<std::pair<std::string, SpectrumRequest>> stress_sea_states;
 };
 
 // [viscous]: cross-flow drag by components, linearized in regular waves of an amplitude or in a
@@ -165,11 +126,15 @@ struct Study {
   std::optional<ViscousSettings> viscous;
   std::vector<Fin> fins;                     // [[fins]]
   std::optional<ModesSettings> modes;
-  HydrostaticsOptions hydrostatics;
+  HydrostaticsOptions hydrostatics;    // the water (rho, g; the depth of [hydrodynamics]) and the reference point
   bool reference_point_given = false;  // otherwise the CoG (or the origin without a mass model)
-  nlohmann::json settings;             // every setting as resolved, defaults included
+  nlohmann::json settings;             // every setting as resolved, defaults included: settings_json(*this)
 };
 
 Study load_study(const std::filesystem::path& file);
+
+// The study's settings as JSON (summary.json), derived from the parsed settings: paths relative
+// to the study file, every default written out.
+nlohmann::json settings_json(const Study& study);
 
 }  // namespace seaload

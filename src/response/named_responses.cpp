@@ -1,0 +1,173 @@
+#include "seaload/response/named_responses.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "seaload/core/errors.hpp"
+#include "seaload/core/numerics.hpp"
+
+namespace seaload {
+
+namespace {
+
+const char* const stress_names[6] = {"sxx", "syy", "szz", "txy", "tyz", "tzx"};
+
+std::vector<NamedResponse> motion_responses(const MotionRaos& m) {
+  std::vector<NamedResponse> out;
+  for (size_t k = 0; k < m.dofs.size(); ++k) {
+    const bool rotation = k >= 3 && k < 6;
+    NamedResponse r{m.dofs[k], rotation ? "rad/m" : "m/m", rotation ? "deg/m" : "m/m", rotation ? 180 / pi : 1.0, {}};
+    for (const auto& xi : m.motion) r.value.push_back(xi.col(k));
+    out.push_back(r);
+  }
+  return out;
+}
+
+// (i omega_e)^order per wave direction: the factor of a time derivative of that order.
+Eigen::VectorXcd time_derivative(const MotionRaos& m, size_t f, int order) {
+  Eigen::VectorXcd d(m.wave_direction.size());
+  for (size_t h = 0; h < m.wave_direction.size(); ++h) d[h] = std::pow(Complex(0, encounter_frequency(m, f, h)), order);
+  return d;
+}
+
+// The values of every generalised mode of the motions, in their order, from a by-name list.
+template <class Value>
+std::vector<Value> per_mode(const std::vector<std::pair<std::string, Value>>& values, const MotionRaos& m, const std::string& where) {
+  std::vector<Value> out;
+  for (size_t k = 6; k < m.dofs.size(); ++k) {
+    auto it = std::find_if(values.begin(), values.end(), [&](const auto& v) { return v.first == m.dofs[k]; });
+    if (it == values.end()) throw InputError(where + " gives no values for generalised mode '" + m.dofs[k] + "'");
+    out.push_back(it->second);
+  }
+  for (const auto& [name, v] : values)
+    if (std::find(m.dofs.begin() + 6, m.dofs.end(), name) == m.dofs.end())
+      throw InputError(where + " gives values for '" + name + "', which is not one of the generalised modes");
+  return out;
+}
+
+std::vector<NamedResponse> point_responses(const MotionRaos& m, const ResponsePoint& p, Real g, Real depth) {
+  std::vector<NamedResponse> out;
+  // A flexible body's points move with its modes too.
+  const std::vector<Vec3> modal = per_mode(p.modal_displacement, m, "point '" + p.name + "'");
+  const char* axes[3] = {"x", "y", "z"};
+  for (const std::string& q : p.quantities) {
+    if (q == "relative_motion" || q == "relative_velocity") {
+      const bool velocity = q == "relative_velocity";
+      NamedResponse r{p.name + "_" + q, velocity ? "m/s/m" : "m/m", velocity ? "m/s/m" : "m/m", 1.0, {}};
+      for (size_t f = 0; f < m.omega.size(); ++f)
+        r.value.push_back(relative_vertical_motion(m, f, p.position, g, depth, modal).cwiseProduct(time_derivative(m, f, velocity ? 1 : 0)));
+      out.push_back(r);
+      continue;
+    }
+    // motion u, velocity i omega u, acceleration -omega^2 u.
+    const int order = q == "motion" ? 0 : q == "velocity" ? 1 : 2;
+    const char* units[3] = {"m/m", "m/s/m", "m/s2/m"};
+    const char* plot_units[3] = {"m/m", "m/s/m", "m/s^2/m"};
+    for (int a = 0; a < 3; ++a) {
+      NamedResponse r{p.name + "_" + q + "_" + axes[a], units[order], plot_units[order], 1.0, {}};
+      for (size_t f = 0; f < m.omega.size(); ++f)
+        r.value.push_back(point_displacement(m, f, p.position, modal).col(a).cwiseProduct(time_derivative(m, f, order)));
+      out.push_back(r);
+    }
+  }
+  return out;
+}
+
+// Per frequency, directions x 6: from the modal summation of the given values.
+std::vector<Eigen::MatrixXcd> modal_rao(const MotionRaos& m, const std::vector<Vec6>& values, const std::string& what) {
+  std::vector<Eigen::MatrixXcd> out;
+  for (size_t f = 0; f < m.omega.size(); ++f) {
+    const std::vector<StressVector> sum = modal_summation(m, f, values, what);
+    Eigen::MatrixXcd rows(sum.size(), 6);
+    for (size_t h = 0; h < sum.size(); ++h) rows.row(h) = sum[h].transpose();
+    out.push_back(rows);
+  }
+  return out;
+}
+
+// `prepared`: the cut's pressure-integration loads for the motions' cases (rigid bodies only).
+std::vector<NamedResponse> cut_responses(const MotionRaos& m, const CutRequest& cut, const CutLoads* prepared) {
+  // A flexible body's loads by modal summation (the rigid-body Newton of a part misses the elastic
+  // inertia); a rigid one's by pressure integration over the part.
+  const std::string what = "cut '" + cut.cut.name + "'";
+  const std::vector<Eigen::MatrixXcd> loads = prepared ? prepared->loads(m) : modal_rao(m, per_mode(cut.modal_loads, m, what), what);
+  std::vector<NamedResponse> out;
+  for (int c = 0; c < 6; ++c) {
+    const std::string& component = load_components()[c];
+    if (std::find(cut.components.begin(), cut.components.end(), component) == cut.components.end()) continue;
+    const bool moment = c >= 3;
+    NamedResponse r{cut.cut.name + "_" + component, moment ? "N m/m" : "N/m", moment ? "MN m/m" : "MN/m", 1e-6, {}};
+    for (const auto& l : loads) r.value.push_back(l.col(c));
+    out.push_back(r);
+  }
+  return out;
+}
+
+std::vector<NamedResponse> stress_responses(const MotionRaos& m, const StressRequest& point) {
+  const std::string what = "stress point '" + point.name + "'";
+  const std::vector<Eigen::MatrixXcd> sigma = modal_rao(m, per_mode(point.modal_stress, m, what), what);
+  std::vector<NamedResponse> out;
+  for (int c = 0; c < 6; ++c) {
+    NamedResponse r{point.name + "_" + stress_names[c], "Pa/m", "MPa/m", 1e-6, {}};
+    for (const auto& s : sigma) r.value.push_back(s.col(c));
+    out.push_back(r);
+  }
+  return out;
+}
+
+}  // namespace
+
+const std::vector<std::string>& point_quantities() {
+  static const std::vector<std::string> q = {"motion", "velocity", "acceleration", "relative_motion", "relative_velocity"};
+  return q;
+}
+
+const std::vector<std::string>& load_components() {
+  static const std::vector<std::string> c = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
+  return c;
+}
+
+ResponseSet::ResponseSet(const HydroDatabase& db, const MotionModel& model, const std::vector<MassItem>& mass_items,
+                         ResponseRequests requests)
+    : db_(db), model_(model), mass_items_(mass_items), requests_(std::move(requests)) {}
+
+const CutLoads* ResponseSet::cut_loads(const MotionRaos& motions, size_t k) {
+  if (motions.dofs.size() > 6) return nullptr;
+  const auto key = std::make_pair(static_cast<const void*>(motions.solved.get()), k);
+  auto it = prepared_.find(key);
+  if (it == prepared_.end()) it = prepared_.emplace(key, CutLoads(db_, motions, model_, mass_items_, requests_.cuts[k].cut)).first;
+  return &it->second;
+}
+
+std::vector<NamedResponse> ResponseSet::evaluate(const MotionRaos& motions, const std::vector<std::string>& wanted) {
+  auto asked = [&](const std::string& name) {
+    return wanted.empty() || std::any_of(wanted.begin(), wanted.end(), [&](const std::string& w) { return w.rfind(name + "_", 0) == 0; });
+  };
+  std::vector<NamedResponse> list = motion_responses(motions);
+  auto append = [&](std::vector<NamedResponse> more) { list.insert(list.end(), more.begin(), more.end()); };
+  for (const ResponsePoint& p : requests_.points)
+    if (asked(p.name)) append(point_responses(motions, p, db_.water.gravity, db_.water.depth));
+  for (size_t k = 0; k < requests_.cuts.size(); ++k)
+    if (asked(requests_.cuts[k].cut.name)) append(cut_responses(motions, requests_.cuts[k], cut_loads(motions, k)));
+  for (const StressRequest& p : requests_.stresses)
+    if (asked(p.name)) append(stress_responses(motions, p));
+  return list;
+}
+
+std::vector<Real> von_mises_rms_by_direction(const MotionRaos& m, const StressRequest& point, const std::vector<Real>& spectrum) {
+  const std::string what = "stress point '" + point.name + "'";
+  const std::vector<Vec6> values = per_mode(point.modal_stress, m, what);
+  std::vector<Real> weight = trapezoidal_weights(m.omega);
+  for (size_t f = 0; f < weight.size(); ++f) weight[f] *= spectrum[f];
+  std::vector<std::vector<StressVector>> by_frequency;
+  for (size_t f = 0; f < m.omega.size(); ++f) by_frequency.push_back(modal_summation(m, f, values, what));
+  std::vector<Real> out;
+  for (size_t h = 0; h < m.wave_direction.size(); ++h) {
+    std::vector<StressVector> rao;
+    for (const auto& s : by_frequency) rao.push_back(s[h]);
+    out.push_back(von_mises_rms(rao, weight));
+  }
+  return out;
+}
+
+}  // namespace seaload
