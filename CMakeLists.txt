@@ -43,7 +43,7 @@ add_custom_target(seaload_version_info
           -DVERSION=${PROJECT_VERSION} -P ${CMAKE_SOURCE_DIR}/cmake/version_info.cmake
   BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/version_info.cpp)
 
-# One library per module (DESIGN.md); dependencies point down the module table only.
+# One library per module (docs/architecture.md); dependencies point down the module table only.
 function(seaload_module name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_library(seaload_${name} STATIC ${ARG_SOURCES})

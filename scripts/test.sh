@@ -2,6 +2,7 @@
 # Installs what is missing, builds seaload and its tests, and runs the whole test suite (ctest).
 #   bash scripts/test.sh              Release build in build/
 #   bash scripts/test.sh --sanitize   AddressSanitizer + UndefinedBehaviorSanitizer build in build-sanitize/
+# SEALOAD_WERROR=ON in the environment turns compiler warnings into errors (CI sets it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 dir=build
@@ -12,6 +13,7 @@ case "${1:-}" in
   *) echo "usage: bash scripts/test.sh [--sanitize]" >&2; exit 2 ;;
 esac
 bash scripts/setup.sh
+flags+=(-DSEALOAD_WARNINGS_AS_ERRORS="${SEALOAD_WERROR:-OFF}")
 cmake -S . -B "$dir" "${flags[@]}" >/dev/null
 cmake --build "$dir" -j"$(nproc)"
 cd "$dir"

@@ -57,6 +57,7 @@ void add_spectrum(CLI::App& app) {
       if (std::find(names.begin(), names.end(), o->type) == names.end())
         throw InputError("unknown spectrum '" + o->type + "': expected " + list_of_names(names) + ", ochi-hubble or a .csv file");
       r.type = enum_from_string<SpectrumType>(o->type, "TYPE");
+      if (!(o->hs > 0)) throw InputError("--hs must be a positive height in metres, found " + std::to_string(o->hs));
       r.hs = o->hs;
       r.period = o->tp > 0 ? o->tp : o->tz > 0 ? o->tz : o->t1;
       r.period_kind = o->tp > 0 ? PeriodKind::peak : o->tz > 0 ? PeriodKind::zero_crossing : PeriodKind::mean;

@@ -60,7 +60,7 @@ std::vector<Real> parse_list(const std::string& text, const std::string& what) {
 std::vector<Real> evenly_spaced(Real from, Real to, Real count, const std::string& what) {
   const bool ok = from > 0 && to >= from && count >= 1 && count <= 1e6 && count == std::floor(count) && (count > 1 || from == to);
   if (!ok)
-    throw InputError(what + ": expected 0 < FROM <= TO and a whole count N >= 1 (N = 1 only when FROM = TO), found " +
+    throw InputError(what + ": expected 0 < from <= to and a whole count from 1 to 10^6 (count 1 only when from = to), found " +
                      number_text(from) + ", " + number_text(to) + ", " + number_text(count));
   const int n = static_cast<int>(count);
   std::vector<Real> v;

@@ -207,7 +207,7 @@ TEST(Cli, SolveWritesRadiationAndExcitationTables) {
   // the same tables.
   std::ostringstream rhino;
   rhino << "Rhino->WAMIT file export (mesh)\n1 9.80665 \tULEN GRAV\n0  0 \tISX  ISY\n5\n";
-  for (const std::string& panel : {"-1 -0.5 -0.5  -1 0.5 -0.5  1 0.5 -0.5  1 -0.5 -0.5", "-1 -0.5 -0.5  1 -0.5 -0.5  1 -0.5 0  -1 -0.5 0",
+  for (const char* panel : {"-1 -0.5 -0.5  -1 0.5 -0.5  1 0.5 -0.5  1 -0.5 -0.5", "-1 -0.5 -0.5  1 -0.5 -0.5  1 -0.5 0  -1 -0.5 0",
                                    "-1 0.5 -0.5  -1 0.5 0  1 0.5 0  1 0.5 -0.5", "-1 -0.5 -0.5  -1 -0.5 0  -1 0.5 0  -1 0.5 -0.5",
                                    "1 -0.5 -0.5  1 0.5 -0.5  1 0.5 0  1 -0.5 0"}) {
     std::istringstream in(panel);

@@ -89,7 +89,7 @@ TEST(Parse, OneRangeRuleForEveryRange) {
   EXPECT_EQ(parse_range_or_list("3,1,2", "--omega"), (std::vector<Real>{3, 1, 2}));
   for (const char* bad : {"0:1:3", "2:1:3", "1:2:1", "1:2:2.5", "1:2", "a:2:3", "1:2:0"})
     test::expect_input_error([&] { parse_range(bad, "--omega"); }, {"--omega"});
-  test::expect_input_error([] { evenly_spaced(1, 2, 1, "omega_range"); }, {"omega_range", "N = 1 only when FROM = TO"});
+  test::expect_input_error([] { evenly_spaced(1, 2, 1, "omega_range"); }, {"omega_range", "count 1 only when from = to"});
 }
 
 namespace {

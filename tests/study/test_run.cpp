@@ -15,6 +15,7 @@ TEST(RunStudy, WritesTheReportFolderWithHashesAndResults) {
 name = "cyl"
 description = "vertical cylinder"
 [vessel]
+name = "<b>&"
 [vessel.generator]
 shape = "cylinder"
 radius = 5.0
@@ -43,6 +44,12 @@ cog = [0.0, 0.0, -6.0]
   EXPECT_EQ(png.substr(1, 3), "PNG");
   EXPECT_NE(read_file(dir / "out" / "index.html").find("<img src=\"mesh.png\""), std::string::npos);
   EXPECT_EQ(r.panels, summary["results"]["mesh"]["panels"].get<int>());
+  // The page shows the vessel's name literally and units as the page writes them, not as the plots do.
+  const std::string page = read_file(dir / "out" / "index.html");
+  EXPECT_NE(page.find("<h1>&lt;b&gt;&amp; — cyl</h1>"), std::string::npos);
+  EXPECT_EQ(page.find("<b>&"), std::string::npos);
+  EXPECT_NE(page.find("<td>m³</td>"), std::string::npos);
+  EXPECT_EQ(page.find("#u"), std::string::npos);
 }
 
 TEST(RunStudy, FailingStudyLeavesNoReport) {

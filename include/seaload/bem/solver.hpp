@@ -35,7 +35,7 @@ struct BemOptions {
   BemFormulation formulation = BemFormulation::potential;
   WaterProperties water;
   Vec3 reference_point = Vec3::Zero();  // rotation centre of modes 4-6
-  std::vector<Real> headings_rad;       // diffraction problems (wave direction, DESIGN.md)
+  std::vector<Real> headings_rad;       // diffraction problems (wave direction, docs/architecture.md)
   // Irregular frequencies removed by the extended boundary integral equation with an interior
   // free-surface lid (the mesh's lid panels, or made from the waterline when it has none).
   // Potential formulation only (the source formulation refuses it).
@@ -77,7 +77,7 @@ struct SolveTiming {
 // response module). At zero speed omega0 is the solve frequency.
 struct IncidentWave {
   Real wavenumber = 0;      // rad/m
-  Real direction_rad = 0;   // DESIGN.md convention
+  Real direction_rad = 0;   // docs/architecture.md convention
   Real omega0 = 0;          // rad/s
 };
 

@@ -18,7 +18,7 @@ std::vector<Real> parse_list(const std::string& text, const std::string& what);
 // FROM:TO:N and study [from, to, count] alike): 0 < from <= to, a whole count from 1 to 10^6, and
 // count 1 only when from = to. InputError naming `what` otherwise.
 std::vector<Real> evenly_spaced(Real from, Real to, Real count, const std::string& what);
-// "FROM:TO:N" -> evenly_spaced(FROM, TO, N).
+// "FROM:TO:N" -> evenly_spaced(FROM, TO, N) (the error names FROM, TO, N as from, to, count).
 std::vector<Real> parse_range(const std::string& text, const std::string& what);
 // A range "FROM:TO:N" or a list "A,B,...".
 std::vector<Real> parse_range_or_list(const std::string& text, const std::string& what);

@@ -28,7 +28,7 @@ struct HydroDatabase {
   WaterProperties water;                       // what it was solved in
   Vec3 rotation_center = Vec3::Zero();         // m, reference point of the rotational modes
   std::vector<Real> omega;                     // rad/s
-  std::vector<Real> wave_direction;            // rad (DESIGN.md convention)
+  std::vector<Real> wave_direction;            // rad (docs/architecture.md convention)
   std::vector<std::string> dofs;               // surge, sway, heave, roll, pitch, yaw, then generalised modes
   // Per frequency, dofs x dofs: (k, j) = force on dof k per unit acceleration / velocity of dof j.
   std::vector<Eigen::MatrixXd> added_mass, radiation_damping;

@@ -1,6 +1,6 @@
 // Panel mesh of a body's wetted surface (plus an optional interior free-surface lid).
 //
-// Conventions (DESIGN.md): x forward, y to port, z up, origin on the mean free surface.
+// Conventions (docs/architecture.md): x forward, y to port, z up, origin on the mean free surface.
 // Panel normals point out of the body into the fluid; vertices are listed counter-clockwise
 // seen from the fluid, so the right-hand rule gives that normal (WAMIT GDF order).
 #pragma once
