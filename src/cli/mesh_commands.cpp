@@ -3,6 +3,7 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <tuple>
 
 #include "cli/commands.hpp"
 #include "cli/output.hpp"
@@ -53,42 +54,43 @@ void write_generated(const Mesh& full, const GenerateOptions& o) {
            (m.lid_faces.empty() ? "" : " + " + std::to_string(m.lid_faces.size()) + " lid panels"));
 }
 
+// A generator's lengths: option, member, help (m).
+template <class Params>
+using Dimensions = std::vector<std::tuple<const char*, Real Params::*, const char*>>;
+
+// A generator's subcommand: its dimensions, the lid flag and the common options; it writes
+// generate(parameters, density). Returns the parameters for options of its own.
+template <class Params, class Generate>
+std::pair<CLI::App*, std::shared_ptr<Params>> add_shape(CLI::App* gen, const char* name, const char* description,
+                                                         const Dimensions<Params>& dimensions, Generate generate) {
+  auto p = std::make_shared<Params>();
+  auto o = std::make_shared<GenerateOptions>();
+  auto* cmd = gen->add_subcommand(name, description);
+  for (const auto& [option, member, help] : dimensions) cmd->add_option(option, (*p).*member, help)->capture_default_str();
+  cmd->add_flag("--lid", p->lid, "Add interior free-surface (lid) panels");
+  add_common(cmd, *o);
+  cmd->callback([=] { write_generated(generate(*p, density_of(*o)), *o); });
+  return {cmd, p};
+}
+
 void add_generate(CLI::App* mesh) {
   auto* gen = mesh->add_subcommand("generate", "Generate a parametric panel mesh of the wetted surface");
   gen->require_subcommand(1);
 
-  auto sphere_p = std::make_shared<SphereParameters>();
-  auto sphere_o = std::make_shared<GenerateOptions>();
-  auto* sphere = gen->add_subcommand("sphere", "Sphere: floating hemisphere by default, any immersion via --centre-z");
-  sphere->add_option("--radius", sphere_p->radius, "Radius, m")->capture_default_str();
-  sphere->add_option("--centre-z", sphere_p->centre_z, "z of the centre, m (0: hemisphere; <= -radius: submerged)")
-      ->capture_default_str();
-  sphere->add_flag("--lid", sphere_p->lid, "Add interior free-surface (lid) panels");
-  sphere->add_option("--waterline-grading", sphere_p->waterline_grading,
-                     "Rings closer towards the waterline: 0 even in polar angle, 1 cosine spacing")
+  using S = SphereParameters;
+  const auto [sphere, sphere_p] = add_shape<S>(gen, "sphere", "Sphere: floating hemisphere by default, any immersion via --centre-z",
+                                               {{"--radius", &S::radius, "Radius, m"},
+                                                {"--centre-z", &S::centre_z, "z of the centre, m (0: hemisphere; <= -radius: submerged)"}},
+                                               generate_sphere);
+  sphere->add_option("--waterline-grading", sphere_p->waterline_grading, "Rings closer towards the waterline: 0 even in polar angle, 1 cosine spacing")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
-  add_common(sphere, *sphere_o);
-  sphere->callback([=] { write_generated(generate_sphere(*sphere_p, density_of(*sphere_o)), *sphere_o); });
-
-  auto cyl_p = std::make_shared<CylinderParameters>();
-  auto cyl_o = std::make_shared<GenerateOptions>();
-  auto* cyl = gen->add_subcommand("cylinder", "Vertical truncated circular cylinder");
-  cyl->add_option("--radius", cyl_p->radius, "Radius, m")->capture_default_str();
-  cyl->add_option("--draft", cyl_p->draft, "Draft, m")->capture_default_str();
-  cyl->add_flag("--lid", cyl_p->lid, "Add interior free-surface (lid) panels");
-  add_common(cyl, *cyl_o);
-  cyl->callback([=] { write_generated(generate_cylinder(*cyl_p, density_of(*cyl_o)), *cyl_o); });
-
-  auto box_p = std::make_shared<BoxParameters>();
-  auto box_o = std::make_shared<GenerateOptions>();
-  auto* box = gen->add_subcommand("box", "Rectangular barge centred on the origin");
-  box->add_option("--length", box_p->length, "Length, m")->capture_default_str();
-  box->add_option("--beam", box_p->beam, "Beam, m")->capture_default_str();
-  box->add_option("--draft", box_p->draft, "Draft, m")->capture_default_str();
-  box->add_flag("--lid", box_p->lid, "Add interior free-surface (lid) panels");
-  add_common(box, *box_o);
-  box->callback([=] { write_generated(generate_box(*box_p, density_of(*box_o)), *box_o); });
+  using C = CylinderParameters;
+  add_shape<C>(gen, "cylinder", "Vertical truncated circular cylinder", {{"--radius", &C::radius, "Radius, m"}, {"--draft", &C::draft, "Draft, m"}},
+               generate_cylinder);
+  using B = BoxParameters;
+  add_shape<B>(gen, "box", "Rectangular barge centred on the origin",
+               {{"--length", &B::length, "Length, m"}, {"--beam", &B::beam, "Beam, m"}, {"--draft", &B::draft, "Draft, m"}}, generate_box);
 
   auto sw = std::make_shared<SwathParameters>();
   auto sw_o = std::make_shared<GenerateOptions>();

@@ -138,6 +138,22 @@ void plots(StudyContext& ctx, const HydroDatabase& db) {
   }
 }
 
+// The page's account of where the database came from and what it holds.
+void describe(StudyContext& ctx, const HydroDatabase& db, bool from_file, bool from_cache) {
+  ctx.page.heading("Hydrodynamics");
+  const std::string source =
+      from_file ? "Database read from " + ctx.study.hydrodynamics->database.filename().string()
+                : std::string("Panel solver (potential flow, ") +
+                      (std::isfinite(db.water.depth) ? "water depth " + format_number(db.water.depth) + " m" : "infinite depth") + ")";
+  ctx.page.paragraph(HtmlText(source) << Html{", time factor e<sup>+i&omega;t</sup>: "}
+                     << std::to_string(db.omega.size()) + " frequencies from " + format_number(db.omega.front(), 4) + " to " +
+                            format_number(db.omega.back(), 4) + " rad/s, " + std::to_string(db.wave_direction.size()) +
+                            " heading(s), about the reference point " + nlohmann::json(std::vector<Real>(db.rotation_center.data(), db.rotation_center.data() + 3)).dump() + " m" +
+                            (from_cache ? "; taken from the cache (same mesh and settings)" : "") + ". Database: "
+                     << html_link("hydrodb.nc", "hydrodb.nc") << " (Capytaine's layout), " << html_link("radiation.csv", "radiation.csv")
+                     << ", " << html_link("excitation.csv", "excitation.csv") << ".");
+}
+
 }  // namespace
 
 void run_hydrodynamics_stage(StudyContext& ctx) {
@@ -161,18 +177,7 @@ void run_hydrodynamics_stage(StudyContext& ctx) {
   } else {
     r.update({{"from_cache", from_cache}, {"cache_key", key}, {"frequencies", db->omega.size()}, {"headings_deg", st.hydrodynamics->headings_deg}});
   }
-  ctx.page.heading("Hydrodynamics");
-  const std::string source =
-      from_file ? "Database read from " + st.hydrodynamics->database.filename().string()
-                : std::string("Panel solver (potential flow, ") +
-                      (std::isfinite(db->water.depth) ? "water depth " + format_number(db->water.depth) + " m" : "infinite depth") + ")";
-  ctx.page.paragraph(HtmlText(source) << Html{", time factor e<sup>+i&omega;t</sup>: "}
-                     << std::to_string(db->omega.size()) + " frequencies from " + format_number(db->omega.front(), 4) + " to " +
-                            format_number(db->omega.back(), 4) + " rad/s, " + std::to_string(db->wave_direction.size()) +
-                            " heading(s), about the reference point " + nlohmann::json(std::vector<Real>(db->rotation_center.data(), db->rotation_center.data() + 3)).dump() + " m" +
-                            (from_cache ? "; taken from the cache (same mesh and settings)" : "") + ". Database: "
-                     << html_link("hydrodb.nc", "hydrodb.nc") << " (Capytaine's layout), " << html_link("radiation.csv", "radiation.csv")
-                     << ", " << html_link("excitation.csv", "excitation.csv") << ".");
+  describe(ctx, *db, from_file, from_cache);
   plots(ctx, *db);
   ctx.database = std::move(db);
 }

@@ -185,13 +185,16 @@ void write_responses(StudyContext& ctx, nlohmann::json& r) {
   const Real length = waterline_length(*ctx.mesh);
   for (Real w : db.omega) lambda_over_l.push_back(2 * pi / wavenumber(w, db.water.gravity, db.water.depth) / length);
   ctx.page.heading("Responses");
-  ctx.page.paragraph(HtmlText("Transfer functions per metre of wave amplitude against the wave frequency ω0, phases relative to the incident wave "
-                              "at the origin (time factor e^(+i ωe t) at the encounter frequency ωe; a response lags the wave by -phase). "
-                              "Forward speed by the encounter-frequency method (zero-speed Green function at ωe, m-terms and Tuck's theorem, "
-                              "for the whole body and for each cut's part alike). Motions about " +
+  const Html omega_e{"ω<sub>e</sub>"};
+  ctx.page.paragraph(HtmlText("Transfer functions per metre of wave amplitude against the wave frequency ")
+                     << Html{"ω<sub>0</sub>"} << ", phases relative to the incident wave at the origin (time factor "
+                     << Html{"e<sup>+iω<sub>e</sub>t</sup>"} << " at the encounter frequency " << omega_e
+                     << "; a response lags the wave by -phase). Forward speed by the encounter-frequency method (zero-speed Green function at "
+                     << omega_e << ", m-terms and Tuck's theorem, for the whole body and for each cut's part alike). "
+                     << HtmlText("Motions about " +
                               ctx.study.settings["hydrostatics"]["reference_point"].dump() +
                               " m, sectional loads in body axes on the part the cut's normal points to. Wavelength λ against the vessel's "
-                              "length L = " + format_number(length, 4) + " m. Each table is in the statistics' RAO layout; all of them, complex, in ")
+                              "length L = " + format_number(length, 4) + " m. Each table is in the statistics' RAO layout; all of them, complex, in "))
                      << html_link("raos/raos.nc", "raos/raos.nc") << ".");
   std::filesystem::create_directories(ctx.report.file("raos"));
   const std::vector<ResponseOverSpeeds> responses = responses_over_speeds(ctx);

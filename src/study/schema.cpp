@@ -17,6 +17,7 @@ std::string type_name(const toml::node& n) {
     default: return "a date or time";
   }
 }
+Real number_of(const toml::node& n) { return n.is_integer() ? static_cast<Real>(n.as_integer()->get()) : n.as_floating_point()->get(); }
 std::string number_str(Real v) {
   std::ostringstream s;
   s << v;
@@ -64,7 +65,7 @@ std::optional<Real> Section::optional_number(const std::string& key, Range range
   const toml::node* n = get(key);
   if (!n) return std::nullopt;
   if (!n->is_number()) fail(key, "must be a number, found " + type_name(*n));
-  const Real v = n->is_integer() ? static_cast<Real>(n->as_integer()->get()) : n->as_floating_point()->get();
+  const Real v = number_of(*n);
   check_range(key, v, range);
   return v;
 }
@@ -128,7 +129,7 @@ std::optional<Vec3> Section::optional_vec3(const std::string& key) {
   for (int i = 0; i < 3; ++i) {
     const toml::node& e = *a->get(i);
     if (!e.is_number()) fail(key, "must be an array of three numbers, element " + std::to_string(i + 1) + " is " + type_name(e));
-    v[i] = e.is_integer() ? static_cast<Real>(e.as_integer()->get()) : e.as_floating_point()->get();
+    v[i] = number_of(e);
     if (!std::isfinite(v[i])) fail(key, "must hold finite numbers");
   }
   return v;
@@ -148,7 +149,7 @@ std::optional<Eigen::MatrixXd> Section::optional_matrix(const std::string& key, 
     for (int j = 0; j < size; ++j) {
       const toml::node& e = *row->get(j);
       if (!e.is_number()) fail(key, "must be a " + shape);
-      m(i, j) = e.is_integer() ? static_cast<Real>(e.as_integer()->get()) : e.as_floating_point()->get();
+      m(i, j) = number_of(e);
     }
   }
   return m;
@@ -159,33 +160,36 @@ std::optional<Mat3> Section::optional_mat3(const std::string& key) {
   return std::nullopt;
 }
 
-std::vector<Real> Section::number_array(const std::string& key, Range range) {
+// The array `key` (nullptr when absent); fails naming what its elements should be.
+const toml::array* Section::array(const std::string& key, const std::string& of) {
   const toml::node* n = get(key);
-  std::vector<Real> out;
-  if (!n) return out;
+  if (!n) return nullptr;
   const toml::array* a = n->as_array();
-  if (!a) fail(key, "must be an array of numbers, found " + type_name(*n));
-  for (size_t i = 0; i < a->size(); ++i) {
-    const toml::node& e = *a->get(i);
-    if (!e.is_number()) fail(key, "must be an array of numbers, element " + std::to_string(i + 1) + " is " + type_name(e));
-    const Real v = e.is_integer() ? static_cast<Real>(e.as_integer()->get()) : e.as_floating_point()->get();
-    check_range(key, v, range);
-    out.push_back(v);
+  if (!a) fail(key, "must be an array of " + of + ", found " + type_name(*n));
+  return a;
+}
+
+const toml::node& Section::element(const std::string& key, const toml::array& a, size_t i, bool (toml::node::*is)() const noexcept,
+                                   const std::string& of) const {
+  const toml::node& e = *a.get(i);
+  if (!(e.*is)()) fail(key, "must be an array of " + of + ", element " + std::to_string(i + 1) + " is " + type_name(e));
+  return e;
+}
+
+std::vector<Real> Section::number_array(const std::string& key, Range range) {
+  std::vector<Real> out;
+  const toml::array* a = array(key, "numbers");
+  for (size_t i = 0; a && i < a->size(); ++i) {
+    out.push_back(number_of(element(key, *a, i, &toml::node::is_number, "numbers")));
+    check_range(key, out.back(), range);
   }
   return out;
 }
 
 std::vector<std::string> Section::string_array(const std::string& key) {
-  const toml::node* n = get(key);
   std::vector<std::string> out;
-  if (!n) return out;
-  const toml::array* a = n->as_array();
-  if (!a) fail(key, "must be an array of strings, found " + type_name(*n));
-  for (size_t i = 0; i < a->size(); ++i) {
-    const toml::node& e = *a->get(i);
-    if (!e.is_string()) fail(key, "must be an array of strings, element " + std::to_string(i + 1) + " is " + type_name(e));
-    out.push_back(e.as_string()->get());
-  }
+  const toml::array* a = array(key, "strings");
+  for (size_t i = 0; a && i < a->size(); ++i) out.push_back(element(key, *a, i, &toml::node::is_string, "strings").as_string()->get());
   return out;
 }
 

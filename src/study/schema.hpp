@@ -66,6 +66,9 @@ class Section {
  private:
   SourceLocation location(const toml::node& node) const;
   const toml::node* get(const std::string& key);
+  const toml::array* array(const std::string& key, const std::string& of);
+  const toml::node& element(const std::string& key, const toml::array& a, size_t i, bool (toml::node::*is)() const noexcept,
+                            const std::string& of) const;
   std::string qualified(const std::string& key) const;
   void check_range(const std::string& key, Real value, const Range& range) const;
 
