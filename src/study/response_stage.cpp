@@ -194,7 +194,7 @@ void write_responses(StudyContext& ctx, nlohmann::json& r) {
                      << HtmlText("Motions about " +
                               ctx.study.settings["hydrostatics"]["reference_point"].dump() +
                               " m, sectional loads in body axes on the part the cut's normal points to. Wavelength λ against the vessel's "
-                              "length L = " + format_number(length, 4) + " m. Each table is in the statistics' RAO layout; all of them, complex, in "))
+                              "length L = " + format_number(length, 4) + " m. Each table is in the statistics' RAO layout; all of them, complex, in ")
                      << html_link("raos/raos.nc", "raos/raos.nc") << ".");
   std::filesystem::create_directories(ctx.report.file("raos"));
   const std::vector<ResponseOverSpeeds> responses = responses_over_speeds(ctx);
