@@ -97,7 +97,8 @@ seaload_module(study
        nlohmann_json::nlohmann_json)
 
 add_executable(seaload src/cli/main.cpp src/cli/mesh_commands.cpp src/cli/hydrostatics_command.cpp src/cli/run_command.cpp
-                       src/cli/environment_commands.cpp src/cli/longterm_command.cpp src/cli/solve_command.cpp)
+                       src/cli/environment_commands.cpp src/cli/longterm_command.cpp src/cli/solve_command.cpp
+                       src/cli/export_command.cpp)
 target_include_directories(seaload PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_compile_options(seaload PRIVATE ${SEALOAD_WARNINGS})
 target_link_libraries(seaload PRIVATE seaload_study seaload_bem seaload_hydrodb nlohmann_json::nlohmann_json)

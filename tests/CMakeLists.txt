@@ -23,7 +23,7 @@ seaload_test(test_green SOURCES green/test_rankine.cpp green/test_wave_term.cpp 
 seaload_test(test_bem SOURCES bem/test_hemisphere.cpp bem/test_solver.cpp DEPS seaload_bem)
 seaload_test(test_response SOURCES response/test_motions.cpp response/test_sectional_loads.cpp response/test_forward_speed.cpp response/test_viscous.cpp response/test_flexible.cpp response/test_stress.cpp response/test_sea_state.cpp
              DEPS seaload_response seaload_bem seaload_environment)
-seaload_test(test_hydrodb SOURCES hydrodb/test_hydrodb.cpp DEPS seaload_hydrodb PkgConfig::NETCDF)
+seaload_test(test_hydrodb SOURCES hydrodb/test_hydrodb.cpp hydrodb/test_peer_files.cpp DEPS seaload_hydrodb PkgConfig::NETCDF)
 seaload_test(test_core SOURCES core/test_files.cpp core/test_numerics.cpp core/test_vocabulary.cpp DEPS seaload_core)
 seaload_test(test_report SOURCES report/test_page.cpp DEPS seaload_report)
 seaload_test(test_environment SOURCES environment/test_spectrum.cpp environment/test_spreading.cpp

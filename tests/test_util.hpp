@@ -40,6 +40,13 @@ inline void write_text(const std::filesystem::path& p, const std::string& text) 
   std::ofstream(p) << text;
 }
 
+inline std::string read_first_line(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
 // Runs f, expecting an InputError whose message contains every one of `parts`.
 template <class F, class Parts = std::initializer_list<std::string>>
 void expect_input_error(F&& f, const Parts& parts) {

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   seaload::cli::add_environment_commands(app);
   seaload::cli::add_longterm_command(app);
   seaload::cli::add_solve_command(app);
+  seaload::cli::add_export_command(app);
   seaload::cli::add_run_command(app);
   try {
     app.parse(argc, argv);

@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
+
+#include "seaload/core/progress.hpp"
 
 #include "seaload/core/errors.hpp"
 #include "seaload/core/numerics.hpp"
@@ -89,8 +92,46 @@ struct OpenFile {
 
 }  // namespace
 
-void write_hydrodb_netcdf(const fs::path& path, const HydroDatabase& db) {
-  db.check(path.string());
+HydroDatabase with_wave_directions(const HydroDatabase& db, const std::vector<Real>& directions) {
+  std::vector<size_t> order;
+  for (Real d : directions) {
+    const auto at = std::find_if(db.wave_direction.begin(), db.wave_direction.end(), [&](Real x) { return std::abs(x - d) < 1e-9; });
+    if (at == db.wave_direction.end())
+      throw InputError("the database has no wave direction " + std::to_string(d * 180 / pi) + " deg");
+    order.push_back(static_cast<size_t>(at - db.wave_direction.begin()));
+  }
+  HydroDatabase out = db;
+  out.wave_direction.resize(order.size());
+  for (size_t f = 0; f < db.omega.size(); ++f) {
+    out.froude_krylov[f].resize(static_cast<Eigen::Index>(order.size()), db.froude_krylov[f].cols());
+    out.diffraction[f].resize(static_cast<Eigen::Index>(order.size()), db.diffraction[f].cols());
+    if (db.panels.empty()) continue;
+    const auto P = db.panels.incident[f].rows(), n = static_cast<Eigen::Index>(order.size());
+    out.panels.incident[f].resize(P, n);
+    out.panels.diffraction[f].resize(P, n);
+    out.panels.incident_moment[f].resize(P, 3 * n);
+  }
+  for (size_t h = 0; h < order.size(); ++h) {
+    const auto from = static_cast<Eigen::Index>(order[h]), to = static_cast<Eigen::Index>(h);
+    out.wave_direction[h] = db.wave_direction[order[h]];
+    for (size_t f = 0; f < db.omega.size(); ++f) {
+      out.froude_krylov[f].row(to) = db.froude_krylov[f].row(from);
+      out.diffraction[f].row(to) = db.diffraction[f].row(from);
+      if (db.panels.empty()) continue;
+      out.panels.incident[f].col(to) = db.panels.incident[f].col(from);
+      out.panels.diffraction[f].col(to) = db.panels.diffraction[f].col(from);
+      out.panels.incident_moment[f].middleCols<3>(3 * to) = db.panels.incident_moment[f].middleCols<3>(3 * from);
+    }
+  }
+  return out;
+}
+
+void write_hydrodb_netcdf(const fs::path& path, const HydroDatabase& given) {
+  given.check(path.string());
+  // Wave directions increasing, as Capytaine's readers expect them.
+  std::vector<Real> increasing = given.wave_direction;
+  std::sort(increasing.begin(), increasing.end());
+  const HydroDatabase db = with_wave_directions(given, increasing);
   Checked ok{path.string()};
   OpenFile file;
   file.create(path, ok);
@@ -112,17 +153,27 @@ void write_hydrodb_netcdf(const fs::path& path, const HydroDatabase& db) {
     return v;
   };
   const int v_omega = define("omega", NC_DOUBLE, {d_omega}, "rad/s");
+  const int v_freq = define("freq", NC_DOUBLE, {d_omega}, "Hz");
   const int v_period = define("period", NC_DOUBLE, {d_omega}, "s");
   const int v_wavenumber = define("wavenumber", NC_DOUBLE, {d_omega}, "rad/m");
+  const int v_wavelength = define("wavelength", NC_DOUBLE, {d_omega}, "m");
+  // Capytaine's scalar coordinates.
+  const int v_rho = define("rho", NC_DOUBLE, {}, "kg/m3"), v_g = define("g", NC_DOUBLE, {}, "m/s2"),
+            v_depth = define("water_depth", NC_DOUBLE, {}, "m"), v_speed = define("forward_speed", NC_DOUBLE, {}, "m/s"),
+            v_body = define("body_name", NC_STRING, {}, nullptr);
   const int v_dir = define("wave_direction", NC_DOUBLE, {d_dir}, "rad");
   const int v_rad = define("radiating_dof", NC_STRING, {d_rad}, nullptr);
   const int v_inf = define("influenced_dof", NC_STRING, {d_inf}, nullptr);
   const int v_complex = define("complex", NC_STRING, {d_complex}, nullptr);
   const int v_a = define("added_mass", NC_DOUBLE, {d_omega, d_rad, d_inf}, nullptr);
   const int v_b = define("radiation_damping", NC_DOUBLE, {d_omega, d_rad, d_inf}, nullptr);
-  const int v_fk = define("Froude_Krylov_force", NC_DOUBLE, {d_complex, d_omega, d_dir, d_inf}, "N/m");
-  const int v_fd = define("diffraction_force", NC_DOUBLE, {d_complex, d_omega, d_dir, d_inf}, "N/m");
+  // Only the total when the parts are not known (a WAMIT .3 file's exciting force).
+  const int v_fk = db.froude_krylov_known ? define("Froude_Krylov_force", NC_DOUBLE, {d_complex, d_omega, d_dir, d_inf}, "N/m") : -1;
+  const int v_fd = db.froude_krylov_known ? define("diffraction_force", NC_DOUBLE, {d_complex, d_omega, d_dir, d_inf}, "N/m") : -1;
   const int v_fx = define("excitation_force", NC_DOUBLE, {d_complex, d_omega, d_dir, d_inf}, "N/m");
+  // As Capytaine marks them, so that xarray makes these coordinates of the data variables.
+  const std::string along_omega = "body_name forward_speed freq g period rho water_depth wavelength wavenumber";
+  for (int v : {v_a, v_b, v_fk, v_fd, v_fx}) text_attribute(v, "coordinates", along_omega);
   const bool stiffness = db.hydrostatic_stiffness.size() > 0, inertia = db.inertia_matrix.size() > 0;
   const int v_c = stiffness ? define("hydrostatic_stiffness", NC_DOUBLE, {d_inf, d_rad}, nullptr) : -1;
   const int v_m = inertia ? define("inertia_matrix", NC_DOUBLE, {d_inf, d_rad}, nullptr) : -1;
@@ -142,25 +193,38 @@ void write_hydrodb_netcdf(const fs::path& path, const HydroDatabase& db) {
     v_pd = define("diffraction_potential", NC_DOUBLE, {d_complex, d_omega, d_dir, d_panel}, "m2/s per m");
     v_pm = define("incident_moment", NC_DOUBLE, {d_complex, d_omega, d_dir, d_panel, d_xyz}, "m5/s per m");
   }
-  ok(nc_put_att_double(nc, NC_GLOBAL, "rho", NC_DOUBLE, 1, &db.water.density), "rho");
-  ok(nc_put_att_double(nc, NC_GLOBAL, "g", NC_DOUBLE, 1, &db.water.gravity), "g");
-  ok(nc_put_att_double(nc, NC_GLOBAL, "water_depth", NC_DOUBLE, 1, &db.water.depth), "water_depth");
-  ok(nc_put_att_double(nc, NC_GLOBAL, "rotation_center", NC_DOUBLE, 3, db.rotation_center.data()), "rotation_center");
-  text_attribute(NC_GLOBAL, "time_convention", "exp(+i omega t)");
-  text_attribute(NC_GLOBAL, "source", "seaload panel solver");
+  if (db.rotation_center_stated)
+    ok(nc_put_att_double(nc, NC_GLOBAL, "rotation_center", NC_DOUBLE, 3, db.rotation_center.data()), "rotation_center");
+  text_attribute(NC_GLOBAL, "time_convention", "exp(-i omega t)");
+  text_attribute(NC_GLOBAL, "seaload_time_convention",
+                 "seaload computes with exp(+i omega t); the complex values here are conjugated to Capytaine's exp(-i omega t)");
+  text_attribute(NC_GLOBAL, "source", db.source);
   ok(nc_enddef(nc), "enddef");
 
-  std::vector<double> period, wavenumbers;
+  std::vector<double> freq, period, wavenumbers, wavelength;
   for (Real w : db.omega) {
+    freq.push_back(w / (2 * pi));
     period.push_back(2 * pi / w);
     wavenumbers.push_back(wavenumber(w, db.water.gravity, db.water.depth));
+    wavelength.push_back(2 * pi / wavenumbers.back());
   }
   ok(nc_put_var_double(nc, v_omega, db.omega.data()), "omega");
+  ok(nc_put_var_double(nc, v_freq, freq.data()), "freq");
   ok(nc_put_var_double(nc, v_period, period.data()), "period");
   ok(nc_put_var_double(nc, v_wavenumber, wavenumbers.data()), "wavenumber");
+  ok(nc_put_var_double(nc, v_wavelength, wavelength.data()), "wavelength");
+  const double zero = 0;
+  ok(nc_put_var_double(nc, v_rho, &db.water.density), "rho");
+  ok(nc_put_var_double(nc, v_g, &db.water.gravity), "g");
+  ok(nc_put_var_double(nc, v_depth, &db.water.depth), "water_depth");
+  ok(nc_put_var_double(nc, v_speed, &zero), "forward_speed");
+  const char* body = "body";
+  ok(nc_put_var_string(nc, v_body, &body), "body_name");
   ok(nc_put_var_double(nc, v_dir, db.wave_direction.data()), "wave_direction");
+  std::vector<std::string> capytaine_names;
+  for (const std::string& s : db.dofs) capytaine_names.push_back(capytaine_dof_name(s));
   std::vector<const char*> names;
-  for (const std::string& s : db.dofs) names.push_back(s.c_str());
+  for (const std::string& s : capytaine_names) names.push_back(s.c_str());
   ok(nc_put_var_string(nc, v_rad, names.data()), "radiating_dof");
   ok(nc_put_var_string(nc, v_inf, names.data()), "influenced_dof");
   const char* parts[2] = {"re", "im"};
@@ -181,13 +245,15 @@ void write_hydrodb_netcdf(const fs::path& path, const HydroDatabase& db) {
       for (size_t f = 0; f < F; ++f)
         for (size_t h = 0; h < H; ++h)
           for (size_t k = 0; k < D; ++k) {
-            const Complex c = value(f)(h, k);
+            const Complex c = std::conj(value(f)(h, k));  // exp(-i omega t)
             v.push_back(part == 0 ? c.real() : c.imag());
           }
     ok(nc_put_var_double(nc, var, v.data()), "forces");
   };
-  put_forces(v_fk, [&](size_t f) { return db.froude_krylov[f]; });
-  put_forces(v_fd, [&](size_t f) { return db.diffraction[f]; });
+  if (db.froude_krylov_known) {
+    put_forces(v_fk, [&](size_t f) { return db.froude_krylov[f]; });
+    put_forces(v_fd, [&](size_t f) { return db.diffraction[f]; });
+  }
   put_forces(v_fx, [&](size_t f) { return db.excitation(f); });
   // (influenced k, radiating j) = matrix(k, j): row-major.
   auto put_matrix = [&](int var, const Eigen::MatrixXd& m) {
@@ -214,7 +280,7 @@ void write_hydrodb_netcdf(const fs::path& path, const HydroDatabase& db) {
       for (int part = 0; part < 2; ++part)
         for (const Eigen::MatrixXcd& t : table)
           for (long j = 0; j < t.cols(); ++j)
-            for (long i = 0; i < t.rows(); ++i) v.push_back(part == 0 ? t(i, j).real() : t(i, j).imag());
+            for (long i = 0; i < t.rows(); ++i) v.push_back(part == 0 ? t(i, j).real() : -t(i, j).imag());
       ok(nc_put_var_double(nc, var, v.data()), "panel potentials");
     };
     put_potentials(v_pr, pp.radiation);
@@ -226,7 +292,7 @@ void write_hydrodb_netcdf(const fs::path& path, const HydroDatabase& db) {
       for (const Eigen::MatrixXcd& t : pp.incident_moment)
         for (size_t h = 0; h < H; ++h)
           for (size_t i = 0; i < P; ++i)
-            for (size_t a = 0; a < 3; ++a) moments.push_back(part == 0 ? t(i, 3 * h + a).real() : t(i, 3 * h + a).imag());
+            for (size_t a = 0; a < 3; ++a) moments.push_back(part == 0 ? t(i, 3 * h + a).real() : -t(i, 3 * h + a).imag());
     ok(nc_put_var_double(nc, v_pm, moments.data()), "incident_moment");
   }
   file.commit(path, ok);
@@ -339,17 +405,42 @@ struct Reader {
     ok(nc_get_var_double(nc, v, out.data.data()), std::string("reading ") + name);
     return out;
   }
+  // Strings as NetCDF-4 strings or as a character array (NetCDF-3, Capytaine's export_dataset).
   std::vector<std::string> strings(const char* name) const {
     const int v = var(name);
-    int dimid;
-    size_t len;
-    ok(nc_inq_vardimid(nc, v, &dimid), name);
-    ok(nc_inq_dimlen(nc, dimid, &len), name);
-    std::vector<char*> raw(len);
-    ok(nc_get_var_string(nc, v, raw.data()), std::string("reading ") + name + " (expected strings)");
-    std::vector<std::string> out(raw.begin(), raw.end());
-    nc_free_string(len, raw.data());
+    nc_type type;
+    int ndims, dims[2];
+    ok(nc_inq_vartype(nc, v, &type), name);
+    ok(nc_inq_varndims(nc, v, &ndims), name);
+    if (ndims > 2 || (type != NC_STRING && type != NC_CHAR) || (type == NC_STRING) != (ndims == 1))
+      throw InputError(file + ": " + name + ": expected strings (a string variable or a character array)");
+    ok(nc_inq_vardimid(nc, v, dims), name);
+    size_t count, width = 0;
+    ok(nc_inq_dimlen(nc, dims[0], &count), name);
+    std::vector<std::string> out;
+    if (type == NC_STRING) {
+      std::vector<char*> raw(count);
+      ok(nc_get_var_string(nc, v, raw.data()), std::string("reading ") + name);
+      out.assign(raw.begin(), raw.end());
+      nc_free_string(count, raw.data());
+      return out;
+    }
+    ok(nc_inq_dimlen(nc, dims[1], &width), name);
+    std::vector<char> raw(count * width);
+    ok(nc_get_var_text(nc, v, raw.data()), std::string("reading ") + name);
+    for (size_t i = 0; i < count; ++i) {
+      std::string s(raw.data() + i * width, width);
+      s = s.substr(0, s.find('\0'));
+      out.push_back(s.substr(0, s.find_last_not_of(' ') + 1));
+    }
     return out;
+  }
+  std::string text_attribute(const char* name) const {
+    size_t len = 0;
+    if (nc_inq_attlen(nc, NC_GLOBAL, name, &len) != NC_NOERR) return "";
+    std::string value(len, ' ');
+    ok(nc_get_att_text(nc, NC_GLOBAL, name, value.data()), name);
+    return value;
   }
   // A global attribute, or a scalar variable of that name (Capytaine stores rho, g, water_depth so).
   bool scalar(const char* name, Real& value) const {
@@ -361,7 +452,73 @@ struct Reader {
   }
 };
 
+// The file's index of each of our dofs: the rigid ones in the order surge ... yaw, then the
+// others in the file's order. Several bodies (names BODY__DOF with different BODY) are refused.
+std::vector<size_t> dof_order(const std::vector<std::string>& names, const std::string& file) {
+  std::set<std::string> bodies;
+  for (const std::string& n : names)
+    if (const size_t at = n.find("__"); at != std::string::npos) bodies.insert(n.substr(0, at));
+  if (bodies.size() > 1) {
+    std::string list;
+    for (const std::string& b : bodies) list += (list.empty() ? "" : ", ") + b;
+    throw InputError(file + ": " + std::to_string(bodies.size()) + " bodies (" + list +
+                     "); seaload's equations of motion are for one body: export each body's database alone");
+  }
+  std::vector<size_t> order;
+  for (const char* rigid : {"surge", "sway", "heave", "roll", "pitch", "yaw"})
+    for (size_t i = 0; i < names.size(); ++i)
+      if (canonical_dof_name(names[i]) == rigid) order.push_back(i);
+  for (size_t i = 0; i < names.size(); ++i)
+    if (std::find(order.begin(), order.end(), i) == order.end()) order.push_back(i);
+  return order;
+}
+
+// Frequencies where a coefficient is NaN (a failed solve in Capytaine) are left out, with a warning.
+void drop_failed_frequencies(HydroDatabase& db, const std::string& file) {
+  std::vector<size_t> keep;
+  std::string dropped;
+  for (size_t f = 0; f < db.omega.size(); ++f) {
+    const bool ok = db.added_mass[f].allFinite() && db.radiation_damping[f].allFinite() && db.froude_krylov[f].allFinite() &&
+                    db.diffraction[f].allFinite();
+    if (ok) keep.push_back(f);
+    else dropped += (dropped.empty() ? "" : ", ") + std::to_string(db.omega[f]);
+  }
+  if (dropped.empty()) return;
+  log_warning(file + ": left out the frequencies with NaN values (failed solves): " + dropped + " rad/s");
+  auto select = [&](auto& v) {
+    std::remove_reference_t<decltype(v)> out;
+    for (size_t f : keep) out.push_back(v[f]);
+    v = std::move(out);
+  };
+  select(db.omega);
+  select(db.added_mass);
+  select(db.radiation_damping);
+  select(db.froude_krylov);
+  select(db.diffraction);
+  if (!db.panels.empty()) {
+    select(db.panels.radiation);
+    select(db.panels.incident);
+    select(db.panels.diffraction);
+    select(db.panels.incident_moment);
+  }
+}
+
 }  // namespace
+
+std::string canonical_dof_name(const std::string& name) {
+  const size_t at = name.find("__");
+  std::string n = at == std::string::npos ? name : name.substr(at + 2);
+  std::transform(n.begin(), n.end(), n.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  for (const char* rigid : {"surge", "sway", "heave", "roll", "pitch", "yaw"})
+    if (n == rigid) return n;
+  return name;
+}
+
+std::string capytaine_dof_name(const std::string& name) {
+  for (const char* rigid : {"surge", "sway", "heave", "roll", "pitch", "yaw"})
+    if (name == rigid) return std::string(1, static_cast<char>(std::toupper(rigid[0]))) + (rigid + 1);
+  return name;
+}
 
 HydroDatabase read_hydrodb_netcdf(const fs::path& path) {
   Checked ok{path.string()};
@@ -372,36 +529,43 @@ HydroDatabase read_hydrodb_netcdf(const fs::path& path) {
   r.scalar("rho", db.water.density);
   r.scalar("g", db.water.gravity);
   r.scalar("water_depth", db.water.depth);
+  Real speed = 0;
+  if (r.scalar("forward_speed", speed) && speed != 0)
+    throw InputError(path.string() + ": forward_speed is " + std::to_string(speed) +
+                     " m/s; seaload reads zero-speed databases (it solves forward speed itself)");
   double centre[3];
-  if (nc_get_att_double(file.id, NC_GLOBAL, "rotation_center", centre) == NC_NOERR) db.rotation_center = Vec3(centre[0], centre[1], centre[2]);
+  db.rotation_center_stated = nc_get_att_double(file.id, NC_GLOBAL, "rotation_center", centre) == NC_NOERR;
+  if (db.rotation_center_stated) db.rotation_center = Vec3(centre[0], centre[1], centre[2]);
+  const std::string capytaine = r.text_attribute("capytaine_version"), source = r.text_attribute("source");
+  db.source = "read from " + path.filename().string() + (!capytaine.empty() ? " (Capytaine " + capytaine + ")" : !source.empty() ? " (" + source + ")" : "");
   // exp(+i omega t) only when the file says so; Capytaine's are exp(-i omega t).
-  bool conjugate = true;
-  size_t len = 0;
-  if (nc_inq_attlen(file.id, NC_GLOBAL, "time_convention", &len) == NC_NOERR) {
-    std::string convention(len, ' ');
-    ok(nc_get_att_text(file.id, NC_GLOBAL, "time_convention", convention.data()), "time_convention");
-    conjugate = convention.find("+i") == std::string::npos;
-  }
+  const std::string convention = r.text_attribute("time_convention");
+  const bool conjugate = convention.find("+i") == std::string::npos;
   const Variable omega = r.read("omega"), direction = r.read("wave_direction");
   db.omega = omega.data;
   db.wave_direction = direction.data;
-  db.dofs = r.strings("radiating_dof");
-  const std::vector<std::string> influenced = r.strings("influenced_dof");
-  if (influenced != db.dofs) throw InputError(path.string() + ": influenced_dof and radiating_dof differ; expected the same dofs");
+  const std::vector<std::string> file_dofs = r.strings("radiating_dof");
+  if (r.strings("influenced_dof") != file_dofs) throw InputError(path.string() + ": influenced_dof and radiating_dof differ; expected the same dofs");
+  // file_dof[d]: the file's index of our dof d.
+  const std::vector<size_t> file_dof = dof_order(file_dofs, path.string());
+  for (size_t d : file_dof) db.dofs.push_back(canonical_dof_name(file_dofs[d]));
   const size_t F = db.omega.size(), H = db.wave_direction.size(), D = db.dofs.size();
   const Variable a = r.read("added_mass"), b = r.read("radiation_damping");
   for (size_t f = 0; f < F; ++f) {
     Eigen::MatrixXd am(D, D), bm(D, D);
     for (size_t j = 0; j < D; ++j)
       for (size_t k = 0; k < D; ++k) {
-        const std::map<std::string, size_t> at{{"omega", f}, {"radiating_dof", j}, {"influenced_dof", k}};
+        const std::map<std::string, size_t> at{{"omega", f}, {"radiating_dof", file_dof[j]}, {"influenced_dof", file_dof[k]}};
         am(k, j) = a.at(at);
         bm(k, j) = b.at(at);
       }
     db.added_mass.push_back(am);
     db.radiation_damping.push_back(bm);
   }
-  const Variable fk = r.read("Froude_Krylov_force"), fd = r.read("diffraction_force");
+  // The forces as Froude-Krylov and diffraction parts, or as their total only.
+  db.froude_krylov_known = r.has("Froude_Krylov_force") || !r.has("excitation_force");
+  const Variable fd = r.read(db.froude_krylov_known ? "diffraction_force" : "excitation_force");
+  const Variable fk = db.froude_krylov_known ? r.read("Froude_Krylov_force") : Variable{fd.dims, fd.shape, std::vector<double>(fd.data.size(), 0.0)};
   for (const Variable* v : {&fk, &fd})
     if (std::find(v->dims.begin(), v->dims.end(), "complex") == v->dims.end())
       throw InputError(path.string() + ": the forces lack the 'complex' (re, im) dimension");
@@ -409,7 +573,7 @@ HydroDatabase read_hydrodb_netcdf(const fs::path& path) {
     Eigen::MatrixXcd k1(H, D), k2(H, D);
     for (size_t h = 0; h < H; ++h)
       for (size_t k = 0; k < D; ++k) {
-        std::map<std::string, size_t> at{{"omega", f}, {"wave_direction", h}, {"influenced_dof", k}, {"complex", 0}};
+        std::map<std::string, size_t> at{{"omega", f}, {"wave_direction", h}, {"influenced_dof", file_dof[k]}, {"complex", 0}};
         const Real fk_re = fk.at(at), fd_re = fd.at(at);
         at["complex"] = 1;
         const Real sign = conjugate ? -1 : 1;
@@ -425,7 +589,7 @@ HydroDatabase read_hydrodb_netcdf(const fs::path& path) {
     if (m.data.size() != D * D) return;  // per-body or otherwise shaped: left out
     out.resize(D, D);
     for (size_t k = 0; k < D; ++k)
-      for (size_t j = 0; j < D; ++j) out(k, j) = m.at({{"influenced_dof", k}, {"radiating_dof", j}});
+      for (size_t j = 0; j < D; ++j) out(k, j) = m.at({{"influenced_dof", file_dof[k]}, {"radiating_dof", file_dof[j]}});
   };
   matrix("hydrostatic_stiffness", db.hydrostatic_stiffness);
   matrix("inertia_matrix", db.inertia_matrix);
@@ -457,6 +621,10 @@ HydroDatabase read_hydrodb_netcdf(const fs::path& path) {
       }
     };
     potentials("radiation_potential", D, pp.radiation);
+    for (Eigen::MatrixXcd& t : pp.radiation) {  // columns in our dof order
+      const Eigen::MatrixXcd in_file = t;
+      for (size_t d = 0; d < D; ++d) t.col(static_cast<Eigen::Index>(d)) = in_file.col(static_cast<Eigen::Index>(file_dof[d]));
+    }
     potentials("incident_potential", H, pp.incident);
     potentials("diffraction_potential", H, pp.diffraction);
     // incident_moment read as (complex, omega, [direction, panel, xyz]) and reordered.
@@ -471,6 +639,7 @@ HydroDatabase read_hydrodb_netcdf(const fs::path& path) {
       pp.incident_moment.push_back(t);
     }
   }
+  drop_failed_frequencies(db, path.string());
   db.check(path.string());
   return db;
 }

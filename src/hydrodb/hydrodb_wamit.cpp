@@ -8,12 +8,15 @@
 // waves travel, measured from +x, as ours. The .1 file's zero and infinite period rows (PER = 0 and
 // PER < 0, the limits omega -> 0 and infinity) are skipped.
 #include <cmath>
+#include <functional>
+#include <iomanip>
 #include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
 
 #include "seaload/core/errors.hpp"
+#include "seaload/core/files.hpp"
 #include "seaload/core/parse.hpp"
 #include "seaload/hydrodb/hydrodb.hpp"
 
@@ -30,6 +33,8 @@ std::vector<std::pair<int, std::vector<Real>>> numeric_rows(const fs::path& file
   std::vector<std::pair<int, std::vector<Real>>> rows;
   std::string line;
   for (int n = 1; std::getline(in, line); ++n) {
+    // WAMIT's header line ("WAMIT Numeric Output -- Filename ...", "WAMIT -- Force Output File ...").
+    if (n == 1 && line.find("WAMIT") != std::string::npos) continue;
     std::istringstream s(line);
     std::vector<Real> v;
     for (std::string token; s >> token;) {
@@ -57,16 +62,96 @@ int mode_index(Real value, const fs::path& file, int line) {
 // L^(base + number of rotational indices).
 Real length_power(Real L, int base, int i, int j = -1) { return std::pow(L, base + (i >= 3 && i < 6 ? 1 : 0) + (j >= 3 && j < 6 ? 1 : 0)); }
 
+// The number after `key` on a line of the log, if any ("Gravity:     9.81000").
+std::optional<Real> number_after(const std::string& line, const std::string& key) {
+  const size_t at = line.find(key);
+  if (at == std::string::npos) return std::nullopt;
+  std::istringstream s(line.substr(at + key.size()));
+  Real v;
+  if (s >> v) return v;
+  return std::nullopt;
+}
+
+// HAMS's ControlFile.in beside its WAMIT-format files.
+void read_hams_control(const fs::path& control, WamitRunSettings& out) {
+  std::ifstream in(control);
+  for (std::string line; std::getline(in, line) && line.find("End HAMS Control file") == std::string::npos;) {
+    std::istringstream s(line);
+    std::string key;
+    s >> key;
+    std::string value;
+    s >> value;
+    for (char& c : value)
+      if (c == 'D' || c == 'd') c = 'e';  // Fortran exponents
+    auto number = [&] { return parse_real(value, control.string() + ": " + key); };
+    if (key == "Waterdepth") {
+      const Real h = number();
+      out.depth = h <= 0 ? std::numeric_limits<Real>::infinity() : h;  // -1: infinite
+    } else if (key == "Output_frequency_type") {
+      const int type = static_cast<int>(number());
+      const FrequencyColumn kinds[5] = {FrequencyColumn::deep_water_wavenumber, FrequencyColumn::wavenumber, FrequencyColumn::omega,
+                                        FrequencyColumn::period, FrequencyColumn::wavelength};
+      if (type < 1 || type > 5) throw InputError("Output_frequency_type must be 1 to 5, found " + value, {control.string()});
+      out.frequency_column = kinds[type - 1];
+    } else if (key == "Reference_body_length") {
+      out.length = number();
+    } else if (key == "Reference_body_center") {
+      Real y, z;
+      s >> y >> z;
+      out.origin = Vec3(number(), y, z);
+    }
+  }
+}
+
+// omega of a first-column value.
+Real frequency_of(Real v, FrequencyColumn kind, const WaterProperties& water) {
+  const Real g = water.gravity, h = water.depth;
+  switch (kind) {
+    case FrequencyColumn::period: return 2 * pi / v;
+    case FrequencyColumn::omega: return v;
+    case FrequencyColumn::deep_water_wavenumber: return std::sqrt(g * v);
+    case FrequencyColumn::wavenumber: return std::sqrt(g * v * (std::isfinite(h) ? std::tanh(v * h) : 1.0));
+    case FrequencyColumn::wavelength: {
+      const Real k = 2 * pi / v;
+      return std::sqrt(g * k * (std::isfinite(h) ? std::tanh(k * h) : 1.0));
+    }
+  }
+  return v;
+}
+
 }  // namespace
+
+WamitRunSettings read_wamit_run_settings(const fs::path& numeric_file) {
+  WamitRunSettings out;
+  fs::path log = numeric_file;
+  log.replace_extension(".out");
+  const fs::path control = numeric_file.parent_path() / "ControlFile.in";
+  if (fs::exists(control)) read_hams_control(control, out);
+  if (!fs::exists(log)) return out;
+  std::ifstream in(log);
+  out.bodies = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (auto g = number_after(line, "Gravity:")) out.gravity = g;
+    if (auto l = number_after(line, "Length scale:")) out.length = l;
+    if (line.find("Water depth:") != std::string::npos)
+      out.depth = line.find("infinite") != std::string::npos ? std::numeric_limits<Real>::infinity() : number_after(line, "Water depth:").value_or(0);
+    if (line.find("XBODY =") != std::string::npos) {
+      ++out.bodies;
+      out.origin = Vec3(*number_after(line, "XBODY ="), *number_after(line, "YBODY ="), *number_after(line, "ZBODY ="));
+    }
+  }
+  out.bodies = std::max(out.bodies, 1);
+  return out;
+}
 
 HydroDatabase read_wamit(const fs::path& first_file, const WamitOptions& o) {
   if (!(o.length > 0)) throw InputError("the WAMIT length scale ULEN must be positive");
   fs::path stem = first_file;
   stem.replace_extension();
   HydroDatabase db;
-  db.water.density = o.water.density;
-  db.water.gravity = o.water.gravity;
-  db.water.depth = o.water.depth;
+  db.water = o.water;
+  db.source = "read from " + first_file.filename().string() + " (WAMIT-format output)";
+  db.froude_krylov_known = false;
   const Real rho = o.water.density, g = o.water.gravity, L = o.length;
   // .1: PER I J Abar Bbar.
   const fs::path f1 = fs::path(stem.string() + ".1");
@@ -92,12 +177,27 @@ HydroDatabase read_wamit(const fs::path& first_file, const WamitOptions& o) {
     exciting[v[0]][v[1]][i] = Complex(v[5], v[6]) * rho * g * std::pow(L, i >= 3 && i < 6 ? 3 : 2);
     headings.insert(v[1]);
   }
+  const WamitRunSettings run = read_wamit_run_settings(first_file);
+  if (run.bodies > 1)
+    throw InputError(std::to_string(run.bodies) + " bodies in the run (its .out log); seaload's equations of motion are for one body",
+                     {first_file.string()});
+  fs::path log = first_file;
+  log.replace_extension(".out");
+  if (modes > 6 && L != 1)
+    throw InputError("generalised modes with ULEN " + std::to_string(L) + " != 1: their scaling depends on how the modes are defined; "
+                     "run WAMIT with ULEN = 1", {first_file.string()});
+  if (modes > 6 && !fs::exists(log))
+    throw InputError(std::to_string(modes) + " modes: several bodies or generalised modes? Put the run's .out log beside it (it tells which)",
+                     {first_file.string()});
   const char* names[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
   for (int k = 0; k < modes; ++k) db.dofs.push_back(k < 6 ? names[k] : "mode" + std::to_string(k + 1));
   for (Real b : headings) db.wave_direction.push_back(b * pi / 180);
-  // Increasing omega = decreasing period.
-  for (auto it = radiation.rbegin(); it != radiation.rend(); ++it) {
-    const Real period = it->first, w = 2 * pi / period;
+  // In increasing omega.
+  std::vector<std::pair<Real, Real>> by_omega;  // (omega, first-column value)
+  for (const auto& entry : radiation) by_omega.push_back({frequency_of(entry.first, o.frequency_column, o.water), entry.first});
+  std::sort(by_omega.begin(), by_omega.end());
+  for (const auto& [w, period] : by_omega) {
+    const auto it = radiation.find(period);
     Eigen::MatrixXd a = Eigen::MatrixXd::Zero(modes, modes), b = Eigen::MatrixXd::Zero(modes, modes);
     for (const auto& [ij, ab] : it->second) {
       const Real scale = rho * length_power(L, 3, ij.first, ij.second);
@@ -119,7 +219,7 @@ HydroDatabase read_wamit(const fs::path& first_file, const WamitOptions& o) {
     db.omega.push_back(w);
     db.added_mass.push_back(a);
     db.radiation_damping.push_back(b);
-    // WAMIT's .3 is the whole exciting force: kept as "diffraction" with a zero Froude-Krylov part.
+    // WAMIT's .3 is the whole exciting force: held as "diffraction" (froude_krylov_known false).
     db.froude_krylov.push_back(Eigen::MatrixXcd::Zero(headings.size(), modes));
     db.diffraction.push_back(fd);
   }
@@ -134,6 +234,53 @@ HydroDatabase read_wamit(const fs::path& first_file, const WamitOptions& o) {
   }
   db.check(first_file.string());
   return db;
+}
+
+}  // namespace seaload
+
+namespace seaload {
+
+void write_wamit(const fs::path& stem, const HydroDatabase& db, Real L) {
+  db.check(stem.string());
+  if (db.dofs.size() > 6 && L != 1) throw InputError("WAMIT files of generalised modes are written with ULEN = 1 only");
+  const Real rho = db.water.density, g = db.water.gravity;
+  const size_t D = db.dofs.size();
+  auto header = [&](std::ostream& os, const std::string& ext) {
+    os << " WAMIT Numeric Output -- Filename  " << stem.filename().string() << ext << "   written by seaload (" << db.source << ")\n";
+  };
+  auto file = [&](const std::string& ext, const std::function<void(std::ostream&)>& body) {
+    write_file_atomically(stem.string() + ext, [&](std::ostream& os) {
+      header(os, ext);
+      os << std::setprecision(16) << std::scientific;
+      body(os);
+    });
+  };
+  // Rows by decreasing period (increasing omega), as WAMIT writes them.
+  file(".1", [&](std::ostream& os) {
+    for (size_t f = 0; f < db.omega.size(); ++f)
+      for (size_t i = 0; i < D; ++i)
+        for (size_t j = 0; j < D; ++j) {
+          const Real scale = rho * length_power(L, 3, static_cast<int>(i), static_cast<int>(j));
+          os << 2 * pi / db.omega[f] << " " << i + 1 << " " << j + 1 << " " << db.added_mass[f](i, j) / scale << " "
+             << db.radiation_damping[f](i, j) / (scale * db.omega[f]) << "\n";
+        }
+  });
+  file(".3", [&](std::ostream& os) {
+    for (size_t f = 0; f < db.omega.size(); ++f)
+      for (size_t h = 0; h < db.wave_direction.size(); ++h)
+        for (size_t i = 0; i < D; ++i) {
+          const Complex x = db.excitation(f)(static_cast<Eigen::Index>(h), static_cast<Eigen::Index>(i)) /
+                            (rho * g * std::pow(L, i >= 3 && i < 6 ? 3 : 2));
+          os << 2 * pi / db.omega[f] << " " << db.wave_direction[h] * 180 / pi << " " << i + 1 << " " << std::abs(x) << " "
+             << std::arg(x) * 180 / pi << " " << x.real() << " " << x.imag() << "\n";
+        }
+  });
+  if (db.hydrostatic_stiffness.size())
+    file(".hst", [&](std::ostream& os) {
+      for (size_t i = 0; i < D; ++i)
+        for (size_t j = 0; j < D; ++j)
+          os << i + 1 << " " << j + 1 << " " << db.hydrostatic_stiffness(i, j) / (rho * g * length_power(L, 2, static_cast<int>(i), static_cast<int>(j))) << "\n";
+    });
 }
 
 }  // namespace seaload

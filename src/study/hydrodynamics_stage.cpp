@@ -51,21 +51,51 @@ std::vector<GeneralizedMode> study_modes(const Study& st) {
 
 namespace {
 
-// [hydrodynamics] database = FILE: read, not solved.
+// A value the file states against the study's: equal (to 1e-6), or an error naming both.
+void check_stated(const std::string& file, const std::string& what, std::optional<Real> stated, Real study, const std::string& key) {
+  if (!stated || std::abs(*stated - study) <= 1e-6 * std::max(std::abs(study), 1.0) || (std::isinf(*stated) && std::isinf(study))) return;
+  throw InputError(file + " was computed with " + what + " = " + format_number(*stated, 8) + ", the study has " + format_number(study, 8) +
+                   " (" + key + "): make them the same");
+}
+
+// [hydrodynamics] database = FILE: read, not solved; what the file states checked against the study.
 HydroDatabase database_from_file(StudyContext& ctx) {
-  const fs::path& file = ctx.study.hydrodynamics->database;
+  const HydrodynamicsSettings& hs = *ctx.study.hydrodynamics;
+  const WaterProperties& water = ctx.study.hydrostatics.water;
+  const fs::path& file = hs.database;
+  const std::string name = file.filename().string();
   ctx.input(file, "hydrodynamic database");
-  if (lowercase_extension(file) == "nc") return read_hydrodb_netcdf(file);
-  HydroDatabase db = read_wamit(file, {ctx.study.hydrodynamics->wamit_length, ctx.study.hydrostatics.water});
-  db.rotation_center = ctx.study.hydrodynamics->wamit_origin;
+  HydroDatabase db;
+  if (lowercase_extension(file) == "nc") {
+    db = read_hydrodb_netcdf(file);
+    check_stated(name, "rho", db.water.density, water.density, "[hydrostatics] rho");
+  } else {
+    const WamitRunSettings run = read_wamit_run_settings(file);
+    check_stated(name, "ULEN", run.length, hs.wamit_length, "[hydrodynamics] wamit_length");
+    check_stated(name, "g", run.gravity, water.gravity, "[hydrostatics] g");
+    check_stated(name, "the water depth", run.depth, water.depth, "[hydrodynamics] depth");
+    db = read_wamit(file, {hs.wamit_length, water, hs.frequency_column.value_or(run.frequency_column.value_or(FrequencyColumn::period))});
+    db.rotation_center_stated = run.origin.has_value();
+    if (run.origin) db.rotation_center = *run.origin;
+  }
+  check_stated(name, "g", db.water.gravity, water.gravity, "[hydrostatics] g");
+  check_stated(name, "the water depth", db.water.depth, water.depth, "[hydrodynamics] depth");
+  if (!db.rotation_center_stated) {
+    if (!hs.rotation_center)
+      throw InputError(name + " does not record the point its coefficients are about: give rotation_center = [x, y, z] (m) in [hydrodynamics]");
+    db.rotation_center = *hs.rotation_center;
+  } else if (hs.rotation_center && (*hs.rotation_center - db.rotation_center).norm() > 1e-6) {
+    throw InputError(name + "'s coefficients are about " + nlohmann::json(std::vector<Real>(db.rotation_center.data(), db.rotation_center.data() + 3)).dump() +
+                     ", the study's rotation_center is another point");
+  }
   return db;
 }
 
 // The cached database of these settings and mesh, or none.
-std::optional<HydroDatabase> read_cached(const fs::path& cached) {
+std::optional<HydroDatabase> read_cached(const fs::path& cached, const std::vector<Real>& directions) {
   if (cached.empty() || !fs::exists(cached)) return std::nullopt;
   try {
-    return read_hydrodb_netcdf(cached);
+    return with_wave_directions(read_hydrodb_netcdf(cached), directions);  // the file keeps them increasing
   } catch (const InputError& e) {
     log_warning(std::string("solving again: the cached database is unreadable: ") + e.what());
     return std::nullopt;
@@ -162,7 +192,7 @@ void run_hydrodynamics_stage(StudyContext& ctx) {
   const bool from_file = !st.hydrodynamics->database.empty();
   const std::string key = from_file ? "" : hydrodynamics_cache_key(st, *ctx.mesh);
   const fs::path cached = from_file || ctx.options.cache_dir.empty() ? fs::path() : ctx.options.cache_dir / ("hydrodb-" + key.substr(0, 32) + ".nc");
-  std::optional<HydroDatabase> db = from_file ? database_from_file(ctx) : read_cached(cached);
+  std::optional<HydroDatabase> db = from_file ? database_from_file(ctx) : read_cached(cached, bem_options(st).headings_rad);
   const bool from_cache = db && !from_file;
   if (!db) db = solve(ctx, cached, r);
   if (!from_file) add_hydrostatics(ctx, *db);

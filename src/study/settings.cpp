@@ -115,8 +115,12 @@ nlohmann::json statistics_json(const StatisticsSettings& s, const Paths& rel) {
 }
 
 nlohmann::json hydrodynamics_json(const HydrodynamicsSettings& h, Real depth, const Paths& rel) {
-  if (!h.database.empty())
-    return {{"database", rel(h.database)}, {"wamit_length", h.wamit_length}, {"wamit_origin", vec_json(h.wamit_origin)}, {"depth", length_or_inf(depth)}};
+  if (!h.database.empty()) {
+    nlohmann::json out = {{"database", rel(h.database)}, {"wamit_length", h.wamit_length}, {"depth", length_or_inf(depth)}};
+    if (h.rotation_center) out["rotation_center"] = vec_json(*h.rotation_center);
+    if (h.frequency_column) out["frequency_column"] = enum_name(*h.frequency_column);
+    return out;
+  }
   return {{"omega", h.omega}, {"headings_deg", h.headings_deg}, {"depth", length_or_inf(depth)}, {"lid", h.lid},
           {"symmetry", h.symmetry}, {"formulation", enum_name(h.formulation)}, {"max_memory_gib", h.max_memory_gib}};
 }

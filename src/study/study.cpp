@@ -205,7 +205,8 @@ HydrodynamicsSettings read_hydrodynamics(Section& s, const fs::path& base, Real&
     if (ext != "nc" && ext != "1" && ext != "2" && ext != "3" && ext != "hst")
       s.fail("database", "must be a NetCDF database (.nc) or WAMIT output (.1, .2, .3, .hst), found '" + *file + "'");
     h.wamit_length = s.number_or("wamit_length", 1.0, Range::positive());
-    if (auto o = s.optional_vec3("wamit_origin")) h.wamit_origin = *o;
+    h.rotation_center = s.optional_vec3("rotation_center");
+    if (s.has("frequency_column")) h.frequency_column = s.enum_or("frequency_column", FrequencyColumn::period);
     depth = s.number_or("depth", depth, Range::positive());
     s.finish();
     return h;

@@ -178,7 +178,7 @@ TEST(HydroDb, ReadsCapytainesLayoutAndConjugatesItsTimeConvention) {
   EXPECT_EQ(db.water.density, 1023);
   EXPECT_EQ(db.water.gravity, 9.81);
   EXPECT_EQ(db.water.depth, 30);
-  ASSERT_EQ(db.dofs, std::vector<std::string>{"Heave"});
+  ASSERT_EQ(db.dofs, std::vector<std::string>{"heave"});  // by name, as seaload names it
   EXPECT_EQ(db.added_mass[1](0, 0), 20);
   EXPECT_EQ(db.radiation_damping[0](0, 0), 1);
   // omega index 1, direction index 0: re = 3, im = 0.3 in exp(-i omega t) -> 3 - 0.3 i.

@@ -170,7 +170,7 @@ TEST(ResponseStudy, RunsFromADatabaseFileOursOrWamits) {
   three.close();
   const std::string header = solved.substr(0, solved.find("[hydrodynamics]"));
   const std::string rest = solved.substr(solved.find("[responses]"));
-  const std::string cog = "wamit_origin = [0.0, 0.0, -0.3]\nwamit_length = 2.0\n";
+  const std::string cog = "rotation_center = [0.0, 0.0, -0.3]\nwamit_length = 2.0\n";
   test::write_text(dir / "b.toml", header + "[hydrodynamics]\ndatabase = \"a/hydrodb.nc\"\n" + rest);
   test::write_text(dir / "c.toml", header + "[hydrodynamics]\ndatabase = \"w.1\"\n" + cog + rest);
   run_study(load_study(dir / "b.toml"), {dir / "b", {}});

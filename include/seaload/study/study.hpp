@@ -73,10 +73,14 @@ struct StatisticsSettings {
 // reference point come from [hydrostatics], the depth goes to Study::hydrostatics.water).
 struct HydrodynamicsSettings {
   // A database from a file instead of the solver: ours or Capytaine's NetCDF (.nc), or WAMIT's
-  // output (.1, with .3/.2 and .hst beside it; ULEN wamit_length, coefficients about wamit_origin).
+  // or HAMS's output (.1, with .3/.2 and .hst beside it; ULEN wamit_length). rotation_center: the
+  // point its coefficients are about, required where the file does not say (Capytaine's files,
+  // WAMIT without its .out log), checked where it does. frequency_column: what the first column
+  // holds (default: WAMIT's period, or HAMS's ControlFile.in Output_frequency_type).
   std::filesystem::path database;
   Real wamit_length = 1.0;
-  Vec3 wamit_origin = Vec3::Zero();
+  std::optional<Vec3> rotation_center;
+  std::optional<FrequencyColumn> frequency_column;
   std::vector<Real> omega;                  // rad/s, increasing
   std::vector<Real> headings_deg = {180.0};
   bool lid = true;                          // irregular-frequency removal
