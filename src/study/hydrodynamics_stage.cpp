@@ -53,7 +53,9 @@ namespace {
 
 // A value the file states against the study's: equal (to 1e-6), or an error naming both.
 void check_stated(const std::string& file, const std::string& what, std::optional<Real> stated, Real study, const std::string& key) {
-  if (!stated || std::abs(*stated - study) <= 1e-6 * std::max(std::abs(study), 1.0) || (std::isinf(*stated) && std::isinf(study))) return;
+  if (!stated) return;
+  const bool same = std::isinf(*stated) || std::isinf(study) ? *stated == study : std::abs(*stated - study) <= 1e-6 * std::max(std::abs(study), 1.0);
+  if (same) return;
   throw InputError(file + " was computed with " + what + " = " + format_number(*stated, 8) + ", the study has " + format_number(study, 8) +
                    " (" + key + "): make them the same");
 }
@@ -84,6 +86,7 @@ HydroDatabase database_from_file(StudyContext& ctx) {
     if (!hs.rotation_center)
       throw InputError(name + " does not record the point its coefficients are about: give rotation_center = [x, y, z] (m) in [hydrodynamics]");
     db.rotation_center = *hs.rotation_center;
+    db.rotation_center_stated = true;  // by the study, from now on
   } else if (hs.rotation_center && (*hs.rotation_center - db.rotation_center).norm() > 1e-6) {
     throw InputError(name + "'s coefficients are about " + nlohmann::json(std::vector<Real>(db.rotation_center.data(), db.rotation_center.data() + 3)).dump() +
                      ", the study's rotation_center is another point");
