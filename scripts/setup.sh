@@ -10,6 +10,7 @@ packages=(
   libplplot-dev plplot-driver-cairo fonts-dejavu-core
   libnetcdf-dev libnetcdf-c++4-dev libopenblas-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  python3-xarray python3-netcdf4
 )
 
 missing=()

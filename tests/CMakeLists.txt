@@ -9,6 +9,7 @@ function(seaload_test name)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/tests)
   target_compile_options(${name} PRIVATE ${SEALOAD_WARNINGS})
   target_compile_definitions(${name} PRIVATE SEALOAD_TEST_DATA="${SEALOAD_REFERENCE_DIR}"
+                                             SEALOAD_TEST_SOURCE="${CMAKE_SOURCE_DIR}/tests"
                                              SEALOAD_BINARY="$<TARGET_FILE:seaload>")
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)

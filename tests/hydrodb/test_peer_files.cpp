@@ -5,9 +5,13 @@
 #include <netcdf.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include "seaload/core/errors.hpp"
+#include "seaload/core/files.hpp"
 #include "seaload/hydrodb/hydrodb.hpp"
 #include "test_util.hpp"
 
@@ -215,4 +219,40 @@ TEST(PeerFiles, NonZeroForwardSpeedIsRefused) {
   ASSERT_EQ(nc_put_var_double(nc, var, &u), NC_NOERR);
   nc_close(nc);
   test::expect_input_error([&] { read_hydrodb_netcdf(dir / "u.nc"); }, {"forward_speed", "zero-speed"});
+}
+
+// Our hydrodb.nc read by a reader written to Capytaine's documented conventions (Python, xarray):
+// the same A, B and complex excitation, phases included. Skipped where Debian's python3-xarray and
+// python3-netcdf4 are missing.
+TEST(PeerFiles, CapytainesConventionsReadOurFile) {
+  if (std::system("/usr/bin/python3 -c 'import xarray, netCDF4' > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "python3-xarray / python3-netcdf4 missing (scripts/setup.sh installs them)";
+  const HydroDatabase db = sample(rigid);
+  test::TempDir dir;
+  write_hydrodb_netcdf(dir / "ours.nc", db);
+  const std::string command = "/usr/bin/python3 " + std::string(SEALOAD_TEST_SOURCE) + "/hydrodb/capytaine_layout_reader.py " +
+                              (dir / "ours.nc").string() + " > " + (dir / "read.json").string();
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  const nlohmann::json j = nlohmann::json::parse(read_file(dir / "read.json"));
+  EXPECT_EQ(j["dofs"], (std::vector<std::string>{"Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw"}));
+  EXPECT_EQ(j["rho"], db.water.density);
+  EXPECT_EQ(j["water_depth"], db.water.depth);
+  const HydroDatabase sorted = with_wave_directions(db, {0, pi / 2, pi});
+  EXPECT_EQ(j["wave_direction"].get<std::vector<Real>>(), sorted.wave_direction);
+  for (size_t f = 0; f < db.omega.size(); ++f) {
+    EXPECT_EQ(j["omega"][f].get<Real>(), db.omega[f]);
+    EXPECT_NEAR(j["freq"][f].get<Real>(), db.omega[f] / (2 * pi), 1e-15);
+    EXPECT_EQ(j["heave_added_mass"][f].get<Real>(), db.added_mass[f](2, 2));
+    for (size_t r = 0; r < 6; ++r)
+      for (size_t i = 0; i < 6; ++i) {
+        // radiating r, influenced i = our (i, r)
+        EXPECT_EQ(j["added_mass"][f][r][i].get<Real>(), db.added_mass[f](static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(r)));
+        EXPECT_EQ(j["radiation_damping"][f][r][i].get<Real>(), db.radiation_damping[f](static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(r)));
+      }
+    for (size_t h = 0; h < 3; ++h)
+      for (size_t i = 0; i < 6; ++i) {
+        const Complex x(j["excitation_re"][f][h][i].get<Real>(), j["excitation_im"][f][h][i].get<Real>());
+        EXPECT_NEAR(std::abs(x - sorted.excitation(f)(static_cast<Eigen::Index>(h), static_cast<Eigen::Index>(i))), 0.0, 1e-12);
+      }
+  }
 }
