@@ -41,7 +41,7 @@ TEST(Cli, VersionAndHelpOnEverySubcommand) {
   EXPECT_NE(run_seaload("--version").out.find("seaload 0."), std::string::npos);
   for (const char* sub : {"", "mesh", "mesh generate", "mesh generate sphere", "mesh generate cylinder", "mesh generate box",
                           "mesh generate swath", "mesh info", "mesh convert", "hydrostatics", "run", "spectrum", "contour",
-                          "fit", "longterm", "solve"}) {
+                          "fit", "longterm", "solve", "export"}) {
     const Result r = run_seaload(std::string(sub) + " --help");
     EXPECT_EQ(r.status, 0) << sub;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub;
@@ -244,4 +244,15 @@ TEST(Cli, RunWritesTheReportAndIsQuietWhenAsked) {
   EXPECT_NE(r.out.find("index.html"), std::string::npos);
   EXPECT_EQ(read_file(err), "");
   EXPECT_TRUE(std::filesystem::exists(dir / "rep" / "summary.json"));
+}
+
+TEST(Cli, ExportWritesWamitFilesFromCapytainesDatabase) {
+  seaload::test::TempDir dir;
+  const std::string nc = std::string(SEALOAD_TEST_DATA) + "/peerfiles/capytaine_wecsim_sphere/sphere.nc";
+  const Result r = run_seaload("export " + nc + " --wamit -o " + (dir / "s").string());
+  ASSERT_EQ(r.status, 0);
+  for (const char* ext : {".1", ".3", ".hst"}) EXPECT_TRUE(std::filesystem::exists(dir / (std::string("s") + ext))) << ext;
+  EXPECT_NE(seaload::test::read_first_line(dir / "s.1").find("WAMIT Numeric Output"), std::string::npos);
+  EXPECT_EQ(run_seaload("export " + (dir / "none.nc").string() + " --wamit -o " + (dir / "t").string()).status, 2);
+  EXPECT_FALSE(std::filesystem::exists(dir / "t.1"));
 }
