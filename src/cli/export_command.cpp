@@ -10,21 +10,18 @@
 namespace seaload::cli {
 
 void add_export_command(CLI::App& app) {
-  struct Options {
-    std::string database, stem;
-    double ulen = 1.0;
-    bool wamit = false;
-  };
-  auto o = std::make_shared<Options>();
+  auto database = std::make_shared<std::string>(), stem = std::make_shared<std::string>();
+  auto ulen = std::make_shared<double>(1.0);
+  auto wamit = std::make_shared<bool>(false);
   auto* cmd = app.add_subcommand("export", "Write a hydrodynamic database in another program's format");
-  cmd->add_option("DATABASE", o->database, "hydrodb.nc (ours or Capytaine's)")->required();
-  cmd->add_flag("--wamit", o->wamit, "WAMIT's numeric output: STEM.1, STEM.3, STEM.hst")->required();
-  cmd->add_option("--ulen", o->ulen, "WAMIT's length scale ULEN, m")->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("-o,--output", o->stem, "Output path without extension (STEM)")->required();
-  cmd->callback([o] {
-    const HydroDatabase db = read_hydrodb_netcdf(o->database);
-    write_wamit(o->stem, db, o->ulen);
-    std::cout << "wrote " << o->stem << ".1, .3" << (db.hydrostatic_stiffness.size() ? ", .hst" : "") << "\n";
+  cmd->add_option("DATABASE", *database, "hydrodb.nc (ours or Capytaine's)")->required();
+  cmd->add_flag("--wamit", *wamit, "WAMIT's numeric output: STEM.1, STEM.3, STEM.hst")->required();
+  cmd->add_option("--ulen", *ulen, "WAMIT's length scale ULEN, m")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("-o,--output", *stem, "Output path without extension (STEM)")->required();
+  cmd->callback([=] {
+    const HydroDatabase db = read_hydrodb_netcdf(*database);
+    write_wamit(*stem, db, *ulen);
+    std::cout << "wrote " << *stem << ".1, .3" << (db.hydrostatic_stiffness.size() ? ", .hst" : "") << "\n";
   });
 }
 
