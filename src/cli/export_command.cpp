@@ -18,7 +18,8 @@ void add_export_command(CLI::App& app) {
   cmd->add_flag("--wamit", *wamit, "WAMIT's numeric output: STEM.1, STEM.3, STEM.hst")->required();
   cmd->add_option("--ulen", *ulen, "WAMIT's length scale ULEN, m")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("-o,--output", *stem, "Output path without extension (STEM)")->required();
-  cmd->callback([=] {
+  // Every option's storage lives with the callback (the --wamit flag too, which it does not read).
+  cmd->callback([database, stem, ulen, wamit] {
     const HydroDatabase db = read_hydrodb_netcdf(*database);
     write_wamit(*stem, db, *ulen);
     std::cout << "wrote " << *stem << ".1, .3" << (db.hydrostatic_stiffness.size() ? ", .hst" : "") << "\n";
