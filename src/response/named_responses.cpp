@@ -85,12 +85,24 @@ std::vector<Eigen::MatrixXcd> modal_rao(const MotionRaos& m, const std::vector<V
   return out;
 }
 
+// The moments of loads about the cut's point p taken about r instead: M_r = M_p + (p - r) x F.
+void move_moments(std::vector<Eigen::MatrixXcd>& loads, const Vec3& p, const Vec3& r) {
+  const Eigen::Vector3cd arm = (p - r).cast<Complex>();
+  for (Eigen::MatrixXcd& l : loads)
+    for (Eigen::Index h = 0; h < l.rows(); ++h) {
+      const Eigen::Vector3cd force = l.row(h).head<3>().transpose();
+      l.row(h).tail<3>() += complex_cross(arm, force).transpose();
+    }
+}
+
 // `prepared`: the cut's pressure-integration loads for the motions' cases (rigid bodies only).
-std::vector<NamedResponse> cut_responses(const MotionRaos& m, const CutRequest& cut, const CutLoads* prepared) {
+std::vector<NamedResponse> cut_responses(const MotionRaos& m, const CutRequest& cut, const CutLoads* prepared, Real rho_g_volume,
+                                         Real length) {
   // A flexible body's loads by modal summation (the rigid-body Newton of a part misses the elastic
   // inertia); a rigid one's by pressure integration over the part.
   const std::string what = "cut '" + cut.cut.name + "'";
-  const std::vector<Eigen::MatrixXcd> loads = prepared ? prepared->loads(m) : modal_rao(m, per_mode(cut.modal_loads, m, what), what);
+  std::vector<Eigen::MatrixXcd> loads = prepared ? prepared->loads(m) : modal_rao(m, per_mode(cut.modal_loads, m, what), what);
+  if (cut.moment_reference) move_moments(loads, cut.cut.plane.point, *cut.moment_reference);
   std::vector<NamedResponse> out;
   for (int c = 0; c < 6; ++c) {
     const std::string& component = load_components()[c];
@@ -99,6 +111,12 @@ std::vector<NamedResponse> cut_responses(const MotionRaos& m, const CutRequest& 
     NamedResponse r{cut.cut.name + "_" + component, moment ? "N m/m" : "N/m", moment ? "MN m/m" : "MN/m", 1e-6, {}};
     for (const auto& l : loads) r.value.push_back(l.col(c));
     out.push_back(r);
+    if (!cut.non_dimensional) continue;
+    // Keane et al. (1991), Table 3: forces over rho g V a / L, moments over rho g V a.
+    const Real scale = 1 / (moment ? rho_g_volume : rho_g_volume / length);
+    NamedResponse nd{r.name + "_nd", "1/m", "-", 1.0, {}};
+    for (const auto& v : r.value) nd.value.push_back(scale * v);
+    out.push_back(nd);
   }
   return out;
 }
@@ -148,7 +166,9 @@ std::vector<NamedResponse> ResponseSet::evaluate(const MotionRaos& motions, cons
   for (const ResponsePoint& p : requests_.points)
     if (asked(p.name)) append(point_responses(motions, p, db_.water.gravity, db_.water.depth));
   for (size_t k = 0; k < requests_.cuts.size(); ++k)
-    if (asked(requests_.cuts[k].cut.name)) append(cut_responses(motions, requests_.cuts[k], cut_loads(motions, k)));
+    if (asked(requests_.cuts[k].cut.name))
+      append(cut_responses(motions, requests_.cuts[k], cut_loads(motions, k), db_.water.density * db_.water.gravity * requests_.displaced_volume,
+                           requests_.vessel_length));
   for (const StressRequest& p : requests_.stresses)
     if (asked(p.name)) append(stress_responses(motions, p));
   return list;

@@ -219,7 +219,10 @@ void run_response_stage(StudyContext& ctx) {
   const Study& st = ctx.study;
   check_database(st, *ctx.database);
   ctx.model = build_motion_model(*ctx.database, *ctx.mesh, motion_model_settings(ctx));
-  ctx.responses = std::make_unique<ResponseSet>(*ctx.database, *ctx.model, st.vessel->mass->items, st.responses->requests);
+  ResponseRequests requests = st.responses->requests;
+  requests.displaced_volume = ctx.hydrostatics->volume;
+  requests.vessel_length = waterline_length(*ctx.mesh);
+  ctx.responses = std::make_unique<ResponseSet>(*ctx.database, *ctx.model, st.vessel->mass->items, requests);
   nlohmann::json& r = ctx.results["responses"];
   model_results(ctx, r);
   solve_motions_over_speeds(ctx, r);

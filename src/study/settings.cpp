@@ -137,6 +137,8 @@ nlohmann::json responses_json(const ResponsesSettings& r) {
     out["cuts"].push_back({{"name", c.cut.name}, {"point", vec_json(c.cut.plane.point)}, {"normal", vec_json(c.cut.plane.normal)},
                            {"bounds", region_json(c.cut.bounds)}, {"components", c.components}});
     if (!c.modal_loads.empty()) out["cuts"].back()["modal_loads"] = modal_json(c.modal_loads);
+    out["cuts"].back()["moment_reference"] = vec_json(c.moment_reference.value_or(c.cut.plane.point));
+    out["cuts"].back()["non_dimensional"] = c.non_dimensional;
   }
   for (const StressRequest& s : r.requests.stresses) {
     nlohmann::json entry{{"name", s.name}, {"modal_stress", modal_json(s.modal_stress)}};

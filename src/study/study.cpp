@@ -322,6 +322,8 @@ CutRequest read_cut(Section& c, ResponseNames& names, const std::optional<MassMo
   for (const std::string& k : request.components)
     if (std::find(valid.begin(), valid.end(), k) == valid.end()) c.fail("components", "has '" + k + "'; expected any of " + list_of_names(valid));
   cut.bounds = read_region(c, "bounds");
+  request.moment_reference = c.optional_vec3("moment_reference");
+  request.non_dimensional = c.boolean_or("non_dimensional", false);
   request.modal_loads = read_modal_values<6>(c, "modal_loads", "load components (Fx, Fy, Fz in N, Mx, My, Mz in N m per unit modal amplitude)");
   c.finish();
   if (request.modal_loads.empty() && (!mass || mass->items.empty()))

@@ -386,3 +386,37 @@ TEST(ResponseStudy, LongTermStatisticsWithRaosPerSeaState) {
   test::write_text(dir / "f.toml", std::string(box_study) + climate + "[statistics]\nresponses = [\"nothing\"]\n");
   test::expect_input_error([&] { run_study(load_study(dir / "f.toml"), {dir / "f", {}}); }, {"no response", "'nothing'"});
 }
+
+TEST(ResponseStudy, CutMomentsAboutAReferenceAndNonDimensional) {
+  // The same plane x = 0 twice: once with its point at the origin and the moments taken about r,
+  // once with its point at r. Both integrate over the same part, the second about r directly.
+  test::TempDir dir;
+  std::string study = box_study;
+  study = study.substr(0, study.find("[[responses.cuts]]")) + R"([[responses.cuts]]
+name = "moved"
+point = [0.0, 0.0, 0.0]
+normal = [1.0, 0.0, 0.0]
+moment_reference = [0.0, 0.4, -0.6]
+non_dimensional = true
+[[responses.cuts]]
+name = "at_r"
+point = [0.0, 0.4, -0.6]
+normal = [1.0, 0.0, 0.0]
+)";
+  test::write_text(dir / "m.toml", study);
+  run_study(load_study(dir / "m.toml"), {dir / "out", {}});
+  auto rao = [&](const std::string& name) { return read_transfer_function(dir / "out" / "raos" / (name + ".csv")); };
+  for (const char* c : {"Fx", "Fy", "Fz", "Mx", "My", "Mz"}) {
+    const TransferFunction moved = rao(std::string("moved_") + c), at_r = rao(std::string("at_r_") + c);
+    Real largest = 0;
+    for (const auto& row : at_r.amplitude_grid()[0])
+      for (Real a : row) largest = std::max(largest, a);
+    for (size_t h = 0; h < 2; ++h)
+      for (size_t w = 0; w < 4; ++w) EXPECT_NEAR(moved.amplitude_grid()[0][h][w], at_r.amplitude_grid()[0][h][w], 1e-9 * largest) << c;
+    // Keane et al.'s scaling: forces over rho g V / L, moments over rho g V (box: V = 12 m^3, L = 6 m).
+    const TransferFunction nd = rao(std::string("moved_") + c + "_nd");
+    const Real rho_g_volume = 1025 * 9.81 * 12, scale = c[0] == 'M' ? rho_g_volume : rho_g_volume / 6;
+    for (size_t h = 0; h < 2; ++h)
+      for (size_t w = 0; w < 4; ++w) EXPECT_NEAR(nd.amplitude_grid()[0][h][w] * scale, moved.amplitude_grid()[0][h][w], 1e-9 * largest + 1e-9) << c;
+  }
+}

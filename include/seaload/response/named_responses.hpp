@@ -4,6 +4,7 @@
 // (NAME_Fx ... NAME_Mz) and the stress components at stress points (NAME_sxx ... NAME_tzx).
 #pragma once
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -38,10 +39,17 @@ const std::vector<std::string>& point_quantities();  // the valid quantities
 // A cut and which of its components Fx, Fy, Fz, Mx, My, Mz are wanted. With generalised modes the
 // loads are the modal summation of the structural model's modal loads at the cut (N, N m per unit
 // modal amplitude); without, pressure integration over the part (sectional_loads.hpp).
+// Moments are taken about `moment_reference` (default: the cut's point), e.g. the section's
+// neutral axis while the plane stays where it is: M_r = M_p + (p - r) x F. With `non_dimensional`
+// each component is also given as Keane et al. (1991, Table 3) give them: forces over
+// rho g V a / L, moments over rho g V a (V the displaced volume, L the vessel's length, per unit
+// wave amplitude a), named NAME_Fx_nd ... NAME_Mz_nd.
 struct CutRequest {
   Cut cut;
   std::vector<std::string> components = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
   ModalValues modal_loads;
+  std::optional<Vec3> moment_reference;
+  bool non_dimensional = false;
 };
 const std::vector<std::string>& load_components();  // Fx ... Mz
 
@@ -56,6 +64,8 @@ struct ResponseRequests {
   std::vector<ResponsePoint> points;
   std::vector<CutRequest> cuts;
   std::vector<StressRequest> stresses;
+  // For non-dimensional cut loads: the displaced volume (m^3) and the vessel's length (m).
+  Real displaced_volume = 0, vessel_length = 0;
 };
 
 // Evaluates the requested responses for motions solved from `db` with `model` (at any speed, in
