@@ -86,14 +86,17 @@ seaload_module(environment
 seaload_module(stats
   SOURCES src/stats/transfer_function.cpp src/stats/short_term.cpp src/stats/long_term.cpp
   DEPS seaload_environment)
+seaload_module(design
+  SOURCES src/design/short_term.cpp
+  DEPS seaload_stats)
 seaload_module(report
   SOURCES src/report/plot.cpp src/report/report_dir.cpp src/report/page.cpp
   DEPS seaload_core PkgConfig::PLPLOT)
 seaload_module(study
   SOURCES src/study/study.cpp src/study/schema.cpp src/study/settings.cpp src/study/runner.cpp src/study/results_json.cpp
           src/study/vessel_stage.cpp src/study/environment_stage.cpp src/study/hydrodynamics_stage.cpp src/study/response_stage.cpp
-          src/study/statistics_stage.cpp
-  DEPS seaload_hydrostatics seaload_mesh seaload_bem seaload_hydrodb seaload_response seaload_stats seaload_report PkgConfig::TOMLPP
+          src/study/statistics_stage.cpp src/study/design_stage.cpp
+  DEPS seaload_hydrostatics seaload_mesh seaload_bem seaload_hydrodb seaload_response seaload_stats seaload_design seaload_report PkgConfig::TOMLPP
        nlohmann_json::nlohmann_json)
 
 add_executable(seaload src/cli/main.cpp src/cli/mesh_commands.cpp src/cli/hydrostatics_command.cpp src/cli/run_command.cpp

@@ -61,6 +61,7 @@ std::vector<void (*)(detail::StudyContext&)> stages_of(const Study& st) {
   if (st.vessel && st.hydrodynamics) stages.push_back(detail::run_hydrodynamics_stage);
   if (st.vessel && st.hydrodynamics && st.responses) stages.push_back(detail::run_response_stage);
   if (st.statistics) stages.push_back(detail::run_statistics_stage);
+  if (st.design) stages.push_back(detail::run_design_stage);
   return stages;
 }
 

@@ -20,6 +20,7 @@
 #include "seaload/report/report_dir.hpp"
 #include "seaload/response/motion_model.hpp"
 #include "seaload/response/named_responses.hpp"
+#include "seaload/response/sea_state.hpp"
 #include "seaload/stats/long_term.hpp"
 #include "seaload/study/runner.hpp"
 
@@ -52,6 +53,7 @@ struct StudyContext {
   std::optional<MotionModel> model;
   std::unique_ptr<ResponseSet> responses;
   std::vector<MotionRaos> motions_by_speed;  // at study.speeds_kn
+  std::vector<SeaStateMotions> sea_state_motions;  // per speed, made when first needed
 };
 
 void run_vessel_stage(StudyContext& ctx);
@@ -59,6 +61,15 @@ void run_environment_stage(StudyContext& ctx);
 void run_hydrodynamics_stage(StudyContext& ctx);
 void run_response_stage(StudyContext& ctx);
 void run_statistics_stage(StudyContext& ctx);
+void run_design_stage(StudyContext& ctx);
+
+// The named responses' transfer functions over the study's speeds in the sea state whose spectrum
+// is given at the wave frequencies, the drag linearized there (headings increasing, as transfer
+// functions take them). InputError naming a response the study does not have.
+std::vector<TransferFunction> transfer_functions_in_sea_state(StudyContext& ctx, const std::vector<Real>& spectrum,
+                                                              const std::vector<std::string>& names);
+// The response's own unit: its RAO's "per metre of wave amplitude" dropped ("" when unknown).
+std::string response_unit(StudyContext& ctx, const std::string& name);
 
 // The panel solver's options of the study's [hydrodynamics] and [hydrostatics].
 BemOptions bem_options(const Study& study);

@@ -84,8 +84,36 @@ void rao_tables_part(StudyContext& ctx) {
   write_design_values(ctx, rows, "longterm.csv", ctx.results["long_term"]);
 }
 
+void per_sea_state_part(StudyContext& ctx) {
+  const StatisticsSettings& s = *ctx.study.statistics;
+  LongTermSetup setup = long_term_setup(ctx);
+  setup.speeds = speed_probabilities(ctx, ctx.study.speeds_kn);
+  const std::vector<Real>& omega = ctx.motions_by_speed.front().omega;
+  const auto in_sea_state = [&](const WaveSpectrum& sea) {
+    std::vector<Real> ordinates;
+    for (Real w : omega) ordinates.push_back(sea.density(w));
+    return transfer_functions_in_sea_state(ctx, ordinates, s.responses);
+  };
+  std::vector<std::vector<LongTermCase>> cases = long_term_cases_per_sea_state(*ctx.scatter, setup, in_sea_state);
+  std::vector<DesignRow> rows;
+  for (size_t k = 0; k < s.responses.size(); ++k)
+    rows.push_back({s.responses[k], response_unit(ctx, s.responses[k]), design_value(std::move(cases[k]), ctx.sea_state_hours, s.level)});
+  int solved = 0;
+  for (const SeaStateMotions& m : ctx.sea_state_motions) solved += m.solves();
+  ctx.page.heading("Long-term statistics, RAOs per sea state");
+  ctx.page.paragraph(HtmlText("Design values of the study's own responses over the scatter diagram with the drag linearized in each sea state (" +
+                              format_number(solved) + " sea states solved over " + format_number(ctx.sea_state_motions.size()) +
+                              " speed(s)), per cycle; ")
+                     << html_link("longterm_per_sea_state.csv", "longterm_per_sea_state.csv") << ".");
+  write_design_values(ctx, rows, "longterm_per_sea_state.csv", ctx.results["responses"]["long_term_per_sea_state"]);
+}
+
+}  // namespace
+
+namespace {
+
 // The named responses in a grid of transfer functions (headings increasing, as they take them).
-std::vector<TransferFunction> transfer_functions(const std::vector<std::vector<NamedResponse>>& by_speed, const std::vector<std::string>& names,
+std::vector<TransferFunction> transfer_function_grid(const std::vector<std::vector<NamedResponse>>& by_speed, const std::vector<std::string>& names,
                                                  const MotionRaos& motions, const std::vector<Real>& speeds_kn) {
   std::vector<size_t> order(motions.wave_direction.size());
   for (size_t h = 0; h < order.size(); ++h) order[h] = h;
@@ -97,7 +125,7 @@ std::vector<TransferFunction> transfer_functions(const std::vector<std::vector<N
     TransferFunction::Grid amplitude(by_speed.size()), phase(by_speed.size());
     for (size_t v = 0; v < by_speed.size(); ++v) {
       auto it = std::find_if(by_speed[v].begin(), by_speed[v].end(), [&](const NamedResponse& n) { return n.name == name; });
-      if (it == by_speed[v].end()) throw InputError("[statistics] responses: the study has no response '" + name + "' (its RAO tables are named as in raos/)");
+      if (it == by_speed[v].end()) throw InputError("the study has no response '" + name + "' (its RAO tables are named as in raos/)");
       for (size_t h : order) {
         std::vector<Real> a, p;
         for (const Eigen::VectorXcd& x : it->value) {
@@ -113,43 +141,24 @@ std::vector<TransferFunction> transfer_functions(const std::vector<std::vector<N
   return out;
 }
 
-// The response's own unit: its RAO's per metre of wave amplitude dropped.
-std::string response_unit(const std::vector<NamedResponse>& all, const std::string& name) {
+}  // namespace
+
+std::string response_unit(StudyContext& ctx, const std::string& name) {
+  const std::vector<NamedResponse> all = ctx.responses->evaluate(ctx.motions_by_speed.front(), {name});
   auto it = std::find_if(all.begin(), all.end(), [&](const NamedResponse& n) { return n.name == name; });
   if (it == all.end()) return "";
   const std::string& u = it->unit;
   return u.size() > 2 && u.compare(u.size() - 2, 2, "/m") == 0 ? u.substr(0, u.size() - 2) : u;
 }
 
-void per_sea_state_part(StudyContext& ctx) {
-  const StatisticsSettings& s = *ctx.study.statistics;
-  LongTermSetup setup = long_term_setup(ctx);
-  setup.speeds = speed_probabilities(ctx, ctx.study.speeds_kn);
-  std::vector<SeaStateMotions> seas;
-  for (const MotionRaos& m : ctx.motions_by_speed) seas.emplace_back(m, *ctx.model);
-  const std::vector<Real>& omega = ctx.motions_by_speed.front().omega;
-  const auto in_sea_state = [&](const WaveSpectrum& sea) {
-    std::vector<Real> ordinates;
-    for (Real w : omega) ordinates.push_back(sea.density(w));
-    std::vector<std::vector<NamedResponse>> by_speed;
-    for (SeaStateMotions& m : seas) by_speed.push_back(ctx.responses->evaluate(m.in_sea_state(ordinates), s.responses));
-    return transfer_functions(by_speed, s.responses, ctx.motions_by_speed.front(), ctx.study.speeds_kn);
-  };
-  std::vector<std::vector<LongTermCase>> cases = long_term_cases_per_sea_state(*ctx.scatter, setup, in_sea_state);
-  const std::vector<NamedResponse> all = ctx.responses->evaluate(ctx.motions_by_speed.front(), s.responses);
-  std::vector<DesignRow> rows;
-  for (size_t k = 0; k < s.responses.size(); ++k)
-    rows.push_back({s.responses[k], response_unit(all, s.responses[k]), design_value(std::move(cases[k]), ctx.sea_state_hours, s.level)});
-  int solved = 0;
-  for (const SeaStateMotions& m : seas) solved += m.solves();
-  ctx.page.heading("Long-term statistics, RAOs per sea state");
-  ctx.page.paragraph(HtmlText("Design values of the study's own responses over the scatter diagram with the drag linearized in each sea state (" +
-                              format_number(solved) + " sea states solved over " + format_number(seas.size()) + " speed(s)), per cycle; ")
-                     << html_link("longterm_per_sea_state.csv", "longterm_per_sea_state.csv") << ".");
-  write_design_values(ctx, rows, "longterm_per_sea_state.csv", ctx.results["responses"]["long_term_per_sea_state"]);
+std::vector<TransferFunction> transfer_functions_in_sea_state(StudyContext& ctx, const std::vector<Real>& spectrum,
+                                                              const std::vector<std::string>& names) {
+  if (ctx.sea_state_motions.empty())
+    for (const MotionRaos& m : ctx.motions_by_speed) ctx.sea_state_motions.emplace_back(m, *ctx.model);
+  std::vector<std::vector<NamedResponse>> by_speed;
+  for (SeaStateMotions& m : ctx.sea_state_motions) by_speed.push_back(ctx.responses->evaluate(m.in_sea_state(spectrum), names));
+  return transfer_function_grid(by_speed, names, ctx.motions_by_speed.front(), ctx.study.speeds_kn);
 }
-
-}  // namespace
 
 void run_statistics_stage(StudyContext& ctx) {
   const StatisticsSettings& s = *ctx.study.statistics;

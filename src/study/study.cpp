@@ -21,7 +21,7 @@ using detail::Range;
 using detail::Section;
 
 // Stages that later versions add; a study naming them is rejected rather than half-run.
-const std::vector<std::string> future_sections = {"design", "operability"};
+const std::vector<std::string> future_sections = {"operability"};
 
 MassItem read_mass_item(Section& s) {
   MassItem it;
@@ -458,6 +458,19 @@ void read_response_options(Section& top, Study& st) {
   }
 }
 
+DesignSettings read_design(Section& s) {
+  DesignSettings d;
+  d.responses = s.string_array("responses");
+  if (d.responses.empty()) s.fail("responses", "must name the responses to tabulate (as in raos/, e.g. \"heave\")");
+  d.duration_hours = s.number_or("duration_hours", 0.0, Range::non_negative());
+  d.fractile = s.number_or("fractile", d.fractile, {0.0, 1.0, true});
+  if (!(d.fractile < 1)) s.fail("fractile", "must be below 1");
+  for (Section& sea : s.array_of_tables("sea_states")) d.sea_states.push_back(read_spectrum_request(sea));
+  if (d.sea_states.empty()) throw InputError("[design] needs at least one [[design.sea_states]] (type, hs, tp/tz/t1, gamma)", s.where());
+  s.finish();
+  return d;
+}
+
 // What needs generalised modes needs a [modes] section.
 void check_modal_requests(const Study& st) {
   if (st.statistics && !st.statistics->responses.empty() && !st.responses)
@@ -488,6 +501,10 @@ void read_vessel_sections(Section& top, Section& vessel, Study& st, const fs::pa
     st.modes = read_modes(*md, base);
   }
   check_modal_requests(st);
+  if (auto d = top.optional_table("design")) {
+    if (!st.responses) throw InputError("[design] tabulates the study's responses: it needs a [responses] section", d->where());
+    st.design = read_design(*d);
+  }
   read_hydrostatics(top, st);
 }
 
@@ -535,7 +552,7 @@ Study load_study(const fs::path& file) {
     read_vessel_sections(top, *vessel, st, base);
   } else {
     if (!st.environment) throw InputError("a study needs a [vessel] or an [environment] section", {source, 1, 1});
-    for (const char* section : {"hydrostatics", "hydrodynamics", "responses", "speeds", "viscous", "fins", "modes"}) {
+    for (const char* section : {"hydrostatics", "hydrodynamics", "responses", "speeds", "viscous", "fins", "modes", "design"}) {
       if (top.has(section)) throw InputError("[" + std::string(section) + "] needs a [vessel] to apply to", top.where(section));
       top.accept(section);
     }

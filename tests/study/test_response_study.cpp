@@ -420,3 +420,41 @@ normal = [1.0, 0.0, 0.0]
       for (size_t w = 0; w < 4; ++w) EXPECT_NEAR(nd.amplitude_grid()[0][h][w] * scale, moved.amplitude_grid()[0][h][w], 1e-9 * largest + 1e-9) << c;
   }
 }
+
+TEST(ResponseStudy, ShortTermDesignTable) {
+  test::TempDir dir;
+  const std::string design = std::string(box_study) + R"([design]
+responses = ["heave", "midship_fore_My"]
+duration_hours = 3.0
+[[design.sea_states]]
+type = "issc"
+hs = 2.0
+tz = 5.0
+)";
+  test::write_text(dir / "d.toml", design);
+  run_study(load_study(dir / "d.toml"), {dir / "out", {}});
+  const auto summary = nlohmann::json::parse(read_file(dir / "out" / "summary.json"));
+  const auto& rows = summary["results"]["design"]["short_term"];
+  ASSERT_EQ(rows.size(), 4u);  // 2 responses x 2 headings x 1 speed
+  EXPECT_TRUE(std::filesystem::is_regular_file(dir / "out" / "design_short_term.csv"));
+  // Without drag the RAOs do not depend on the sea state: the table's heave equals the moments of
+  // the written heave RAO in the same spectrum.
+  const TransferFunction heave = read_transfer_function(dir / "out" / "raos" / "heave.csv");
+  const SpectrumPtr sea = issc_spectrum(2.0, 5.0, PeriodKind::zero_crossing);
+  for (const auto& r : rows) {
+    if (r["response"] != "heave") continue;
+    const ResponseMoments m = response_moments(heave, *sea, r["heading_deg"].get<Real>(), 0);
+    EXPECT_NEAR(r["significant_amplitude"].get<Real>(), 2 * std::sqrt(m.m0), 1e-9);
+    EXPECT_EQ(r["unit"], "m");
+  }
+  // Bad [design] sections are refused up front.
+  for (const auto& [extra, message] : std::vector<std::pair<std::string, std::string>>{
+           {"[design]\nresponses = [\"heave\"]\n", "design.sea_states"},
+           {"[design]\nresponses = [\"heave\"]\nfractile = 1.5\n[[design.sea_states]]\ntype = \"issc\"\nhs = 2.0\ntz = 5.0\n", "fractile"},
+           {"[design]\n[[design.sea_states]]\ntype = \"issc\"\nhs = 2.0\ntz = 5.0\n", "responses"}}) {
+    test::write_text(dir / "bad.toml", std::string(box_study) + extra);
+    test::expect_input_error([&] { load_study(dir / "bad.toml"); }, {message});
+  }
+  test::write_text(dir / "nores.toml", std::string(box_study) + "[design]\nresponses = [\"nothing\"]\n[[design.sea_states]]\ntype = \"issc\"\nhs = 2.0\ntz = 5.0\n");
+  test::expect_input_error([&] { run_study(load_study(dir / "nores.toml"), {dir / "nores", {}}); }, {"'nothing'"});
+}

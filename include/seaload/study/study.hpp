@@ -117,6 +117,14 @@ struct ModesSettings {
   std::vector<StructuralMode> structure;  // in the order of the file's modes
 };
 
+// [design]: design-load tables of the study's own responses (their RAOs solved in each sea state).
+struct DesignSettings {
+  std::vector<std::string> responses;      // names as in raos/
+  std::vector<SpectrumRequest> sea_states; // [[design.sea_states]]
+  Real duration_hours = 0;                 // 0: [environment] sea_state_hours, else 3 h
+  Real fractile = 0.9;                     // p of the p-fractile extreme
+};
+
 struct Study {
   std::filesystem::path file;
   std::string name;
@@ -130,6 +138,7 @@ struct Study {
   std::optional<ViscousSettings> viscous;
   std::vector<Fin> fins;                     // [[fins]]
   std::optional<ModesSettings> modes;
+  std::optional<DesignSettings> design;
   HydrostaticsOptions hydrostatics;    // the water (rho, g; the depth of [hydrodynamics]) and the reference point
   bool reference_point_given = false;  // otherwise the CoG (or the origin without a mass model)
   nlohmann::json settings;             // every setting as resolved, defaults included: settings_json(*this)
