@@ -70,8 +70,8 @@ TEST(Study, WrongTypeMissingMeshNegativeDraftAndFutureSections) {
   test::expect_input_error([&] { load_study(dir / "b.toml"); }, {"b.toml:4:8:", "'mesh' in [vessel]", "hull.gdf", "does not exist"});
   test::write_text(dir / "c.toml", replace(valid_study, "draft = 2.5", "draft = -2.5"));
   test::expect_input_error([&] { load_study(dir / "c.toml"); }, {"c.toml:11:9:", "'draft'", "must be > 0, found -2.5"});
-  test::write_text(dir / "d.toml", std::string(valid_study) + "\n[design]\ntables = true\n");
-  test::expect_input_error([&] { load_study(dir / "d.toml"); }, {"d.toml:21:1:", "[design] is not supported yet"});
+  test::write_text(dir / "d.toml", std::string(valid_study) + "\n[operability]\npolar = true\n");
+  test::expect_input_error([&] { load_study(dir / "d.toml"); }, {"d.toml:21:1:", "[operability] is not supported yet"});
   test::write_text(dir / "e.toml", replace(valid_study, "seaload_study = 1", "seaload_study = 2"));
   test::expect_input_error([&] { load_study(dir / "e.toml"); }, {"e.toml:1:17:", "reads version 1"});
   test::write_text(dir / "f.toml", replace(valid_study, "[hydrostatics]", "[hydrostatics"));
