@@ -1,6 +1,7 @@
 // The [design] stage: design-load tables of the study's responses, short-term in each listed sea
 // state (RAOs solved there, the drag linearized in it) at every heading and speed.
 #include <iomanip>
+#include <map>
 
 #include "seaload/core/files.hpp"
 #include "seaload/design/short_term.hpp"
@@ -42,8 +43,10 @@ void run_design_stage(StudyContext& ctx) {
   Table table{{{"response", ""}, {"unit", ""}, {"sea state", ""}, {"heading", "deg"}, {"speed", "kn"}, {"RMS", ""}, {"significant", ""},
                {"Tz", "s"}, {"MPM", ""}, {p + "-fractile extreme", ""}},
               {}};
+  std::map<std::string, std::string> units;  // each response's, found once
+  for (const std::string& name : d.responses) units[name] = response_unit(ctx, name);
   for (const ShortTermDesignRow& r : rows) {
-    const std::string unit = response_unit(ctx, r.response);
+    const std::string& unit = units[r.response];
     const ShortTermStatistics& s = r.statistics;
     results.push_back({{"response", r.response}, {"unit", unit}, {"sea_state", r.sea_state}, {"heading_deg", r.heading_deg}, {"speed_kn", r.speed_kn},
                        {"rms", s.rms}, {"significant_amplitude", s.significant_amplitude}, {"tz_s", s.tz}, {"cycles", s.cycles},
