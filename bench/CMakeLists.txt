@@ -9,3 +9,7 @@ target_link_libraries(bench_statistics PRIVATE seaload_stats benchmark::benchmar
 add_executable(bench_bem bench_bem.cpp)
 target_compile_options(bench_bem PRIVATE ${SEALOAD_WARNINGS})
 target_link_libraries(bench_bem PRIVATE seaload_bem PkgConfig::OPENBLAS)
+add_executable(bench_forward_speed bench_forward_speed.cpp)
+target_compile_options(bench_forward_speed PRIVATE ${SEALOAD_WARNINGS})
+target_compile_definitions(bench_forward_speed PRIVATE SEALOAD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(bench_forward_speed PRIVATE seaload_study)

@@ -22,7 +22,7 @@ seaload_test(test_hydrostatics SOURCES hydrostatics/test_hydrostatics.cpp hydros
              DEPS seaload_hydrostatics)
 seaload_test(test_green SOURCES green/test_rankine.cpp green/test_wave_term.cpp green/test_finite_depth.cpp DEPS seaload_green)
 seaload_test(test_bem SOURCES bem/test_hemisphere.cpp bem/test_solver.cpp DEPS seaload_bem)
-seaload_test(test_response SOURCES response/test_motions.cpp response/test_sectional_loads.cpp response/test_forward_speed.cpp response/test_viscous.cpp response/test_flexible.cpp response/test_stress.cpp response/test_sea_state.cpp
+seaload_test(test_response SOURCES response/test_motions.cpp response/test_sectional_loads.cpp response/test_forward_speed.cpp response/test_encounter_grid.cpp response/test_viscous.cpp response/test_flexible.cpp response/test_stress.cpp response/test_sea_state.cpp
              DEPS seaload_response seaload_bem seaload_environment)
 seaload_test(test_hydrodb SOURCES hydrodb/test_hydrodb.cpp hydrodb/test_peer_files.cpp DEPS seaload_hydrodb PkgConfig::NETCDF)
 seaload_test(test_core SOURCES core/test_files.cpp core/test_numerics.cpp core/test_vocabulary.cpp DEPS seaload_core)

@@ -86,7 +86,8 @@ CutLoads::CutLoads(const HydroDatabase& db, const MotionRaos& motions, const Mot
     throw InputError("sectional loads by pressure integration need a rigid body (the database has " + std::to_string(db.dofs.size()) +
                      " dofs): with generalised modes, give the cut's modal loads");
   const detail::SolvedCases* solved = solved_.get();
-  if (!solved || solved->cases.size() != db.omega.size() || solved->cases.front().front().potentials.empty() ||
+  if (!solved || solved->cases.size() != db.omega.size() || solved->cases.front().size() != db.wave_direction.size() ||
+      solved->cases.front().front().potentials.empty() ||
       solved->cases.front().front().potentials.radiation->rows() != static_cast<long>(db.panels.area.size()))
     throw InputError("sectional loads need motions solved with this database's panel potentials");
   const PanelPotentials& pp = db.panels;

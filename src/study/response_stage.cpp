@@ -72,19 +72,34 @@ void model_results(const StudyContext& ctx, nlohmann::json& r) {
   if (ctx.study.responses->roll_damping_fraction > 0) r["added_roll_damping"] = ctx.model->damping(3, 3);
 }
 
-// The motions at every speed: zero speed from the database, other speeds solved at their
-// encounter frequencies.
+// The motions at every speed: zero speed from the database, the other speeds solved together on
+// one encounter-frequency grid.
 void solve_motions_over_speeds(StudyContext& ctx, nlohmann::json& r) {
   const HydroDatabase& db = *ctx.database;
-  std::unique_ptr<BemSolver> solver;
+  std::vector<Real> moving;  // m/s
+  for (Real speed_kn : ctx.study.speeds_kn)
+    if (speed_kn > 0) moving.push_back(speed_kn * metres_per_second_per_knot);
+  std::vector<MotionRaos> at_speed;
+  if (!moving.empty()) {
+    const BemSolver solver(*ctx.mesh, bem_options(ctx.study), study_modes(ctx.study));
+    EncounterGridReport grid;
+    at_speed = solve_motions_at_speeds(solver, db.omega, db.wave_direction, moving, *ctx.model, ctx.study.encounter_grid, &grid);
+    nlohmann::json poles = nlohmann::json::array();
+    for (Complex p : grid.poles) poles.push_back({p.real(), p.imag()});
+    r["encounter_grid"] = {{"method", enum_name(ctx.study.encounter_grid.method)},
+                           {"panel_solves", grid.panel_solves},
+                           {"waves", grid.waves},
+                           {"encounter_frequencies", grid.frequencies},
+                           {"nodes_rad_s", grid.nodes},
+                           {"refinements", grid.refinements},
+                           {"poles_rad_s", poles},
+                           {"leave_one_out_error", grid.leave_one_out_error},
+                           {"seconds", {{"panel_solves", grid.panel_seconds}, {"interpolation", grid.interpolation_seconds},
+                                        {"equations_of_motion", grid.motion_seconds}}}};
+  }
+  auto next = at_speed.begin();
   for (Real speed_kn : ctx.study.speeds_kn) {
-    MotionRaos motions;
-    if (speed_kn == 0) {
-      motions = solve_motions(db, *ctx.model);
-    } else {
-      if (!solver) solver = std::make_unique<BemSolver>(*ctx.mesh, bem_options(ctx.study), study_modes(ctx.study));
-      motions = solve_motions_at_speed(*solver, db.omega, db.wave_direction, speed_kn * metres_per_second_per_knot, *ctx.model);
-    }
+    MotionRaos motions = speed_kn == 0 ? solve_motions(db, *ctx.model) : std::move(*next++);
     r["drag_iterations"][format_number(speed_kn, 4) + " kn"] = motions.drag_iterations;
     ctx.motions_by_speed.push_back(std::move(motions));
   }

@@ -53,15 +53,19 @@ std::string utc_now() {
   return s.str();
 }
 
-// The stages a study has, in data-flow order.
-std::vector<void (*)(detail::StudyContext&)> stages_of(const Study& st) {
-  std::vector<void (*)(detail::StudyContext&)> stages;
-  if (st.vessel) stages.push_back(detail::run_vessel_stage);
-  if (st.environment) stages.push_back(detail::run_environment_stage);
-  if (st.vessel && st.hydrodynamics) stages.push_back(detail::run_hydrodynamics_stage);
-  if (st.vessel && st.hydrodynamics && st.responses) stages.push_back(detail::run_response_stage);
-  if (st.statistics) stages.push_back(detail::run_statistics_stage);
-  if (st.design) stages.push_back(detail::run_design_stage);
+// The stages a study has, in data-flow order, by name.
+struct Stage {
+  const char* name;
+  void (*run)(detail::StudyContext&);
+};
+std::vector<Stage> stages_of(const Study& st) {
+  std::vector<Stage> stages;
+  if (st.vessel) stages.push_back({"vessel", detail::run_vessel_stage});
+  if (st.environment) stages.push_back({"environment", detail::run_environment_stage});
+  if (st.vessel && st.hydrodynamics) stages.push_back({"hydrodynamics", detail::run_hydrodynamics_stage});
+  if (st.vessel && st.hydrodynamics && st.responses) stages.push_back({"responses", detail::run_response_stage});
+  if (st.statistics) stages.push_back({"statistics", detail::run_statistics_stage});
+  if (st.design) stages.push_back({"design", detail::run_design_stage});
   return stages;
 }
 
@@ -88,8 +92,10 @@ RunSummary run_study(const Study& st, const RunOptions& options) {
   ctx.input(st.file, "study");
   const auto stages = stages_of(st);
   Progress progress("study stages done", static_cast<int>(stages.size()) + 1);
-  for (const auto& stage : stages) {
-    stage(ctx);
+  for (const Stage& stage : stages) {
+    const auto t0 = std::chrono::steady_clock::now();
+    stage.run(ctx);
+    ctx.results["stage_seconds"][stage.name] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     progress.step();
   }
   write_summary(ctx, date);

@@ -183,7 +183,9 @@ nlohmann::json settings_json(const Study& st) {
   out["hydrostatics"]["reference_point_is"] = st.reference_point_given ? "given" : (st.vessel->mass ? "cog" : "origin");
   if (st.hydrodynamics) out["hydrodynamics"] = hydrodynamics_json(*st.hydrodynamics, h.water.depth, rel);
   if (st.responses) out["responses"] = responses_json(*st.responses);
-  out["speeds"]["knots"] = st.speeds_kn;
+  out["speeds"] = {{"knots", st.speeds_kn},
+                   {"encounter_grid", enum_name(st.encounter_grid.method)},
+                   {"encounter_grid_tolerance", st.encounter_grid.tolerance}};
   if (st.viscous) out["viscous"] = viscous_json(*st.viscous);
   if (st.modes) out["modes"] = modes_json(*st.modes, rel);
   for (const Fin& f : st.fins) out["fins"].push_back(fin_json(f));

@@ -444,6 +444,8 @@ void read_response_options(Section& top, Study& st) {
     if (!st.responses) throw InputError("[speeds] needs a [responses] section to apply to", sp->where());
     st.speeds_kn = sp->number_array("knots", Range::non_negative());
     if (st.speeds_kn.empty()) sp->fail("knots", "must list at least one speed (kn, 0 for zero speed)");
+    st.encounter_grid.method = sp->enum_or("encounter_grid", st.encounter_grid.method);
+    st.encounter_grid.tolerance = sp->number_or("encounter_grid_tolerance", st.encounter_grid.tolerance, {0.0, 0.1, true});
     sp->finish();
     std::sort(st.speeds_kn.begin(), st.speeds_kn.end());
     st.speeds_kn.erase(std::unique(st.speeds_kn.begin(), st.speeds_kn.end()), st.speeds_kn.end());

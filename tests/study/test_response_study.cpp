@@ -121,6 +121,8 @@ span = 0.6
   test::write_text(dir / "s.toml", study);
   const Study s = load_study(dir / "s.toml");
   EXPECT_EQ(s.speeds_kn, (std::vector<Real>{0.0, 3.0}));
+  EXPECT_EQ(s.encounter_grid.method, EncounterGridMethod::interpolated);
+  EXPECT_EQ(s.settings["speeds"]["encounter_grid"], "interpolated");
   ASSERT_TRUE(s.viscous);
   EXPECT_EQ(s.viscous->components.size(), 1u);  // the default: the whole hull, Cd 1
   run_study(s, {dir / "out", {}});
@@ -129,6 +131,9 @@ span = 0.6
   const auto summary = nlohmann::json::parse(read_file(dir / "out" / "summary.json"));
   EXPECT_GT(summary["results"]["responses"]["drag_strips"].get<int>(), 0);
   EXPECT_GT(summary["results"]["responses"]["drag_iterations"]["3 kn"].get<int>(), 1);
+  // 4 frequencies x 2 headings: fewer encounter frequencies than a grid would solve, so each one exactly.
+  const nlohmann::json& grid = summary["results"]["responses"]["encounter_grid"];
+  EXPECT_EQ(grid["panel_solves"], grid["encounter_frequencies"]);
   // The cut loads at 3 kn too, still balanced across the cut.
   const TransferFunction fore = read_transfer_function(dir / "out" / "raos" / "midship_fore_My.csv");
   const TransferFunction aft = read_transfer_function(dir / "out" / "raos" / "midship_aft_My.csv");
@@ -338,6 +343,8 @@ normal = [1.0, 0.0, 0.0]
   refused(base + "components = [\"Fx\", \"x \"]\n", {"components", "'x '"});
   refused(base + "[viscous]\nlinearization = \"sea_state\"\n", {"[viscous.sea_state]"});
   refused(base + "[viscous]\ncd = 1.0\n", {"cd", "viscous"});
+  refused(base + "[speeds]\nknots = [0.0, 5.0]\nencounter_grid = \"coarse\"\n", {"encounter_grid", "coarse", "interpolated", "exact"});
+  refused(base + "[speeds]\nknots = [0.0, 5.0]\nencounter_grid_tolerance = 0.0\n", {"encounter_grid_tolerance"});
   refused(base + "[[fins]]\nname = \"f\"\nposition = [0.0, 0.0, -0.5]\nspan = 1.0\n", {"area", "fins"});
   std::string no_hydro = base.substr(0, base.find("[hydrodynamics]")) + base.substr(base.find("[responses]"));
   refused(no_hydro, {"[hydrodynamics]"});

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "seaload/bem/solver.hpp"
+#include "seaload/core/names.hpp"
 #include "seaload/response/motions.hpp"
 
 namespace seaload {
@@ -38,10 +39,59 @@ void forward_speed_radiation(const Eigen::MatrixXd& a0, const Eigen::MatrixXd& b
 // The diffraction force at speed from the zero-speed one (pressure -i w rho phi_D) at w.
 Eigen::VectorXcd forward_speed_diffraction(const Eigen::VectorXcd& diffraction0, Real w, Real speed);
 
-// Motions at speed U (m/s, may be 0) in waves of frequencies omega0 from the solver's headings:
-// every distinct encounter frequency solved once with all the waves met at it. The model's
-// matrices are about the solver's reference point. MotionRaos::encounter_frequency holds omega_e.
+// How the panel problems of the waves met at speed are solved. `exact`: once per distinct
+// encounter frequency, with every wave met at it. `interpolated`: on a grid of encounter
+// frequencies covering the waves met; each wave's diffraction problem (its own right-hand side)
+// solved at the grid nodes around its encounter frequency and the potentials, added mass and
+// damping interpolated to it by cubic Lagrange interpolation (the operator depends smoothly on the
+// solve frequency, the right-hand side not at all). A wave met exactly at a node takes that node's
+// solution, so when the waves meet no more distinct frequencies than the grid would solve, the
+// grid is those frequencies and both methods agree.
+enum class EncounterGridMethod { interpolated, exact };
+template <>
+struct EnumNames<EncounterGridMethod> {
+  static const std::vector<std::pair<EncounterGridMethod, const char*>>& list() {
+    static const std::vector<std::pair<EncounterGridMethod, const char*>> v = {{EncounterGridMethod::interpolated, "interpolated"},
+                                                                             {EncounterGridMethod::exact, "exact"}};
+    return v;
+  }
+};
+
+struct EncounterGridOptions {
+  EncounterGridMethod method = EncounterGridMethod::interpolated;
+  // The grid starts with `initial_nodes` evenly spaced over the encounter frequencies met and is
+  // halved around every node where leaving the node out changes the added mass or damping
+  // interpolated there by more than `tolerance` of the coefficient's scale (the largest of
+  // sqrt(|X_kk| |X_jj|) over the grid), until none does or `max_nodes` are solved.
+  Real tolerance = 1e-2;
+  int initial_nodes = 17;
+  int max_nodes = 400;
+  // No node spacing below the wave frequencies' largest step over this.
+  Real finest_fraction = 32;
+};
+
+// What a run of solve_motions_at_speeds did: the panel solves and where the time went.
+struct EncounterGridReport {
+  std::vector<Real> nodes;        // rad/s, increasing: the encounter frequencies solved
+  int panel_solves = 0;           // factorisations (nodes, and any solved again for more waves)
+  int waves = 0;                  // distinct waves met (as solved: frequency, direction, wavenumber)
+  int frequencies = 0;            // distinct encounter frequencies met: the exact method's panel solves
+  int refinements = 0;            // rounds of halving
+  Real leave_one_out_error = 0;   // the largest change at a node left out, of the coefficients' scale
+  std::vector<Complex> poles;     // rad/s: the resonances divided out of the interpolation
+  double panel_seconds = 0, interpolation_seconds = 0, motion_seconds = 0;
+};
+
+// Motions at the speeds U (m/s, may be 0) in waves of frequencies omega0 from the solver's
+// headings, one panel-solve grid shared by all speeds. The model's matrices are about the
+// solver's reference point. MotionRaos::encounter_frequency holds omega_e.
+std::vector<MotionRaos> solve_motions_at_speeds(const BemSolver& solver, const std::vector<Real>& omega0,
+                                                const std::vector<Real>& headings_rad, const std::vector<Real>& speeds,
+                                                const MotionModel& model, const EncounterGridOptions& grid = {},
+                                                EncounterGridReport* report = nullptr);
+
+// One speed (the grid's defaults).
 MotionRaos solve_motions_at_speed(const BemSolver& solver, const std::vector<Real>& omega0, const std::vector<Real>& headings_rad,
-                                  Real speed, const MotionModel& model);
+                                  Real speed, const MotionModel& model, const EncounterGridOptions& grid = {});
 
 }  // namespace seaload

@@ -17,6 +17,7 @@
 #include "seaload/hydrostatics/mass.hpp"
 #include "seaload/mesh/generators.hpp"
 #include "seaload/response/flexible.hpp"
+#include "seaload/response/forward_speed.hpp"
 #include "seaload/response/named_responses.hpp"
 #include "seaload/response/sectional_loads.hpp"
 
@@ -135,6 +136,7 @@ struct Study {
   std::optional<HydrodynamicsSettings> hydrodynamics;
   std::optional<ResponsesSettings> responses;
   std::vector<Real> speeds_kn = {0.0};       // [speeds] knots, increasing
+  EncounterGridOptions encounter_grid;       // [speeds] encounter_grid, encounter_grid_tolerance
   std::optional<ViscousSettings> viscous;
   std::vector<Fin> fins;                     // [[fins]]
   std::optional<ModesSettings> modes;

@@ -1,0 +1,121 @@
+// The encounter-frequency grid: its interpolation rule against functions it must reproduce
+// exactly, the poles of a known rational function, and the motions and sectional loads of a SWATH
+// at speed on the grid against the exact per-encounter-frequency solve.
+#include <gtest/gtest.h>
+
+#include "response/encounter_grid.hpp"
+#include "response/response_fixtures.hpp"
+
+#include <cmath>
+
+#include "seaload/hydrostatics/hydrostatics.hpp"
+#include "seaload/hydrostatics/mass.hpp"
+#include "seaload/mesh/generators.hpp"
+#include "seaload/response/forward_speed.hpp"
+#include "seaload/response/sectional_loads.hpp"
+
+using namespace seaload;
+
+namespace {
+
+Complex interpolate(const detail::Stencil& s, const std::vector<Real>& x, Complex (*f)(Real)) {
+  Complex v = 0;
+  for (const auto& [i, weight] : s) v += weight * f(x[i]);
+  return v;
+}
+
+const Complex pole(1.3, 0.02);
+Complex cubic(Real x) { return Complex(1 - 2 * x + 0.5 * x * x * x, x * x); }
+Complex resonant(Real x) { return cubic(x) / (x - pole); }
+
+}  // namespace
+
+TEST(EncounterGrid, InterpolationIsExactAtNodesForCubicsAndForCubicsOverTheResonancesPoles) {
+  const std::vector<Real> x{0.2, 0.5, 0.7, 1.0, 1.1, 1.6, 2.0};
+  const detail::Stencil at_node = detail::interpolation_stencil(x, 1.1);
+  ASSERT_EQ(at_node.size(), 1u);
+  EXPECT_EQ(at_node[0].first, 4u);
+  for (Real w : {0.2, 0.33, 0.95, 1.37, 1.99}) {
+    EXPECT_LT(std::abs(interpolate(detail::interpolation_stencil(x, w), x, cubic) - cubic(w)), 1e-12) << w;
+    EXPECT_LT(std::abs(interpolate(detail::interpolation_stencil(x, w, {pole}), x, resonant) - resonant(w)), 1e-10) << w;
+    // Without the pole the peak at 1.3 is cut off.
+    if (std::abs(w - 1.37) < 1e-9) {
+      EXPECT_GT(std::abs(interpolate(detail::interpolation_stencil(x, w), x, resonant) - resonant(w)), 0.1 * std::abs(resonant(w)));
+    }
+  }
+  for (size_t i = 0; i < x.size(); ++i)
+    EXPECT_LT(std::abs(interpolate(detail::leave_one_out_stencil(x, i, {pole}), x, resonant) - resonant(x[i])), 1e-10) << i;
+}
+
+TEST(EncounterGrid, FindsTheResonancesPolesOfSampledFunctions) {
+  // Two functions sharing the poles 0.9 + 0.01 i and 1.7 + 0.03 i over a smooth background.
+  const Complex p1(0.9, 0.01), p2(1.7, 0.03);
+  std::vector<Real> z;
+  for (int i = 0; i <= 40; ++i) z.push_back(0.2 + 0.045 * i);
+  Eigen::MatrixXcd f(static_cast<long>(z.size()), 2);
+  for (size_t i = 0; i < z.size(); ++i) {
+    f(i, 0) = 0.02 / (z[i] - p1) + std::exp(-z[i]);
+    f(i, 1) = Complex(0, 0.05) / (z[i] - p2) + 0.01 / (z[i] - p1) + z[i] * z[i];
+  }
+  const std::vector<Complex> poles = detail::rational_poles(z, f, 1e-8);
+  for (Complex p : {p1, p2}) {
+    Real nearest = 1e300;
+    for (Complex q : poles) nearest = std::min(nearest, std::abs(q - p));
+    EXPECT_LT(nearest, 1e-6) << p;
+  }
+}
+
+TEST(EncounterGrid, MotionsAndLoadsAtSpeedMatchTheExactSolveWithFewerPanelSolves) {
+  // The SWATH-B generator hull (400 panels) at 11.6 kn in 24 wave frequencies and 7 headings from
+  // following to head seas: the waves meet ~150 distinct encounter frequencies from ~0.1 to
+  // ~2 rad/s, through the hull's trapped-wave resonances between the struts (1.2-1.8 rad/s).
+  SwathParameters p;
+  MeshDensity d;
+  d.target_panels = 400;
+  const Mesh swath = generate_swath(p, d).mesh;
+  std::vector<Real> omega, headings;
+  for (int i = 0; i < 24; ++i) omega.push_back(0.3 + 0.04 * i);
+  for (int i = 0; i <= 6; ++i) headings.push_back(i * pi / 6);
+  BemOptions o;
+  o.headings_rad = headings;
+  const BemSolver solver(swath, o);
+  const Hydrostatics h = compute_hydrostatics(swath);
+  const Real total = h.water.density * h.volume;
+  std::vector<MassItem> items;
+  for (Real y : {-p.hull_spacing / 2, p.hull_spacing / 2}) {
+    items.push_back({"hull", 0.35 * total, {h.centre_of_buoyancy.x(), y, -6.0}, inertia_from_radii_of_gyration(0.35 * total, {1.5, 18, 18})});
+    items.push_back({"deck", 0.15 * total, {h.centre_of_buoyancy.x(), y / 2, 6.0}, inertia_from_radii_of_gyration(0.15 * total, {3, 15, 15})});
+  }
+  const MassProperties mass = combine_mass_items(items);
+  const HydroDatabase db = solve_database(solver, omega);  // the panels and frequencies the loads integrate over
+  const MotionModel model = test::rigid(rigid_body_mass_matrix(mass, o.reference_point), panel_restoring_matrix(db, mass));
+  const Real U = 11.6 * 1852.0 / 3600.0;
+  EncounterGridOptions exact_grid, interpolated;
+  exact_grid.method = EncounterGridMethod::exact;
+  EncounterGridReport exact_report, grid_report;
+  // At rest and at 11.6 kn on one grid: the waves at rest are met at their own frequencies.
+  const std::vector<MotionRaos> exact = solve_motions_at_speeds(solver, omega, headings, {0.0, U}, model, exact_grid, &exact_report);
+  const std::vector<MotionRaos> grid = solve_motions_at_speeds(solver, omega, headings, {0.0, U}, model, interpolated, &grid_report);
+  EXPECT_EQ(exact_report.panel_solves, exact_report.frequencies);
+  EXPECT_LT(grid_report.panel_solves, 0.75 * exact_report.panel_solves);
+  EXPECT_FALSE(grid_report.poles.empty());
+  // Each dof's (and each load component's) worst difference within 1 % of its peak amplitude.
+  auto check = [&](const std::vector<Eigen::MatrixXcd>& a, const std::vector<Eigen::MatrixXcd>& b, const char* what) {
+    for (long k = 0; k < a[0].cols(); ++k) {
+      Real peak = 0, worst = 0;
+      for (size_t f = 0; f < a.size(); ++f) {
+        peak = std::max(peak, a[f].col(k).cwiseAbs().maxCoeff());
+        worst = std::max(worst, (a[f].col(k) - b[f].col(k)).cwiseAbs().maxCoeff());
+      }
+      EXPECT_LT(worst, 0.01 * peak) << what << " " << k;
+    }
+  };
+  const MotionRaos at_rest = solve_motions(db, model);
+  for (size_t f = 0; f < omega.size(); ++f) EXPECT_LT((exact[0].motion[f] - at_rest.motion[f]).norm(), 1e-10 * at_rest.motion[f].norm());
+  check(at_rest.motion, grid[0].motion, "motion at rest");
+  check(exact[1].motion, grid[1].motion, "motion");
+  const Cut centreplane{"centreplane", {Vec3(0, 0, 0), Vec3(0, 1, 0)}, {}};
+  check(sectional_loads(db, exact[1], model, items, centreplane), sectional_loads(db, grid[1], model, items, centreplane), "centreplane load");
+  std::printf("exact %d solves, grid %d solves (%zu nodes, %d refinements, leave-one-out %.3g, %zu poles)\n", exact_report.panel_solves,
+              grid_report.panel_solves, grid_report.nodes.size(), grid_report.refinements, grid_report.leave_one_out_error, grid_report.poles.size());
+}
