@@ -85,7 +85,7 @@ seaload_module(environment
   DEPS seaload_core PkgConfig::NLOPT PkgConfig::TOMLPP)
 seaload_module(stats
   SOURCES src/stats/transfer_function.cpp src/stats/short_term.cpp src/stats/long_term.cpp
-  DEPS seaload_environment)
+  DEPS seaload_environment OpenMP::OpenMP_CXX)
 seaload_module(design
   SOURCES src/design/short_term.cpp
   DEPS seaload_stats)

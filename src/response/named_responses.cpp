@@ -152,6 +152,7 @@ ResponseSet::ResponseSet(const HydroDatabase& db, const MotionModel& model, cons
 const CutLoads* ResponseSet::cut_loads(const MotionRaos& motions, size_t k) {
   if (motions.dofs.size() > 6) return nullptr;
   const auto key = std::make_pair(static_cast<const void*>(motions.solved.get()), k);
+  const std::lock_guard<std::mutex> guard(prepared_lock_);
   auto it = prepared_.find(key);
   if (it == prepared_.end()) it = prepared_.emplace(key, CutLoads(db_, motions, model_, mass_items_, requests_.cuts[k].cut)).first;
   return &it->second;

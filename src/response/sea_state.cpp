@@ -16,13 +16,19 @@ const MotionRaos& SeaStateMotions::in_sea_state(const std::vector<Real>& spectru
   if (spectrum.size() != motions_.omega.size())
     throw InputError("a sea state's spectrum needs one value per wave frequency of the motions (" + std::to_string(motions_.omega.size()) +
                      "), found " + std::to_string(spectrum.size()));
-  auto it = cache_.find(spectrum);
-  if (it != cache_.end()) return it->second;
+  {
+    const std::lock_guard<std::mutex> guard(*cache_lock_);
+    const auto it = cache_.find(spectrum);
+    if (it != cache_.end()) return it->second;
+  }
   MotionRaos out = motions_;  // the grid: frequencies, directions, speed, encounter frequencies
-  model_.linearization.spectrum = spectrum;
-  detail::solve_motion_cases(motions_.solved, model_, out);
-  ++solves_;
-  return cache_.emplace(spectrum, std::move(out)).first->second;
+  MotionModel model = model_;
+  model.linearization.spectrum = spectrum;
+  detail::solve_motion_cases(motions_.solved, model, out);
+  const std::lock_guard<std::mutex> guard(*cache_lock_);
+  const auto [it, inserted] = cache_.emplace(spectrum, std::move(out));
+  solves_ += inserted;
+  return it->second;
 }
 
 }  // namespace seaload

@@ -1,5 +1,7 @@
 #include "seaload/stats/long_term.hpp"
 
+#include <mutex>
+#include <exception>
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -130,26 +132,43 @@ std::vector<WeightedValue> equally_likely(const std::vector<Real>& values) {
 std::vector<std::vector<LongTermCase>> long_term_cases_per_sea_state(
     const ScatterDiagram& sd, const LongTermSetup& setup,
     const std::function<std::vector<TransferFunction>(const WaveSpectrum& sea_state)>& in_sea_state) {
-  std::vector<std::vector<LongTermCase>> out;
+  std::vector<std::pair<int, int>> cells;
   for (int i = 0; i < sd.counts.rows(); ++i)
-    for (int j = 0; j < sd.counts.cols(); ++j) {
-      if (sd.counts(i, j) <= 0) continue;
+    for (int j = 0; j < sd.counts.cols(); ++j)
+      if (sd.counts(i, j) > 0) cells.push_back({i, j});
+  // Each cell alone, then weighted by its probability: [cell][response] (the cells in parallel).
+  std::vector<std::vector<std::vector<LongTermCase>>> per_cell(cells.size());
+  std::exception_ptr failure;
+  std::mutex failure_lock;
+#pragma omp parallel for schedule(dynamic, 1)
+  for (long c = 0; c < static_cast<long>(cells.size()); ++c) {
+    try {
+      const auto [i, j] = cells[c];
       const std::vector<TransferFunction> tfs = in_sea_state(*sea_state_spectrum(setup, sd.hs[i], sd.period[j], sd.period_kind));
-      out.resize(tfs.size());
-      // This cell alone, then weighted by its probability.
       ScatterDiagram cell = sd;
       cell.hs = {sd.hs[i]};
       cell.period = {sd.period[j]};
       cell.counts = Eigen::MatrixXd::Ones(1, 1);
+      per_cell[c].resize(tfs.size());
       for (size_t k = 0; k < tfs.size(); ++k) {
         LongTermSetup one = setup;
         if (one.headings.empty()) one.headings = uniform_headings(tfs[k]);
-        for (LongTermCase c : long_term_cases(tfs[k], cell, one)) {
-          c.probability *= sd.probability(i, j);
-          out[k].push_back(c);
+        for (LongTermCase lc : long_term_cases(tfs[k], cell, one)) {
+          lc.probability *= sd.probability(i, j);
+          per_cell[c][k].push_back(lc);
         }
       }
+    } catch (...) {
+      const std::lock_guard<std::mutex> guard(failure_lock);
+      if (!failure) failure = std::current_exception();
     }
+  }
+  if (failure) std::rethrow_exception(failure);
+  std::vector<std::vector<LongTermCase>> out;
+  for (auto& by_response : per_cell) {
+    out.resize(std::max(out.size(), by_response.size()));
+    for (size_t k = 0; k < by_response.size(); ++k) out[k].insert(out[k].end(), by_response[k].begin(), by_response[k].end());
+  }
   return out;
 }
 

@@ -20,6 +20,7 @@ std::vector<ShortTermDesignRow> short_term_rows(StudyContext& ctx) {
   o.fractile = d.fractile;
   o.gravity = ctx.database->water.gravity;
   std::vector<ShortTermDesignRow> rows;
+  prepare_sea_state_motions(ctx);
   for (const SpectrumRequest& r : d.sea_states) {
     const SpectrumPtr sea = make_spectrum(r);
     std::vector<Real> ordinates;

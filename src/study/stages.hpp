@@ -63,9 +63,13 @@ void run_response_stage(StudyContext& ctx);
 void run_statistics_stage(StudyContext& ctx);
 void run_design_stage(StudyContext& ctx);
 
+// The per-sea-state motions of every speed (ctx.sea_state_motions), made once.
+void prepare_sea_state_motions(StudyContext& ctx);
+
 // The named responses' transfer functions over the study's speeds in the sea state whose spectrum
 // is given at the wave frequencies, the drag linearized there (headings increasing, as transfer
-// functions take them). InputError naming a response the study does not have.
+// functions take them). InputError naming a response the study does not have. After
+// prepare_sea_state_motions; safe to call from several threads at once.
 std::vector<TransferFunction> transfer_functions_in_sea_state(StudyContext& ctx, const std::vector<Real>& spectrum,
                                                               const std::vector<std::string>& names);
 // The response's own unit: its RAO's "per metre of wave amplitude" dropped ("" when unknown).

@@ -94,6 +94,7 @@ void per_sea_state_part(StudyContext& ctx) {
     for (Real w : omega) ordinates.push_back(sea.density(w));
     return transfer_functions_in_sea_state(ctx, ordinates, s.responses);
   };
+  prepare_sea_state_motions(ctx);
   std::vector<std::vector<LongTermCase>> cases = long_term_cases_per_sea_state(*ctx.scatter, setup, in_sea_state);
   std::vector<DesignRow> rows;
   for (size_t k = 0; k < s.responses.size(); ++k)
@@ -151,10 +152,13 @@ std::string response_unit(StudyContext& ctx, const std::string& name) {
   return u.size() > 2 && u.compare(u.size() - 2, 2, "/m") == 0 ? u.substr(0, u.size() - 2) : u;
 }
 
-std::vector<TransferFunction> transfer_functions_in_sea_state(StudyContext& ctx, const std::vector<Real>& spectrum,
-                                                              const std::vector<std::string>& names) {
+void prepare_sea_state_motions(StudyContext& ctx) {
   if (ctx.sea_state_motions.empty())
     for (const MotionRaos& m : ctx.motions_by_speed) ctx.sea_state_motions.emplace_back(m, *ctx.model);
+}
+
+std::vector<TransferFunction> transfer_functions_in_sea_state(StudyContext& ctx, const std::vector<Real>& spectrum,
+                                                              const std::vector<std::string>& names) {
   std::vector<std::vector<NamedResponse>> by_speed;
   for (SeaStateMotions& m : ctx.sea_state_motions) by_speed.push_back(ctx.responses->evaluate(m.in_sea_state(spectrum), names));
   return transfer_function_grid(by_speed, names, ctx.motions_by_speed.front(), ctx.study.speeds_kn);

@@ -4,6 +4,7 @@
 // (NAME_Fx ... NAME_Mz) and the stress components at stress points (NAME_sxx ... NAME_tzx).
 #pragma once
 #include <map>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <utility>
@@ -76,6 +77,7 @@ class ResponseSet {
   ResponseSet(const HydroDatabase& db, const MotionModel& model, const std::vector<MassItem>& mass_items, ResponseRequests requests);
   // All the responses, or those of the motions and of the points, cuts and stresses some of
   // `wanted` belong to (NAME_...). InputError when a generalised mode lacks its modal values.
+  // Safe to call from several threads at once.
   std::vector<NamedResponse> evaluate(const MotionRaos& motions, const std::vector<std::string>& wanted = {});
   const ResponseRequests& requests() const { return requests_; }
 
@@ -85,7 +87,8 @@ class ResponseSet {
   const MotionModel& model_;
   const std::vector<MassItem>& mass_items_;
   ResponseRequests requests_;
-  std::map<std::pair<const void*, size_t>, CutLoads> prepared_;
+  std::map<std::pair<const void*, size_t>, CutLoads> prepared_;  // its entries stay in place as it grows
+  std::mutex prepared_lock_;
 };
 
 // RMS von Mises stress of a stress point per wave direction, in the sea state whose spectrum

@@ -5,6 +5,8 @@
 // solve), once per distinct sea state, and kept.
 #pragma once
 #include <map>
+#include <memory>
+#include <mutex>
 #include <vector>
 
 #include "seaload/response/motions.hpp"
@@ -18,15 +20,16 @@ class SeaStateMotions {
   SeaStateMotions(MotionRaos motions, MotionModel model);
   // The motions in the sea state of spectrum S(omega0) given at the motions' wave frequencies
   // (m^2 s/rad), each heading long-crested. Without drag strips they do not depend on it: the
-  // motions given.
+  // motions given. Safe to call from several threads at once.
   const MotionRaos& in_sea_state(const std::vector<Real>& spectrum);
   int solves() const { return solves_; }  // sea states solved so far (the rest came from the cache)
 
  private:
   MotionRaos motions_;
   MotionModel model_;
-  std::map<std::vector<Real>, MotionRaos> cache_;
+  std::map<std::vector<Real>, MotionRaos> cache_;  // its entries stay in place as it grows
   int solves_ = 0;
+  std::unique_ptr<std::mutex> cache_lock_ = std::make_unique<std::mutex>();
 };
 
 }  // namespace seaload

@@ -72,7 +72,8 @@ std::vector<std::vector<LongTermCase>> long_term_cases(const std::vector<Transfe
 // RAOs that depend on the sea state (the drag linearized in each): every populated cell of the
 // scatter diagram gets the transfer functions `in_sea_state` gives for its spectrum (as
 // sea_state_spectrum makes it), one per response; the cases of each response, weighted by the
-// cell's probability, as long_term_cases would give them for RAOs fixed at the cell's.
+// cell's probability, as long_term_cases would give them for RAOs fixed at the cell's. The cells
+// are evaluated in parallel: `in_sea_state` is called from several threads at once.
 std::vector<std::vector<LongTermCase>> long_term_cases_per_sea_state(
     const ScatterDiagram& scatter, const LongTermSetup& setup,
     const std::function<std::vector<TransferFunction>(const WaveSpectrum& sea_state)>& in_sea_state);
