@@ -211,6 +211,15 @@ void write_responses(StudyContext& ctx, nlohmann::json& r) {
                               " m, sectional loads in body axes on the part the cut's normal points to. Wavelength λ against the vessel's "
                               "length L = " + format_number(length, 4) + " m. Each table is in the statistics' RAO layout; all of them, complex, in ")
                      << html_link("raos/raos.nc", "raos/raos.nc") << ".");
+  if (r.contains("encounter_grid")) {
+    const nlohmann::json& g = r["encounter_grid"];
+    ctx.page.paragraph(HtmlText("At speed: " + format_number(g["panel_solves"].get<int>()) + " panel solves for " +
+                                format_number(g["waves"].get<int>()) + " waves met at " + format_number(g["encounter_frequencies"].get<int>()) +
+                                " distinct encounter frequencies (" + g["method"].get<std::string>() +
+                                (g["method"] == "interpolated" ? " on the encounter-frequency grid, " + format_number(g["poles_rad_s"].size()) +
+                                                                     " resonance poles divided out" : "") +
+                                "; nodes, poles and times in summary.json)."));
+  }
   std::filesystem::create_directories(ctx.report.file("raos"));
   const std::vector<ResponseOverSpeeds> responses = responses_over_speeds(ctx);
   Table table{{{"response", ""}, {"unit", ""}, {"peak amplitude at λ/L (heading, speed)", ""}, {"table", ""}, {"plots", ""}}, {}};

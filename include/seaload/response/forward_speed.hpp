@@ -41,11 +41,13 @@ Eigen::VectorXcd forward_speed_diffraction(const Eigen::VectorXcd& diffraction0,
 
 // How the panel problems of the waves met at speed are solved. `exact`: once per distinct
 // encounter frequency, with every wave met at it. `interpolated`: on a grid of encounter
-// frequencies covering the waves met; each wave's diffraction problem (its own right-hand side)
-// solved at the grid nodes around its encounter frequency and the potentials, added mass and
-// damping interpolated to it by cubic Lagrange interpolation (the operator depends smoothly on the
-// solve frequency, the right-hand side not at all). A wave met exactly at a node takes that node's
-// solution, so when the waves meet no more distinct frequencies than the grid would solve, the
+// frequencies met; each wave's diffraction problem (its own right-hand side) solved at the four
+// nodes around its encounter frequency and the potentials, added mass and damping interpolated to
+// it by Lagrange's cubic with the resonances' poles divided out (the operator depends smoothly on
+// the solve frequency except near the resonances, the right-hand side not at all; the poles from
+// an AAA rational fit of the radiation coefficients over all nodes). Every node is a frequency
+// met and a wave met at a node takes that node's solution, so the grid never solves more than the
+// exact method, and when the waves meet no more distinct frequencies than the initial grid, the
 // grid is those frequencies and both methods agree.
 enum class EncounterGridMethod { interpolated, exact };
 template <>
@@ -59,14 +61,16 @@ struct EnumNames<EncounterGridMethod> {
 
 struct EncounterGridOptions {
   EncounterGridMethod method = EncounterGridMethod::interpolated;
-  // The grid starts with `initial_nodes` evenly spaced over the encounter frequencies met and is
-  // halved around every node where leaving the node out changes the added mass or damping
-  // interpolated there by more than `tolerance` of the coefficient's scale (the largest of
-  // sqrt(|X_kk| |X_jj|) over the grid), until none does or `max_nodes` are solved.
+  // The grid starts with the frequencies met nearest `initial_nodes` evenly spaced points over
+  // their range; around every node where leaving it out changes the radiation force
+  // w^2 dA - i w dB by more than `tolerance` of the equations of motion's scale there
+  // (sqrt(S_kk S_jj), S_kk = w^2 (M_kk + |A_kk|) + w |B_kk| + |C_kk|), the frequency met nearest
+  // each neighbouring interval's midpoint is added, until none is or `max_nodes` are solved.
   Real tolerance = 1e-2;
   int initial_nodes = 17;
   int max_nodes = 400;
-  // No node spacing below the wave frequencies' largest step over this.
+  // No two nodes closer than the wave frequencies' largest step over this (narrower features are
+  // the poles' to carry).
   Real finest_fraction = 32;
 };
 
@@ -77,7 +81,10 @@ struct EncounterGridReport {
   int waves = 0;                  // distinct waves met (as solved: frequency, direction, wavenumber)
   int frequencies = 0;            // distinct encounter frequencies met: the exact method's panel solves
   int refinements = 0;            // rounds of halving
-  Real leave_one_out_error = 0;   // the largest change at a node left out, of the coefficients' scale
+  // The largest change at a node left out, of the equations of motion's scale: the refinement's
+  // indicator. It stays large next to a resonance narrower than the finest spacing, where the
+  // interpolation leans on the poles; the error against the exact solve is measured in bench/.
+  Real leave_one_out_error = 0;
   std::vector<Complex> poles;     // rad/s: the resonances divided out of the interpolation
   double panel_seconds = 0, interpolation_seconds = 0, motion_seconds = 0;
 };
