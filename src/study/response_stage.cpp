@@ -217,7 +217,7 @@ void write_responses(StudyContext& ctx, nlohmann::json& r) {
                                 format_number(g["waves"].get<int>()) + " waves met at " + format_number(g["encounter_frequencies"].get<int>()) +
                                 " distinct encounter frequencies (" + g["method"].get<std::string>() +
                                 (g["method"] == "interpolated" ? " on the encounter-frequency grid, " + format_number(g["poles_rad_s"].size()) +
-                                                                     " resonance poles divided out" : "") +
+                                                                     " poles of its rational fit divided out" : "") +
                                 "; nodes, poles and times in summary.json)."));
   }
   std::filesystem::create_directories(ctx.report.file("raos"));
