@@ -4,10 +4,24 @@
 #include <vector>
 
 #include "seaload/bem/solver.hpp"
+#include "seaload/hydrostatics/hydrostatics.hpp"
+#include "seaload/hydrostatics/mass.hpp"
 #include "seaload/mesh/generators.hpp"
 #include "seaload/response/motions.hpp"
 
 namespace seaload::test {
+
+// A SWATH's displacement mass split over each side's lower hull (35 %) and half of the cross-deck
+// (15 %), above the centre of buoyancy.
+inline std::vector<MassItem> swath_mass_items(const SwathParameters& p, const Hydrostatics& h) {
+  const Real total = h.water.density * h.volume, xb = h.centre_of_buoyancy.x();
+  std::vector<MassItem> items;
+  for (Real y : {-p.hull_spacing / 2, p.hull_spacing / 2}) {
+    items.push_back({"hull", 0.35 * total, {xb, y, -6.0}, inertia_from_radii_of_gyration(0.35 * total, {1.5, 18, 18})});
+    items.push_back({"deck", 0.15 * total, {xb, y / 2, 6.0}, inertia_from_radii_of_gyration(0.15 * total, {3, 15, 15})});
+  }
+  return items;
+}
 
 // Mass and restoring only: no added damping, drag or fins.
 inline MotionModel rigid(const Eigen::MatrixXd& mass, const Eigen::MatrixXd& stiffness) {

@@ -79,13 +79,7 @@ TEST(EncounterGrid, MotionsAndLoadsAtSpeedMatchTheExactSolveWithFewerPanelSolves
   BemOptions o;
   o.headings_rad = headings;
   const BemSolver solver(swath, o);
-  const Hydrostatics h = compute_hydrostatics(swath);
-  const Real total = h.water.density * h.volume;
-  std::vector<MassItem> items;
-  for (Real y : {-p.hull_spacing / 2, p.hull_spacing / 2}) {
-    items.push_back({"hull", 0.35 * total, {h.centre_of_buoyancy.x(), y, -6.0}, inertia_from_radii_of_gyration(0.35 * total, {1.5, 18, 18})});
-    items.push_back({"deck", 0.15 * total, {h.centre_of_buoyancy.x(), y / 2, 6.0}, inertia_from_radii_of_gyration(0.15 * total, {3, 15, 15})});
-  }
+  const std::vector<MassItem> items = test::swath_mass_items(p, compute_hydrostatics(swath));
   const MassProperties mass = combine_mass_items(items);
   const HydroDatabase db = solve_database(solver, omega);  // the panels and frequencies the loads integrate over
   const MotionModel model = test::rigid(rigid_body_mass_matrix(mass, o.reference_point), panel_restoring_matrix(db, mass));

@@ -155,13 +155,7 @@ TEST(SectionalLoads, TwinHullCentreplaneLoadsInHeadSeasFollowTheMirrorSymmetry) 
   d.target_panels = 800;
   const Mesh swath = generate_swath(p, d).mesh;
   const HydroDatabase db = solve_database(swath, {0.5, 0.8, 1.1}, {180, 90});
-  const Hydrostatics h = compute_hydrostatics(swath);
-  const Real total = h.water.density * h.volume, xb = h.centre_of_buoyancy.x();
-  std::vector<MassItem> items;
-  for (Real y : {-p.hull_spacing / 2, p.hull_spacing / 2}) {
-    items.push_back({"hull", 0.35 * total, {xb, y, -6.0}, inertia_from_radii_of_gyration(0.35 * total, {1.5, 18, 18})});
-    items.push_back({"deck", 0.15 * total, {xb, y / 2, 6.0}, inertia_from_radii_of_gyration(0.15 * total, {3, 15, 15})});
-  }
+  const std::vector<MassItem> items = test::swath_mass_items(p, compute_hydrostatics(swath));
   // The equations of motion with the restoring the loads assume (the solver's flattened quads are
   // not quite the hydrostatics' triangles: the two restoring matrices differ by ~1e-4 of C55 here).
   const MassProperties mass = combine_mass_items(items);
