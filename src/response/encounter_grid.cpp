@@ -204,11 +204,14 @@ struct Grid {
     for (size_t id : ids) w.push_back(nodes[id].w);
     return w;
   }
-  detail::Stencil stencil(Real w) const {
+  // Every wave's stencil (node ids) from the current nodes and poles.
+  void assign_stencils() {
     const std::vector<size_t> ids = ids_by_frequency();
-    detail::Stencil s = detail::interpolation_stencil(frequencies(ids), w, poles);
-    for (auto& [i, weight] : s) i = ids[i];
-    return s;
+    const std::vector<Real> w = frequencies(ids);
+    for (GridWave& g : waves) {
+      g.stencil = detail::interpolation_stencil(w, g.w, poles);
+      for (auto& [i, weight] : g.stencil) i = ids[i];
+    }
   }
   void add_node(Real w) { nodes.push_back({w, false, {}, {}}); }
   // The poles of the radiation integrals over the solved nodes.
@@ -282,8 +285,8 @@ std::vector<Real> leave_one_out_errors(const Grid& grid, const std::vector<size_
   return error;
 }
 
-// Halves the intervals next to every node whose leave-one-out error exceeds the tolerance;
-// false when none does (or the node budget would be exceeded, with a warning).
+// Adds a node inside each interval next to a node whose leave-one-out error exceeds the
+// tolerance; false when none can be added (or the node budget would be exceeded, with a warning).
 bool refine(Grid& grid, const EncounterGridOptions& options, Real finest, const MotionModel& model, Real rho, EncounterGridReport& report) {
   const std::vector<size_t> ids = grid.ids_by_frequency();
   const std::vector<Real> error = leave_one_out_errors(grid, ids, model, rho);
@@ -400,11 +403,11 @@ std::vector<MotionRaos> solve_motions_at_speeds(const BemSolver& solver, const s
   const bool adaptive = initial_nodes(grid, options, finest, report);
   const Real rational_tolerance = 0.1 * options.tolerance;
   do {
-    for (GridWave& g : grid.waves) g.stencil = grid.stencil(g.w);
+    grid.assign_stencils();
     solve_pending(solver, grid, report);
     if (adaptive) grid.find_poles(rational_tolerance);
   } while (adaptive && refine(grid, options, finest, model, o.water.density, report));
-  for (GridWave& g : grid.waves) g.stencil = grid.stencil(g.w);  // the same nodes, the final poles' weights
+  grid.assign_stencils();  // the same nodes, the final poles' weights
   report.poles = grid.poles;
   for (size_t id : grid.ids_by_frequency()) report.nodes.push_back(grid.nodes[id].w);
 

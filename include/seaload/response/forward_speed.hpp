@@ -80,7 +80,7 @@ struct EncounterGridReport {
   int panel_solves = 0;           // factorisations (nodes, and any solved again for more waves)
   int waves = 0;                  // distinct waves met (as solved: frequency, direction, wavenumber)
   int frequencies = 0;            // distinct encounter frequencies met: the exact method's panel solves
-  int refinements = 0;            // rounds of halving
+  int refinements = 0;            // rounds of refinement
   // The largest change at a node left out, of the equations of motion's scale: the refinement's
   // indicator. It stays large next to a resonance narrower than the finest spacing, where the
   // interpolation leans on the poles; the error against the exact solve is measured in bench/.
