@@ -25,6 +25,9 @@ pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++ plplot)
 pkg_check_modules(CRYPTO REQUIRED IMPORTED_TARGET libcrypto)
 pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt_cxx)
 pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET netcdf)
+# OpenBLAS's OpenMP build: its threads are our OpenMP threads (the pthread build's idle workers
+# spin beside the OpenMP loops of the influence-matrix assembly, about 20 % slower on 2 cores).
+set(ENV{PKG_CONFIG_PATH} "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/openblas-openmp/pkgconfig:$ENV{PKG_CONFIG_PATH}")
 pkg_check_modules(OPENBLAS REQUIRED IMPORTED_TARGET openblas)
 
 # Warnings apply to our code only.

@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev libnlopt-cxx-dev libtomlplusplus-dev libcli11-dev
   libfmt-dev libspdlog-dev nlohmann-json3-dev libssl-dev
   libplplot-dev plplot-driver-cairo fonts-dejavu-core
-  libnetcdf-dev libnetcdf-c++4-dev libopenblas-dev
+  libnetcdf-dev libnetcdf-c++4-dev libopenblas-openmp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-xarray python3-netcdf4
 )

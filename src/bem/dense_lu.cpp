@@ -9,6 +9,9 @@ extern "C" {
 void zgetrf_(const int* m, const int* n, std::complex<double>* a, const int* lda, int* ipiv, int* info);
 void zgetrs_(const char* trans, const int* n, const int* nrhs, const std::complex<double>* a, const int* lda, const int* ipiv,
              std::complex<double>* b, const int* ldb, int* info);
+void zgemm_(const char* transa, const char* transb, const int* m, const int* n, const int* k, const std::complex<double>* alpha,
+            const std::complex<double>* a, const int* lda, const std::complex<double>* b, const int* ldb,
+            const std::complex<double>* beta, std::complex<double>* c, const int* ldc);
 }
 
 namespace seaload::bem_detail {
@@ -27,6 +30,19 @@ Eigen::MatrixXcd DenseLU::solve(const Eigen::MatrixXcd& rhs) const {
   if (n > 0 && m > 0) zgetrs_("N", &n, &m, lu_->data(), &n, pivots_.data(), x.data(), &n, &info);
   if (info != 0) throw NumericalError("LAPACK zgetrs info " + std::to_string(info));
   return x;
+}
+
+Eigen::MatrixXcd matrix_product(const Eigen::Ref<const Eigen::MatrixXcd>& a, const Eigen::MatrixXcd& b) {
+  if (a.cols() != b.rows()) throw NumericalError("matrix_product: the inner dimensions differ");
+  Eigen::MatrixXcd c(a.rows(), b.cols());
+  const int m = static_cast<int>(a.rows()), n = static_cast<int>(b.cols()), k = static_cast<int>(a.cols());
+  const int lda = static_cast<int>(a.outerStride()), ldb = static_cast<int>(b.rows());
+  const std::complex<double> one(1), zero(0);
+  if (m > 0 && n > 0 && k > 0)
+    zgemm_("N", "N", &m, &n, &k, &one, a.data(), &lda, b.data(), &ldb, &zero, c.data(), &m);
+  else
+    c.setZero();
+  return c;
 }
 
 }  // namespace seaload::bem_detail

@@ -18,4 +18,8 @@ class DenseLU {
   std::vector<int> pivots_;
 };
 
+// a * b by BLAS's zgemm (the influence matrices times many right-hand sides: several times
+// Eigen's own product on this machine).
+Eigen::MatrixXcd matrix_product(const Eigen::Ref<const Eigen::MatrixXcd>& a, const Eigen::MatrixXcd& b);
+
 }  // namespace seaload::bem_detail

@@ -51,4 +51,12 @@ Influence<Real> rankine_influence(const Collocation& x, const SourcePanel& p, Re
 Influence<Complex> wave_influence(const Collocation& x, const SourcePanel& p, Real K, BemFormulation f, bool self,
                                   const FiniteDepthCorrection* depth, long long& evaluations);
 
+// Both entries of a pair of panels a, b far enough apart for the one-point rule: b's influence at
+// a's collocation point (ab) and a's at b's (ba), from one wave-term evaluation (the wave part
+// depends on the horizontal distance and z + zeta only). `pa` and `pb` are images under the same
+// symmetry reflection. False (nothing written) when the pair is too close for the one-point rule.
+bool wave_influence_pair(const Collocation& xa, const SourcePanel& pb, const Collocation& xb, const SourcePanel& pa, Real K,
+                         BemFormulation f, const FiniteDepthCorrection* depth, long long& evaluations, Influence<Complex>& ab,
+                         Influence<Complex>& ba);
+
 }  // namespace seaload::bem_detail

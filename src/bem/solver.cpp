@@ -125,10 +125,10 @@ struct BemSolver::Impl {
       Eigen::MatrixXcd part;
       if (o.formulation == BemFormulation::potential) {
         // L phi = -S v (v zero on the lid).
-        part = lu[s].solve(Eigen::MatrixXcd(-(S[s].leftCols(nb) * vs))).topRows(nb);
+        part = lu[s].solve(-matrix_product(S[s].leftCols(nb), vs)).topRows(nb);
       } else {
         // L sigma = v, phi = S sigma.
-        part = S[s] * lu[s].solve(vs);
+        part = matrix_product(S[s], lu[s].solve(vs));
       }
       for (int g = 0; g < groups(); ++g) phi.middleRows(g * nb, nb) += chi[s][g] * part;
     }
@@ -348,9 +348,9 @@ FrequencyResult BemSolver::solve(Real omega, const std::vector<IncidentWave>& wa
   std::unique_ptr<FiniteDepthCorrection> depth;
   if (m.finite_depth()) depth = std::make_unique<FiniteDepthCorrection>(K, o.water.depth);
   // Wave parts of every (collocation point, image panel) pair, summed into each sub-problem with
-  // its characters; rows are independent (one thread per block of collocation points).
-  // Written once per entry, Rankine part included, by the thread that owns the column (the
-  // matrices' pages are first touched there too).
+  // its characters. The pairs (i, j) and (j, i) together: far apart, one wave-term evaluation
+  // serves both. Each entry is written once, by the thread of the block of columns holding
+  // max(i, j); within a block the rows run down the block's columns and down column i.
   // The matrices are kept between frequencies: fresh ones cost a page fault per 4 KiB.
   const std::lock_guard<std::mutex> lock(m.workspace_mutex);
   std::vector<Eigen::MatrixXcd>& S = m.workspace_source;
@@ -362,21 +362,34 @@ FrequencyResult BemSolver::solve(Real omega, const std::vector<IncidentWave>& wa
     L[s].resize(n, n);
   }
   long long evaluations = 0;
-#pragma omp parallel for schedule(dynamic, 4) reduction(+ : evaluations)
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      Complex s_sum[4] = {}, l_sum[4] = {};
+  constexpr int block = 16;
+  const int blocks = (n + block - 1) / block;
+#pragma omp parallel for schedule(dynamic, 1) reduction(+ : evaluations)
+  for (int b = blocks - 1; b >= 0; --b)  // the longest blocks first
+    for (int i = 0; i < std::min(n, (b + 1) * block); ++i)
+      for (int j = std::max(i, b * block); j < std::min(n, (b + 1) * block); ++j) {
+      Complex s_ij[4] = {}, l_ij[4] = {}, s_ji[4] = {}, l_ji[4] = {};
       for (int g = 0; g < G; ++g) {
-        const Influence<Complex> w =
-            wave_influence(m.collocations[i], m.source(g, j), K, o.formulation, g == 0 && i == j, depth.get(), evaluations);
+        Influence<Complex> ij, ji;
+        if (i == j) {
+          ij = ji = wave_influence(m.collocations[i], m.source(g, i), K, o.formulation, g == 0, depth.get(), evaluations);
+        } else if (!wave_influence_pair(m.collocations[i], m.source(g, j), m.collocations[j], m.source(g, i), K, o.formulation,
+                                        depth.get(), evaluations, ij, ji)) {
+          ij = wave_influence(m.collocations[i], m.source(g, j), K, o.formulation, false, depth.get(), evaluations);
+          ji = wave_influence(m.collocations[j], m.source(g, i), K, o.formulation, false, depth.get(), evaluations);
+        }
         for (int s = 0; s < G; ++s) {
-          s_sum[s] += m.chi[s][g] * w.source;
-          l_sum[s] += m.chi[s][g] * w.normal;
+          s_ij[s] += m.chi[s][g] * ij.source;
+          l_ij[s] += m.chi[s][g] * ij.normal;
+          s_ji[s] += m.chi[s][g] * ji.source;
+          l_ji[s] += m.chi[s][g] * ji.normal;
         }
       }
       for (int s = 0; s < G; ++s) {
-        S[s](i, j) = m.rankine_source[s](i, j) + s_sum[s];
-        L[s](i, j) = m.rankine_normal[s](i, j) + l_sum[s];
+        S[s](i, j) = m.rankine_source[s](i, j) + s_ij[s];
+        L[s](i, j) = m.rankine_normal[s](i, j) + l_ij[s];
+        S[s](j, i) = m.rankine_source[s](j, i) + s_ji[s];
+        L[s](j, i) = m.rankine_normal[s](j, i) + l_ji[s];
       }
     }
   out.timing.wave_term = seconds_since(t0);

@@ -110,12 +110,15 @@ Bessel bessel_large(Real x) {
 }
 
 WaveTerm far_field(Real X, Real V, Real rho) {
-  // Near the axis (X < 1, so V < -19.9) the standing wave -pi e^V Y0 and its compensating part of
-  // the series are both below 1e-8 and left out (Y0 is singular at X = 0, I is not).
-  const Bessel b = X >= 12 ? bessel_large(X)
-                   : X >= 1 ? Bessel{std::cyl_bessel_j(0.0, X), std::cyl_bessel_j(1.0, X), std::cyl_neumann(0.0, X), std::cyl_neumann(1.0, X)}
-                            : Bessel{std::cyl_bessel_j(0.0, X), std::cyl_bessel_j(1.0, X), 0.0, 0.0};
+  // The standing wave pi e^V (Y0, Y1, J0, J1) is left out where e^V < 1e-13 (V < -30): there it is
+  // below 1e-12 (|Y0|, |Y1| < 1 for X >= 1), and near the axis (X < 1, so V < -19.9) the standing
+  // wave -pi e^V Y0 and its compensating part of the series are both below 1e-8 (Y0 is singular
+  // at X = 0, I is not). The Bessel functions are most of the far field's cost.
   const Real ev = std::exp(V), c = -V / rho, s = X / rho;
+  const Bessel b = ev < 1e-13 ? Bessel{0.0, 0.0, 0.0, 0.0}
+                   : X >= 12  ? bessel_large(X)
+                   : X >= 1   ? Bessel{std::cyl_bessel_j(0.0, X), std::cyl_bessel_j(1.0, X), std::cyl_neumann(0.0, X), std::cyl_neumann(1.0, X)}
+                              : Bessel{std::cyl_bessel_j(0.0, X), std::cyl_bessel_j(1.0, X), 0.0, 0.0};
   // Legendre P_m(c) and P'_{m+1}(c) by the recurrences (m+1) P_{m+1} = (2m+1) c P_m - m P_{m-1},
   // P'_{m+1} = c P'_m + (m+1) P_m; terms m! P_m / rho^{m+1} and m! s P'_{m+1} / rho^{m+2}.
   Real p_prev = 0, p = 1, dp = 0;  // P_{m-1}, P_m, P'_m
@@ -141,7 +144,7 @@ WaveTerm far_field(Real X, Real V, Real rho) {
 
 WaveTerm wave_term(Real X, Real V) {
   if (V > 0 || X < 0) throw NumericalError("wave_term: needs X >= 0 and V <= 0");
-  const Real rho = std::hypot(X, V);
+  const Real rho = std::sqrt(X * X + V * V);
   if (rho > far_radius) return far_field(X, V, rho);
   if (rho < tiny_radius) return wave_term_closed_form(X, V);
   WaveTerm w;

@@ -112,26 +112,34 @@ class PlotSession {
   }
   plstream& operator*() { return *pls_; }
   plstream* operator->() { return pls_.get(); }
-  static int curve_colour(size_t i) { return 2 + static_cast<int>(i % 7); }
+  // The palette index of the curve at position i.
+  static int curve_colour(const Curve& c, size_t i) { return 2 + (c.colour >= 0 ? c.colour % 7 : static_cast<int>(i % 7)); }
 
   // A legend in page coordinates: one short line and label per entry, stacked downwards from
   // (x, y) on a white box so it stays readable over the plot.
-  void legend(const std::vector<std::pair<int, std::string>>& entries, PLFLT x, PLFLT y) {
+  struct Entry {
+    int colour;  // PLplot colour index
+    std::string text;
+    int line_style = 1;
+  };
+  void legend(const std::vector<Entry>& entries, PLFLT x, PLFLT y) {
     pls_->vpor(0.0, 1.0, 0.0, 1.0);
     pls_->wind(0.0, 1.0, 0.0, 1.0);
     size_t longest = 0;
-    for (const auto& e : entries) longest = std::max(longest, e.second.size());
+    for (const auto& e : entries) longest = std::max(longest, e.text.size());
     const PLFLT step = 0.035, width = 0.07 + 0.0085 * static_cast<PLFLT>(longest);
     PLFLT bx[4] = {x - 0.01, x + width, x + width, x - 0.01};
     PLFLT by[4] = {y + 0.02, y + 0.02, y - step * static_cast<PLFLT>(entries.size()) + 0.01, y - step * static_cast<PLFLT>(entries.size()) + 0.01};
     pls_->col0(0);
     pls_->fill(4, bx, by);
     pls_->col0(1);
-    for (const auto& [colour, text] : entries) {
+    for (const auto& [colour, text, style] : entries) {
       const PLFLT lx[2] = {x, x + 0.04}, ly[2] = {y, y};
       pls_->col0(colour);
       pls_->width(2.5);
+      pls_->lsty(style);
       pls_->line(2, lx, ly);
+      pls_->lsty(1);
       pls_->width(1.0);
       pls_->col0(1);
       pls_->ptex(x + 0.05, y, 1.0, 0.0, 0.0, plot_text(text).c_str());
@@ -164,7 +172,7 @@ void plot_mesh_views(const std::vector<Polygon3>& wetted, const std::vector<Poly
   pls->schr(0, 1.1);
   pls->ptex(0.5, 0.955, 1.0, 0.0, 0.5, plot_text(title).c_str());
   pls->schr(0, 0.75);
-  std::vector<std::pair<int, std::string>> entries = {{9, "wetted panels"}};
+  std::vector<PlotSession::Entry> entries = {{9, "wetted panels"}};
   if (!lid.empty()) entries.push_back({10, "lid (interior free-surface) panels"});
   pls.legend(entries, 0.40, 0.065);
 }
@@ -196,13 +204,16 @@ void draw_frame(PlotSession& pls, const std::vector<Curve>& curves, const PlotLa
   pls->col0(1);
   pls->box("bcnst", 0, 0, "bcnstv", 0, 0);
   pls->lab(plot_text(labels.x_label).c_str(), plot_text(labels.y_label).c_str(), plot_text(labels.title).c_str());
-  std::vector<std::pair<int, std::string>> entries;
+  std::vector<PlotSession::Entry> entries;
   for (size_t i = 0; i < curves.size(); ++i) {
-    pls->col0(PlotSession::curve_colour(i));
+    const int colour = PlotSession::curve_colour(curves[i], i);
+    pls->col0(colour);
     pls->width(2.5);
+    pls->lsty(curves[i].line_style);
     pls->line(static_cast<PLINT>(curves[i].x.size()), curves[i].x.data(), curves[i].y.data());
-    entries.push_back({PlotSession::curve_colour(i), curves[i].label});
+    entries.push_back({colour, curves[i].label, curves[i].line_style});
   }
+  pls->lsty(1);
   pls->width(1.0);
   pls->schr(0, 0.7);
   if (legend_x >= 0) pls.legend(entries, legend_x, legend_y);
@@ -216,16 +227,22 @@ void plot_curves(const std::vector<Curve>& curves, const PlotLabels& labels, con
 }
 
 void plot_amplitude_and_phase(const std::vector<TransferFunctionAxis>& columns, const std::string& title, const std::string& y_label,
-                              const fs::path& file) {
+                              const fs::path& file, const std::vector<Curve>& legend) {
   if (columns.empty()) throw InputError("no transfer function to plot");
   const int n = static_cast<int>(columns.size());
   // The frames on the left 75 % of the page, the legend in the margin on the right (clear of the curves).
   PlotSession pls(file, 1000 * n + 900, 1400);
   for (int c = 0; c < n; ++c) {
     const PLFLT width = 0.72 / n, x0 = 0.075 + c * width, x1 = x0 + width - 0.1;
-    draw_frame(pls, columns[c].amplitude, {"", "", y_label}, {x0, x1, 0.57, 0.89}, std::nullopt, c == n - 1 ? 0.725 : -1, 0.875);
+    draw_frame(pls, columns[c].amplitude, {"", "", y_label}, {x0, x1, 0.57, 0.89}, std::nullopt, legend.empty() && c == n - 1 ? 0.725 : -1, 0.875);
     draw_frame(pls, columns[c].phase_deg, {"", columns[c].x_label, "phase (deg)"}, {x0, x1, 0.13, 0.45},
                std::pair<Real, Real>{-180.0, 180.0}, -1, 0);
+  }
+  if (!legend.empty()) {
+    std::vector<PlotSession::Entry> entries;
+    for (size_t i = 0; i < legend.size(); ++i)
+      entries.push_back({legend[i].colour < 0 ? 1 : PlotSession::curve_colour(legend[i], i), legend[i].label, legend[i].line_style});
+    pls.legend(entries, 0.725, 0.875);
   }
   pls->vpor(0.0, 1.0, 0.0, 1.0);
   pls->wind(0.0, 1.0, 0.0, 1.0);
@@ -274,14 +291,17 @@ void plot_scatter_diagram(const ScatterPlot& sp, const fs::path& file) {
   pls->col0(1);
   pls->box("bcnst", 0, 0, "bcnstv", 0, 0);
   pls->lab(plot_text(sp.labels.x_label).c_str(), plot_text(sp.labels.y_label).c_str(), plot_text(sp.labels.title).c_str());
-  std::vector<std::pair<int, std::string>> entries;
+  std::vector<PlotSession::Entry> entries;
   for (size_t i = 0; i < sp.overlays.size(); ++i) {
     const Curve& c = sp.overlays[i];
-    pls->col0(PlotSession::curve_colour(i + 1));
+    const int colour = PlotSession::curve_colour(c, i + 1);
+    pls->col0(colour);
     pls->width(2.5);
+    pls->lsty(c.line_style);
     pls->line(static_cast<PLINT>(c.x.size()), c.x.data(), c.y.data());
-    entries.push_back({PlotSession::curve_colour(i + 1), c.label});
+    entries.push_back({colour, c.label, c.line_style});
   }
+  pls->lsty(1);
   pls->width(1.0);
   pls->schr(0, 0.7);
   if (!entries.empty()) pls.legend(entries, 0.12, 0.87);

@@ -145,50 +145,97 @@ void von_mises_part(StudyContext& ctx, nlohmann::json& r) {
   ctx.page.table(table);
 }
 
-// One response's RAO table, its plots (amplitude and phase against omega and lambda/L, a curve per
-// heading and speed) and its peaks; returns its row of the page's table.
+// The headings a plot shows: all of up to 7, else those nearest 0, 45, 90, 135 and 180 deg (the
+// CSV has every heading; 13 curves per speed are no longer told apart).
+std::vector<size_t> plotted_headings(const std::vector<Real>& heading_deg) {
+  std::vector<size_t> out;
+  if (heading_deg.size() <= 7) {
+    for (size_t h = 0; h < heading_deg.size(); ++h) out.push_back(h);
+    return out;
+  }
+  for (Real target : {0.0, 45.0, 90.0, 135.0, 180.0}) {
+    const auto nearest = std::min_element(heading_deg.begin(), heading_deg.end(),
+                                          [&](Real a, Real b) { return std::abs(a - target) < std::abs(b - target); });
+    const size_t h = static_cast<size_t>(nearest - heading_deg.begin());
+    if (std::find(out.begin(), out.end(), h) == out.end()) out.push_back(h);
+  }
+  return out;
+}
+
+// The speeds a plot shows, each in its own line style: all of up to 4, else the first, the last
+// and two evenly between.
+std::vector<size_t> plotted_speeds(size_t count) {
+  std::vector<size_t> out;
+  for (size_t k = 0; k < std::min<size_t>(count, 4); ++k) out.push_back(count <= 4 ? k : k * (count - 1) / 3);
+  return out;
+}
+constexpr int speed_line_styles[4] = {1, 3, 2, 5};  // solid, long dashes, short dashes, dash-dot
+
+// One response's RAO table, its plots (amplitude and phase against omega and lambda/L, a colour
+// per heading and a line style per speed) and its largest peak at each speed; returns its row of
+// the page's table.
 std::vector<HtmlText> write_response(StudyContext& ctx, const ResponseOverSpeeds& over, const std::vector<Real>& heading_deg,
                                      const std::vector<Real>& lambda_over_l, nlohmann::json& r) {
   const NamedResponse& resp = over.first;
   const std::vector<Real>& omega = ctx.database->omega;
   const Real max_lambda_over_l = 10;  // the long-wave end, where responses only follow the wave, is left out
   TransferFunction::Grid amplitude(over.speeds_kn.size()), phase(over.speeds_kn.size());
-  std::vector<Curve> by_omega, by_lambda, phase_omega, phase_lambda;
   nlohmann::json peaks = nlohmann::json::array();
   std::string peak_text;
-  for (size_t s = 0; s < over.speeds_kn.size(); ++s)
+  for (size_t s = 0; s < over.speeds_kn.size(); ++s) {
+    Real largest = -1;
+    std::string largest_text;
     for (size_t h = 0; h < heading_deg.size(); ++h) {
-      std::vector<Real> a, p, plotted;
+      std::vector<Real> a, p;
       for (size_t f = 0; f < omega.size(); ++f) {
         a.push_back(std::abs(over.value[s][f][h]));
         p.push_back(std::arg(over.value[s][f][h]) * 180 / pi);
-        plotted.push_back(resp.plot_scale * a.back());
       }
       const size_t peak = std::max_element(a.begin(), a.end()) - a.begin();
       peaks.push_back({{"speed_kn", over.speeds_kn[s]}, {"heading_deg", heading_deg[h]}, {"amplitude", a[peak]}, {"omega", omega[peak]},
                        {"lambda_over_L", lambda_over_l[peak]}});
-      peak_text += (peak_text.empty() ? "" : "; ") + format_number(resp.plot_scale * a[peak], 4) + " at " + format_number(lambda_over_l[peak], 3) +
-                   " (" + format_number(heading_deg[h], 4) + "°, " + format_number(over.speeds_kn[s], 4) + " kn)";
+      if (a[peak] > largest) {
+        largest = a[peak];
+        largest_text = format_number(resp.plot_scale * a[peak], 4) + " at " + format_number(lambda_over_l[peak], 3) + " (" +
+                       format_number(heading_deg[h], 4) + "°, " + format_number(over.speeds_kn[s], 4) + " kn)";
+      }
       amplitude[s].push_back(a);
       phase[s].push_back(p);
-      const std::string label = "heading " + format_number(heading_deg[h], 4) + " deg, " + format_number(over.speeds_kn[s], 4) + " kn";
-      by_omega.push_back({label, omega, plotted});
-      phase_omega.push_back({label, omega, p});
-      Curve amplitude_lambda{label, {}, {}}, phase_l{label, {}, {}};
-      for (size_t f = 0; f < omega.size(); ++f)
+    }
+    peak_text += (peak_text.empty() ? "" : "; ") + largest_text;
+  }
+  std::vector<Curve> by_omega, by_lambda, phase_omega, phase_lambda, legend;
+  const std::vector<size_t> headings_shown = plotted_headings(heading_deg), speeds_shown = plotted_speeds(over.speeds_kn.size());
+  for (size_t c = 0; c < headings_shown.size(); ++c)
+    legend.push_back({"heading " + format_number(heading_deg[headings_shown[c]], 4) + " deg", {}, {}, static_cast<int>(c), 1});
+  for (size_t k = 0; k < speeds_shown.size(); ++k)
+    legend.push_back({format_number(over.speeds_kn[speeds_shown[k]], 4) + " kn", {}, {}, -1, speed_line_styles[k]});
+  for (size_t k = 0; k < speeds_shown.size(); ++k)
+    for (size_t c = 0; c < headings_shown.size(); ++c) {
+      const size_t s = speeds_shown[k], h = headings_shown[c];
+      Curve amplitude_omega{"", omega, {}, static_cast<int>(c), speed_line_styles[k]};
+      Curve phase_w = amplitude_omega, amplitude_lambda = amplitude_omega, phase_l = amplitude_omega;
+      amplitude_lambda.x.clear();
+      phase_l.x.clear();
+      for (size_t f = 0; f < omega.size(); ++f) {
+        amplitude_omega.y.push_back(resp.plot_scale * amplitude[s][h][f]);
+        phase_w.y.push_back(phase[s][h][f]);
         if (lambda_over_l[f] <= max_lambda_over_l) {
           amplitude_lambda.x.push_back(lambda_over_l[f]);
-          amplitude_lambda.y.push_back(plotted[f]);
+          amplitude_lambda.y.push_back(amplitude_omega.y.back());
           phase_l.x.push_back(lambda_over_l[f]);
-          phase_l.y.push_back(p[f]);
+          phase_l.y.push_back(phase[s][h][f]);
         }
-      by_lambda.push_back(amplitude_lambda);
-      phase_lambda.push_back(phase_l);
+      }
+      by_omega.push_back(std::move(amplitude_omega));
+      phase_omega.push_back(std::move(phase_w));
+      by_lambda.push_back(std::move(amplitude_lambda));
+      phase_lambda.push_back(std::move(phase_l));
     }
   const std::string csv = "raos/" + resp.name + ".csv", png = "raos/" + resp.name + ".png";
   write_transfer_function(ctx.report.file(csv), TransferFunction(resp.name, omega, heading_deg, over.speeds_kn, amplitude, phase));
   plot_amplitude_and_phase({{"wave frequency ω (rad/s)", by_omega, phase_omega}, {"wavelength / vessel length λ/L (-)", by_lambda, phase_lambda}},
-                           ctx.study.vessel->name + ": " + resp.name, "amplitude (" + resp.plot_unit + ")", ctx.report.file(png));
+                           ctx.study.vessel->name + ": " + resp.name, "amplitude (" + resp.plot_unit + ")", ctx.report.file(png), legend);
   r["raos"][resp.name] = {{"unit", resp.unit}, {"file", csv}, {"peaks", peaks}};
   return {resp.name, Html{html_label(resp.plot_unit)}, peak_text, html_link(csv, csv), html_link(png, "plot")};
 }
@@ -209,7 +256,8 @@ void write_responses(StudyContext& ctx, nlohmann::json& r) {
                      << HtmlText("Motions about " +
                               ctx.study.settings["hydrostatics"]["reference_point"].dump() +
                               " m, sectional loads in body axes on the part the cut's normal points to. Wavelength λ against the vessel's "
-                              "length L = " + format_number(length, 4) + " m. Each table is in the statistics' RAO layout; all of them, complex, in ")
+                              "length L = " + format_number(length, 4) + " m. The plots show up to 7 headings (of more, those nearest 0, 45, 90, 135 and 180°) and 4 speeds; each "
+                              "table has them all, in the statistics' RAO layout, and all of them, complex, are in ")
                      << html_link("raos/raos.nc", "raos/raos.nc") << ".");
   if (r.contains("encounter_grid")) {
     const nlohmann::json& g = r["encounter_grid"];
@@ -221,8 +269,9 @@ void write_responses(StudyContext& ctx, nlohmann::json& r) {
                                 "; nodes, poles and times in summary.json)."));
   }
   std::filesystem::create_directories(ctx.report.file("raos"));
+ 
   const std::vector<ResponseOverSpeeds> responses = responses_over_speeds(ctx);
-  Table table{{{"response", ""}, {"unit", ""}, {"peak amplitude at λ/L (heading, speed)", ""}, {"table", ""}, {"plots", ""}}, {}};
+  Table table{{{"response", ""}, {"unit", ""}, {"largest peak at each speed: amplitude at λ/L (heading, speed)", ""}, {"table", ""}, {"plots", ""}}, {}};
   std::vector<RaoSeries> series;
   for (const ResponseOverSpeeds& over : responses) {
     table.rows.push_back(write_response(ctx, over, heading_deg, lambda_over_l, r));

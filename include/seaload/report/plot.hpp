@@ -17,9 +17,12 @@ void plot_mesh_views(const std::vector<Polygon3>& wetted_panels, const std::vect
                      const std::string& title, const std::filesystem::path& file);
 
 // Line plots: one curve per entry with a legend, labelled axes (units in the labels).
+// colour: an index into the palette of 7 (-1: by the curve's position); line_style: PLplot's
+// 1 (solid) to 8 (dashed and dotted patterns).
 struct Curve {
   std::string label;
   std::vector<Real> x, y;
+  int colour = -1, line_style = 1;
 };
 struct PlotLabels {
   std::string title, x_label, y_label;
@@ -28,13 +31,14 @@ void plot_curves(const std::vector<Curve>& curves, const PlotLabels& labels, con
 
 // A transfer function: its amplitude above (y_label) and its phase in degrees below (-180 to
 // 180), one curve per entry, against one or more x axes side by side (e.g. frequency and
-// wavelength); the legend in the last column.
+// wavelength); the legend in the right margin: `legend` (a curve's label, colour and style,
+// x and y unused; colour -1 is black), or when empty the last column's amplitude curves.
 struct TransferFunctionAxis {
   std::string x_label;
   std::vector<Curve> amplitude, phase_deg;
 };
 void plot_amplitude_and_phase(const std::vector<TransferFunctionAxis>& columns, const std::string& title, const std::string& y_label,
-                              const std::filesystem::path& file);
+                              const std::filesystem::path& file, const std::vector<Curve>& legend = {});
 
 // A wave scatter diagram: cells shaded by occurrence with their counts printed, and curves (such
 // as environmental contours) drawn over it. counts[i][j]: Hs class i, period class j.
