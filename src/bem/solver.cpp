@@ -325,12 +325,57 @@ Complex incident_wave_potential(const IncidentWave& wave, const Vec3& x, Real gr
   return Complex(0, gravity / wave.omega0) * vertical * std::exp(Complex(0, -k0 * (x.x() * cb + x.y() * sb)));
 }
 
-FrequencyResult BemSolver::solve(Real omega) const {
-  // Zero speed: the waves of the options' headings at this frequency.
-  const Real k0 = wavenumber(omega, impl_->o.water.gravity, impl_->o.water.depth);
+namespace {
+// Zero speed: the waves of the options' headings at this frequency.
+std::vector<IncidentWave> heading_waves(const BemOptions& o, Real omega) {
+  const Real k0 = wavenumber(omega, o.water.gravity, o.water.depth);
   std::vector<IncidentWave> waves;
-  for (Real b : impl_->o.headings_rad) waves.push_back({k0, b, omega});
-  return solve(omega, waves);
+  for (Real b : o.headings_rad) waves.push_back({k0, b, omega});
+  return waves;
+}
+}  // namespace
+
+FrequencyResult BemSolver::solve(Real omega) const { return solve(omega, heading_waves(impl_->o, omega)); }
+
+FrequencyResult BemSolver::incident_integrals(const std::vector<IncidentWave>& waves) const {
+  // Incident wave phi0 = (i g / omega0) cosh k0(z + h) / cosh k0 h e^{-i k0 (x cos b + y sin b)} per unit
+  // amplitude (e^{k0 z} in deep water): its mean and first moment over each panel by a 2 x 2 Gauss
+  // rule (the Froude-Krylov force: with the one-point rule its moments miss sum Sigma grad phi0 per
+  // panel, an error that does not cancel the exact hydrostatic restoring in long waves, e.g. the
+  // roll excitation of a box h^2 / (12 T GM) off).
+  const Impl& m = *impl_;
+  const BemOptions& o = m.o;
+  const int H = static_cast<int>(waves.size()), F = m.full(), D = static_cast<int>(m.dof_normals.cols());
+  FrequencyResult out;
+  out.waves = waves;
+  out.incident_potential.resize(F, H);
+  out.incident_moment.resize(F, 3 * H);
+  out.froude_krylov.assign(H, Eigen::VectorXcd::Zero(D));
+  const Eigen::VectorXd area = Eigen::Map<const Eigen::VectorXd>(m.areas.data(), F);
+  const Eigen::MatrixXcd weighted = (m.dof_normals.transpose() * area.asDiagonal()).cast<Complex>();  // dofs x panels
+#pragma omp parallel for schedule(dynamic)
+  for (int h = 0; h < H; ++h) {
+    const IncidentWave& wave = waves[h];
+    for (int i = 0; i < F; ++i) {
+      Complex mean = 0;
+      Eigen::Vector3cd first = Eigen::Vector3cd::Zero();
+      for_each_quadrature_point(m.panels[i / m.nb][i % m.nb], 0, [&](const Vec3& x, Real w) {
+        const Complex value = w * incident_wave_potential(wave, x, o.water.gravity, o.water.depth);
+        mean += value;
+        first += value * (x - m.centroids[i]).cast<Complex>();
+      });
+      out.incident_potential(i, h) = mean / m.areas[i];
+      out.incident_moment.block<1, 3>(i, 3 * h) = first.transpose();
+    }
+    // Froude-Krylov: the incident wave's pressure -i omega0 rho phi0 (= rho g e^{k0 z} e^{-i k0 x.d}
+    // per unit amplitude, whatever the frame).
+    const Complex iwr0(0, wave.omega0 * o.water.density);
+    Eigen::VectorXcd& fk = out.froude_krylov[h];
+    fk = iwr0 * (weighted * out.incident_potential.col(h));
+    for (int i = 0; i < F; ++i)  // the rigid rotations' moment arms vary over the panel
+      fk.segment<3>(3) += iwr0 * complex_cross(out.incident_moment.block<1, 3>(i, 3 * h).transpose(), m.normals[i].cast<Complex>());
+  }
+  return out;
 }
 
 FrequencyResult BemSolver::solve(Real omega, const std::vector<IncidentWave>& waves) const {
@@ -343,6 +388,7 @@ FrequencyResult BemSolver::solve(Real omega, const std::vector<IncidentWave>& wa
   const int G = m.groups(), n = m.n, F = m.full();
   FrequencyResult out;
   out.omega = omega;
+  out.waves = waves;
   auto t0 = std::chrono::steady_clock::now();
   // Finite depth: the depth correction of the Green function tabulated for this frequency.
   std::unique_ptr<FiniteDepthCorrection> depth;
@@ -404,18 +450,9 @@ FrequencyResult BemSolver::solve(Real omega, const std::vector<IncidentWave>& wa
   out.timing.factorization = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
 
-  // Incident wave phi0 = (i g / omega0) cosh k0(z + h) / cosh k0 h e^{-i k0 (x cos b + y sin b)} per unit
-  // amplitude (e^{k0 z} in deep water); its normal derivative at the centroids (the diffraction
-  // condition), its mean and first moment over each panel by a 2 x 2 Gauss rule (the Froude-Krylov
-  // force: with the one-point rule its moments miss sum Sigma grad phi0 per panel, an error that
-  // does not cancel the exact hydrostatic restoring in long waves, e.g. the roll excitation of a box
-  // h^2 / (12 T GM) off).
+  // The incident waves' normal derivative at the centroids (the diffraction condition), the
+  // potential of incident_wave_potential with its vertical slope.
   const int H = static_cast<int>(waves.size()), D = static_cast<int>(m.dof_normals.cols());
-  auto incident = [&](const IncidentWave& wave, const Vec3& x, Real* slope) {
-    return incident_wave_potential(wave, x, o.water.gravity, o.water.depth, slope);
-  };
-  out.incident_potential.resize(F, H);
-  out.incident_moment.resize(F, 3 * H);
   Eigen::MatrixXcd incident_normal(F, H);
   for (int h = 0; h < H; ++h) {
     const IncidentWave& wave = waves[h];
@@ -423,19 +460,13 @@ FrequencyResult BemSolver::solve(Real omega, const std::vector<IncidentWave>& wa
     for (int i = 0; i < F; ++i) {
       const Vec3& nn = m.normals[i];
       Real slope;
-      const Complex e = incident(wave, m.centroids[i], &slope);
+      const Complex e = incident_wave_potential(wave, m.centroids[i], o.water.gravity, o.water.depth, &slope);
       incident_normal(i, h) = e * (Complex(0, -k0 * (cb * nn.x() + sb * nn.y())) + slope * nn.z());
-      Complex mean = 0;
-      Eigen::Vector3cd first = Eigen::Vector3cd::Zero();
-      for_each_quadrature_point(m.panels[i / m.nb][i % m.nb], 0, [&](const Vec3& x, Real w) {
-        const Complex value = w * incident(wave, x, nullptr);
-        mean += value;
-        first += value * (x - m.centroids[i]).cast<Complex>();
-      });
-      out.incident_potential(i, h) = mean / m.areas[i];
-      out.incident_moment.block<1, 3>(i, 3 * h) = first.transpose();
     }
   }
+  FrequencyResult incident = incident_integrals(waves);
+  out.incident_potential = std::move(incident.incident_potential);
+  out.incident_moment = std::move(incident.incident_moment);
   // All right-hand sides at once: radiation (n_j) and diffraction (-dphi0/dn).
   Eigen::MatrixXcd v(F, D + H);
   v.leftCols(D) = m.dof_normals.cast<Complex>();
@@ -451,15 +482,8 @@ FrequencyResult BemSolver::solve(Real omega, const std::vector<IncidentWave>& wa
   out.added_mass = -o.water.density * force.real();
   out.radiation_damping = o.water.density * omega * force.imag();
   const Complex iwr(0, omega * o.water.density);
-  // Froude-Krylov: the incident wave's pressure -i omega0 rho phi0 (= rho g e^{k0 z} e^{-i k0 x.d}
-  // per unit amplitude, whatever the frame).
   Eigen::MatrixXcd fk(D, H);
-  for (int h = 0; h < H; ++h) {
-    const Complex iwr0(0, waves[h].omega0 * o.water.density);
-    fk.col(h) = iwr0 * (weighted * out.incident_potential.col(h));
-    for (int i = 0; i < F; ++i)  // the rigid rotations' moment arms vary over the panel
-      fk.block<3, 1>(3, h) += iwr0 * complex_cross(out.incident_moment.block<1, 3>(i, 3 * h).transpose(), m.normals[i].cast<Complex>());
-  }
+  for (int h = 0; h < H; ++h) fk.col(h) = incident.froude_krylov[h];
   // Diffraction at this frequency: -Int p n_k with p = -i omega rho phi_D (the forward-speed part
   // -U d/dx of the pressure is the caller's, by Tuck's theorem).
   const Eigen::MatrixXcd fd = iwr * (weighted * out.diffraction_potential);
@@ -554,9 +578,9 @@ HydroDatabase make_hydro_database(const BemSolver& solver, const BemOptions& o, 
     db.froude_krylov.push_back(fk);
     db.diffraction.push_back(fd);
     db.panels.radiation.push_back(r.radiation_potential);
-    db.panels.incident.push_back(r.incident_potential);
-    db.panels.incident_moment.push_back(r.incident_moment);
-    db.panels.diffraction.push_back(r.diffraction_potential);
+    db.panels.incident.push_back(r.incident_potential.leftCols(H));
+    db.panels.incident_moment.push_back(r.incident_moment.leftCols(3 * H));
+    db.panels.diffraction.push_back(r.diffraction_potential.leftCols(H));
   }
   db.panels.centroid = solver.panel_centroids();
   db.panels.normal = solver.panel_normals();
@@ -565,15 +589,33 @@ HydroDatabase make_hydro_database(const BemSolver& solver, const BemOptions& o, 
   return db;
 }
 
-HydroDatabase solve_database(const BemSolver& solver, const std::vector<Real>& omega) {
+HydroDatabase solve_database(const BemSolver& solver, const std::vector<Real>& omega,
+                             const std::vector<std::vector<IncidentWave>>& extra_waves, std::vector<FrequencyResult>* results_out) {
+  if (!extra_waves.empty() && extra_waves.size() != omega.size())
+    throw InputError("solve_database: " + std::to_string(extra_waves.size()) + " lists of extra waves for " + std::to_string(omega.size()) +
+                     " frequencies");
+  const BemOptions& o = solver.options();
   std::vector<FrequencyResult> results;
   Progress progress("frequencies solved", static_cast<int>(omega.size()));
-  for (Real w : omega) {
-    results.push_back(solver.solve(w));
+  for (size_t f = 0; f < omega.size(); ++f) {
+    std::vector<IncidentWave> waves = heading_waves(o, omega[f]);
+    if (!extra_waves.empty()) waves.insert(waves.end(), extra_waves[f].begin(), extra_waves[f].end());
+    results.push_back(solver.solve(omega[f], waves));
+    if (!extra_waves.empty()) {  // the extra waves' incident integrals: frequency independent, not kept at every frequency
+      FrequencyResult& r = results.back();
+      const long H = static_cast<long>(o.headings_rad.size());
+      r.incident_potential.conservativeResize(Eigen::NoChange, H);
+      r.incident_moment.conservativeResize(Eigen::NoChange, 3 * H);
+      r.froude_krylov.resize(H);
+      r.excitation.resize(H);
+      r.haskind.resize(H);
+    }
     progress.step();
   }
   progress.finish();
-  return make_hydro_database(solver, solver.options(), results);
+  HydroDatabase db = make_hydro_database(solver, o, results);
+  if (results_out) *results_out = std::move(results);
+  return db;
 }
 
 FrequencyResult solve_frequency(const Mesh& mesh, Real omega, const BemOptions& options) {

@@ -11,6 +11,7 @@
 
 #include "response/cases.hpp"
 #include "seaload/core/errors.hpp"
+#include "seaload/core/numerics.hpp"
 #include "seaload/core/progress.hpp"
 #include "seaload/response/forward_speed.hpp"
 
@@ -170,6 +171,11 @@ struct GridWave {
   std::map<size_t, std::pair<Eigen::VectorXcd, Eigen::VectorXcd>> solution;
 };
 
+// Int phi_j n_k dS per unit velocity of a solve, -(A + B / (i w)) / rho.
+Eigen::MatrixXcd radiation_integral(const FrequencyResult& r, Real rho) {
+  return -(r.added_mass.cast<Complex>() + r.radiation_damping.cast<Complex>() / Complex(0, r.omega)) / rho;
+}
+
 struct GridNode {
   Real w = 0;
   bool solved = false;
@@ -184,6 +190,32 @@ struct Grid {
   std::vector<GridWave> waves;
   std::vector<Real> met;  // the distinct solve frequencies of the waves, increasing
   std::vector<Complex> poles;
+  // The waves by what their right-hand side depends on (wavenumber, direction, omega0): a
+  // solution at a node serves every wave with the same ones, whatever its own frequency.
+  std::map<std::tuple<Real, Real, Real>, std::vector<size_t>> by_incident_wave;
+  static std::tuple<Real, Real, Real> incident_key(const IncidentWave& w) { return {w.wavenumber, w.direction_rad, w.omega0}; }
+
+  // Node `id`'s solution of wave m of the solve r, for every wave with that incident wave.
+  void take_solution(size_t id, const FrequencyResult& r, size_t m, Real rho) {
+    const auto it = by_incident_wave.find(incident_key(r.waves[m]));
+    if (it == by_incident_wave.end()) return;
+    for (size_t k : it->second) {
+      GridWave& g = waves[k];
+      if (g.froude_krylov.size() == 0 && m < r.froude_krylov.size()) {  // a seed may leave them out
+        g.froude_krylov = r.froude_krylov[m];
+        g.incident = r.incident_potential.col(static_cast<long>(m));
+        g.incident_moment = r.incident_moment.middleCols(3 * static_cast<long>(m), 3);
+      }
+      // r.diffraction = -Int p n dS with p = -i w rho phi_D: Int phi_D n dS = r.diffraction / (i w rho).
+      g.solution[id] = {r.diffraction_potential.col(static_cast<long>(m)), r.diffraction[m] / Complex(0, r.omega * rho)};
+    }
+  }
+  // A solved node from the solve r (its radiation and whichever waves it has).
+  void add_solved_node(const FrequencyResult& r, Real rho) {
+    const size_t id = nodes.size();
+    nodes.push_back({r.omega, true, radiation_integral(r, rho), r.radiation_potential});
+    for (size_t m = 0; m < r.waves.size(); ++m) take_solution(id, r, m, rho);
+  }
 
   // The frequency met nearest to t strictly inside (a, b); 0 when none is.
   Real met_near(Real t, Real a, Real b) const {
@@ -248,18 +280,8 @@ void solve_pending(const BemSolver& solver, Grid& grid, EncounterGridReport& rep
     ++report.panel_solves;
     progress.step();
     if (!node.solved)
-      node = {node.w, true, -(r.added_mass.cast<Complex>() + r.radiation_damping.cast<Complex>() / Complex(0, node.w)) / rho,
-              r.radiation_potential};
-    for (size_t m = 0; m < members.size(); ++m) {
-      GridWave& g = grid.waves[members[m]];
-      if (g.froude_krylov.size() == 0) {
-        g.froude_krylov = r.froude_krylov[m];
-        g.incident = r.incident_potential.col(m);
-        g.incident_moment = r.incident_moment.middleCols(3 * m, 3);
-      }
-      // r.diffraction = -Int p n dS with p = -i w rho phi_D: Int phi_D n dS = r.diffraction / (i w rho).
-      g.solution[id] = {r.diffraction_potential.col(m), r.diffraction[m] / Complex(0, node.w * rho)};
-    }
+      node = {node.w, true, radiation_integral(r, rho), r.radiation_potential};
+    for (size_t m = 0; m < members.size(); ++m) grid.take_solution(id, r, m, rho);
   }
   progress.finish();
   report.panel_seconds += seconds_since(t0);
@@ -351,6 +373,7 @@ std::vector<std::vector<std::vector<size_t>>> collect_waves(const BemSolver& sol
         auto it = index.find(key);
         if (it == index.end()) {
           it = index.emplace(key, grid.waves.size()).first;
+          grid.by_incident_wave[Grid::incident_key(e.wave)].push_back(grid.waves.size());
           grid.waves.push_back({e.wave, e.solve_omega, {}, {}, {}, {}, {}});
         }
         out[v][f].push_back(it->second);
@@ -358,35 +381,60 @@ std::vector<std::vector<std::vector<size_t>>> collect_waves(const BemSolver& sol
   return out;
 }
 
-// The first nodes: every distinct solve frequency when there are no more of them than the
-// initial grid (or for the exact method), else the frequencies met nearest to the initial grid
-// evenly spaced over their range (true). Every node is a frequency met, so the grid never
-// solves more than the exact method.
-bool initial_nodes(Grid& grid, const EncounterGridOptions& options, Real finest, EncounterGridReport& report) {
+// The distinct solve frequencies of the waves, increasing, into grid.met.
+void collect_frequencies(Grid& grid) {
   std::vector<Real>& w = grid.met;
   for (const GridWave& g : grid.waves) w.push_back(g.w);
   std::sort(w.begin(), w.end());
   w.erase(std::unique(w.begin(), w.end()), w.end());
+}
+
+// The initial grid's spacing: `initial_nodes` evenly over the frequencies met.
+Real initial_spacing(const std::vector<Real>& met, const EncounterGridOptions& options) {
+  if (options.initial_nodes < 5) throw InputError("the encounter-frequency grid needs at least 5 initial nodes");
+  return (met.back() - met.front()) / (options.initial_nodes - 1);
+}
+
+// The first nodes: every distinct solve frequency when there are no more of them than the
+// initial grid (or for the exact method), else the seed's solves and the frequencies met nearest
+// to the initial grid evenly spaced over their range where no node is within half its spacing
+// (true). Every node solved here is a frequency met, so the grid never solves more than the
+// exact method.
+bool initial_nodes(Grid& grid, const EncounterGridOptions& options, Real finest, const std::vector<FrequencyResult>& seed, Real rho,
+                   EncounterGridReport& report) {
+  const std::vector<Real>& w = grid.met;
   report.frequencies = static_cast<int>(w.size());
   if (options.method == EncounterGridMethod::exact || static_cast<int>(w.size()) <= options.initial_nodes) {
     for (Real x : w) grid.add_node(x);
     return false;
   }
-  if (options.initial_nodes < 5) throw InputError("the encounter-frequency grid needs at least 5 initial nodes");
-  Real last = -1;
+  for (const FrequencyResult& r : seed) grid.add_solved_node(r, rho);
+  report.seeded_nodes = static_cast<int>(seed.size());
+  const Real spacing = initial_spacing(w, options);
   for (int i = 0; i < options.initial_nodes; ++i) {
-    const Real t = w.front() + (w.back() - w.front()) * i / (options.initial_nodes - 1);
+    const Real t = w.front() + spacing * i;
     const Real x = *std::min_element(w.begin(), w.end(), [&](Real a, Real b) { return std::abs(a - t) < std::abs(b - t); });
-    if (x - last >= finest) grid.add_node(last = x);
+    const bool taken = std::any_of(grid.nodes.begin(), grid.nodes.end(),
+                                   [&](const GridNode& n) { return std::abs(n.w - x) < std::max(finest, 0.5 * spacing); });
+    if (!taken) grid.add_node(x);
   }
   return true;
+}
+
+// The finest node spacing: a fraction of the wave frequencies' step (narrower features are left
+// to the poles).
+Real finest_spacing(const std::vector<Real>& omega0, const EncounterGridOptions& options) {
+  Real finest = 0;
+  for (size_t f = 1; f < omega0.size(); ++f) finest = std::max(finest, (omega0[f] - omega0[f - 1]) / options.finest_fraction);
+  return finest;
 }
 
 }  // namespace
 
 std::vector<MotionRaos> solve_motions_at_speeds(const BemSolver& solver, const std::vector<Real>& omega0, const std::vector<Real>& headings,
                                                 const std::vector<Real>& speeds, const MotionModel& model,
-                                                const EncounterGridOptions& options, EncounterGridReport* report_out) {
+                                                const EncounterGridOptions& options, EncounterGridReport* report_out,
+                                                const std::vector<FrequencyResult>& seed) {
   const BemOptions& o = solver.options();
   const long D = static_cast<long>(solver.dof_names().size());
   if (model.mass.rows() != D || model.stiffness.rows() != D || (model.damping.size() && model.damping.rows() != D))
@@ -395,12 +443,10 @@ std::vector<MotionRaos> solve_motions_at_speeds(const BemSolver& solver, const s
   EncounterGridReport report;
   Grid grid;
   const auto met = collect_waves(solver, omega0, headings, speeds, grid);
+  collect_frequencies(grid);
   report.waves = static_cast<int>(grid.waves.size());
-  // The finest node spacing: a fraction of the wave frequencies' step (narrower features are left
-  // to the poles).
-  Real finest = 0;
-  for (size_t f = 1; f < omega0.size(); ++f) finest = std::max(finest, (omega0[f] - omega0[f - 1]) / options.finest_fraction);
-  const bool adaptive = initial_nodes(grid, options, finest, report);
+  const Real finest = finest_spacing(omega0, options);
+  const bool adaptive = initial_nodes(grid, options, finest, seed, o.water.density, report);
   const Real rational_tolerance = 0.1 * options.tolerance;
   do {
     grid.assign_stencils();
@@ -411,8 +457,25 @@ std::vector<MotionRaos> solve_motions_at_speeds(const BemSolver& solver, const s
   report.poles = grid.poles;
   for (size_t id : grid.ids_by_frequency()) report.nodes.push_back(grid.nodes[id].w);
 
-  // Every wave's potentials and forces at its own frequency, the radiation shared by equal ones.
+  // The incident-wave integrals the seed's solves left out.
   auto t0 = Clock::now();
+  std::vector<size_t> lacking;
+  std::vector<IncidentWave> lacking_waves;
+  for (size_t k = 0; k < grid.waves.size(); ++k)
+    if (grid.waves[k].froude_krylov.size() == 0) {
+      lacking.push_back(k);
+      lacking_waves.push_back(grid.waves[k].wave);
+    }
+  if (!lacking.empty()) {
+    const FrequencyResult incident = solver.incident_integrals(lacking_waves);
+    for (size_t m = 0; m < lacking.size(); ++m) {
+      GridWave& g = grid.waves[lacking[m]];
+      g.froude_krylov = incident.froude_krylov[m];
+      g.incident = incident.incident_potential.col(static_cast<long>(m));
+      g.incident_moment = incident.incident_moment.middleCols(3 * static_cast<long>(m), 3);
+    }
+  }
+  // Every wave's potentials and forces at its own frequency, the radiation shared by equal ones.
   std::map<Real, Radiation> radiation;
   std::vector<detail::CasePotentials> potentials(grid.waves.size());
   std::vector<Eigen::VectorXcd> diffraction(grid.waves.size());  // zero-speed diffraction force at the wave's frequency
@@ -459,6 +522,40 @@ std::vector<MotionRaos> solve_motions_at_speeds(const BemSolver& solver, const s
   }
   report.motion_seconds = seconds_since(t0);
   if (report_out) *report_out = std::move(report);
+  return out;
+}
+
+std::vector<std::vector<IncidentWave>> encounter_grid_seed_waves(const BemSolver& solver, const std::vector<Real>& omega0,
+                                                                 const std::vector<Real>& headings, const std::vector<Real>& speeds,
+                                                                 const EncounterGridOptions& options) {
+  std::vector<std::vector<IncidentWave>> out(omega0.size());
+  std::vector<Real> moving;
+  for (Real U : speeds)
+    if (U != 0) moving.push_back(U);
+  if (options.method == EncounterGridMethod::exact || moving.empty() || omega0.empty()) return out;
+  Grid grid;
+  collect_waves(solver, omega0, headings, moving, grid);
+  collect_frequencies(grid);
+  if (static_cast<int>(grid.met.size()) <= options.initial_nodes) return out;  // the grid will be the frequencies met
+  // A wave's stencil reaches two nodes either side: within the database's range its neighbours'
+  // neighbours, beyond its ends the initial grid's nodes, at most (m + 1/2) spacings out.
+  const Real spacing = initial_spacing(grid.met, options);
+  const long K = static_cast<long>(omega0.size());
+  auto node = [&](long j) {
+    return j < 0 ? omega0.front() + (j - 0.5) * spacing : j >= K ? omega0.back() + (j - K + 1.5) * spacing : omega0[static_cast<size_t>(j)];
+  };
+  const WaterProperties& water = solver.options().water;
+  for (long k = 0; k < K; ++k) {
+    const Real lo = node(k - 2), hi = node(k + 2), k0 = wavenumber(omega0[static_cast<size_t>(k)], water.gravity, water.depth);
+    for (const auto& [key, ids] : grid.by_incident_wave) {
+      const GridWave& g = grid.waves[ids.front()];
+      bool inside = false;
+      for (size_t id : ids) inside = inside || (grid.waves[id].w > lo && grid.waves[id].w < hi);
+      const bool heading_wave = g.wave.wavenumber == k0 && g.wave.omega0 == omega0[static_cast<size_t>(k)] &&
+                                std::find(headings.begin(), headings.end(), g.wave.direction_rad) != headings.end();
+      if (inside && !heading_wave) out[static_cast<size_t>(k)].push_back(g.wave);
+    }
+  }
   return out;
 }
 

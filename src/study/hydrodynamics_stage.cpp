@@ -12,6 +12,8 @@
 #include "seaload/core/files.hpp"
 #include "seaload/core/progress.hpp"
 #include "seaload/core/version.hpp"
+#include "seaload/response/forward_speed.hpp"
+#include "seaload/stats/transfer_function.hpp"
 #include "study/stages.hpp"
 
 namespace fs = std::filesystem;
@@ -30,6 +32,13 @@ std::string hydrodynamics_cache_key(const Study& st, const Mesh& mesh) {
     for (const Face& f : *faces) s << f[0] << " " << f[1] << " " << f[2] << " " << f[3] << "\n";
   }
   return sha256_of_bytes(s.str());
+}
+
+std::vector<Real> moving_speeds(const Study& st) {
+  std::vector<Real> out;
+  for (Real speed_kn : st.speeds_kn)
+    if (speed_kn > 0) out.push_back(speed_kn * metres_per_second_per_knot);
+  return out;
 }
 
 BemOptions bem_options(const Study& st) {
@@ -107,8 +116,16 @@ std::optional<HydroDatabase> read_cached(const fs::path& cached, const std::vect
 
 HydroDatabase solve(StudyContext& ctx, const fs::path& cached, nlohmann::json& r) {
   const auto t0 = std::chrono::steady_clock::now();
-  const BemSolver solver(*ctx.mesh, bem_options(ctx.study), study_modes(ctx.study));
-  HydroDatabase db = solve_database(solver, ctx.study.hydrodynamics->omega);
+  ctx.solver = std::make_unique<BemSolver>(*ctx.mesh, bem_options(ctx.study), study_modes(ctx.study));
+  const BemSolver& solver = *ctx.solver;
+  // At speed, the waves met near each frequency solved on its factorisation too: the
+  // encounter-frequency grid then takes these solves as nodes.
+  const std::vector<Real>& omega = ctx.study.hydrodynamics->omega;
+  const std::vector<Real> moving = moving_speeds(ctx.study);
+  const auto extra_waves =
+      moving.empty() ? std::vector<std::vector<IncidentWave>>{}
+                     : encounter_grid_seed_waves(solver, omega, solver.options().headings_rad, moving, ctx.study.encounter_grid);
+  HydroDatabase db = solve_database(solver, omega, extra_waves, moving.empty() ? nullptr : &ctx.grid_seed);
   r["solve_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r["lid_panels"] = solver.lid_panel_count();
   r["symmetry_subproblems"] = solver.symmetry_subproblems();

@@ -76,14 +76,15 @@ void model_results(const StudyContext& ctx, nlohmann::json& r) {
 // one encounter-frequency grid.
 void solve_motions_over_speeds(StudyContext& ctx, nlohmann::json& r) {
   const HydroDatabase& db = *ctx.database;
-  std::vector<Real> moving;  // m/s
-  for (Real speed_kn : ctx.study.speeds_kn)
-    if (speed_kn > 0) moving.push_back(speed_kn * metres_per_second_per_knot);
+  const std::vector<Real> moving = moving_speeds(ctx.study);
   std::vector<MotionRaos> at_speed;
   if (!moving.empty()) {
-    const BemSolver solver(*ctx.mesh, bem_options(ctx.study), study_modes(ctx.study));
+    if (!ctx.solver) ctx.solver = std::make_unique<BemSolver>(*ctx.mesh, bem_options(ctx.study), study_modes(ctx.study));
     EncounterGridReport grid;
-    at_speed = solve_motions_at_speeds(solver, db.omega, db.wave_direction, moving, *ctx.model, ctx.study.encounter_grid, &grid);
+    at_speed = solve_motions_at_speeds(*ctx.solver, db.omega, db.wave_direction, moving, *ctx.model, ctx.study.encounter_grid, &grid,
+                                       ctx.grid_seed);
+    ctx.grid_seed.clear();
+    ctx.solver.reset();  // its matrices are not needed after the grid
     nlohmann::json poles = nlohmann::json::array();
     for (Complex p : grid.poles) poles.push_back({p.real(), p.imag()});
     r["encounter_grid"] = {{"method", enum_name(ctx.study.encounter_grid.method)},
@@ -92,6 +93,7 @@ void solve_motions_over_speeds(StudyContext& ctx, nlohmann::json& r) {
                            {"encounter_frequencies", grid.frequencies},
                            {"nodes_rad_s", grid.nodes},
                            {"refinements", grid.refinements},
+                           {"database_nodes", grid.seeded_nodes},
                            {"poles_rad_s", poles},
                            {"leave_one_out_error", grid.leave_one_out_error},
                            {"seconds", {{"panel_solves", grid.panel_seconds}, {"interpolation", grid.interpolation_seconds},

@@ -14,6 +14,7 @@
 
 #include "seaload/environment/joint_model.hpp"
 #include "seaload/environment/scatter.hpp"
+#include "seaload/bem/solver.hpp"
 #include "seaload/hydrodb/hydrodb.hpp"
 #include "seaload/report/page.hpp"
 #include "seaload/report/plot.hpp"
@@ -49,6 +50,9 @@ struct StudyContext {
   std::vector<Curve> contours;  // x = period (s), y = Hs (m)
   // hydrodynamics
   std::optional<HydroDatabase> database;
+  // From the hydrodynamics stage to the response stage's encounter-frequency grid (released there):
+  std::unique_ptr<BemSolver> solver;       // the database's, when this run solved it
+  std::vector<FrequencyResult> grid_seed;  // its solves, with the waves met at speed near each frequency
   // responses
   std::optional<MotionModel> model;
   std::unique_ptr<ResponseSet> responses;
@@ -77,6 +81,8 @@ std::string response_unit(StudyContext& ctx, const std::string& name);
 
 // The panel solver's options of the study's [hydrodynamics] and [hydrostatics].
 BemOptions bem_options(const Study& study);
+// The study's non-zero speeds (m/s).
+std::vector<Real> moving_speeds(const Study& study);
 // The study's generalised modes (none without [modes]).
 std::vector<GeneralizedMode> study_modes(const Study& study);
 // Everything a solved database depends on, hashed: the build, the study's settings of the solve

@@ -112,4 +112,24 @@ TEST(EncounterGrid, MotionsAndLoadsAtSpeedMatchTheExactSolveWithFewerPanelSolves
   check(sectional_loads(db, exact[1], model, items, centreplane), sectional_loads(db, grid[1], model, items, centreplane), "centreplane load");
   std::printf("exact %d solves, grid %d solves (%zu nodes, %d refinements, leave-one-out %.3g, %zu poles)\n", exact_report.panel_solves,
               grid_report.panel_solves, grid_report.nodes.size(), grid_report.refinements, grid_report.leave_one_out_error, grid_report.poles.size());
+
+  // The database's solves as nodes: solved with the waves met near each of its frequencies, the
+  // database is unchanged and the grid needs fewer solves of its own, within the same bound.
+  std::vector<FrequencyResult> seed;
+  const HydroDatabase seeded_db = solve_database(solver, omega, encounter_grid_seed_waves(solver, omega, headings, {U}), &seed);
+  ASSERT_EQ(seed.size(), omega.size());
+  for (size_t f = 0; f < omega.size(); ++f) {
+    EXPECT_GT(seed[f].waves.size(), headings.size()) << f;
+    EXPECT_LT((seeded_db.added_mass[f] - db.added_mass[f]).norm(), 1e-12 * db.added_mass[f].norm());
+    EXPECT_LT((seeded_db.diffraction[f] - db.diffraction[f]).norm(), 1e-12 * db.diffraction[f].norm());
+    EXPECT_EQ(seeded_db.panels.diffraction[f].cols(), db.panels.diffraction[f].cols());
+  }
+  EncounterGridReport seeded_report;
+  const std::vector<MotionRaos> seeded = solve_motions_at_speeds(solver, omega, headings, {U}, model, interpolated, &seeded_report, seed);
+  EXPECT_EQ(seeded_report.seeded_nodes, static_cast<int>(omega.size()));
+  EXPECT_LT(seeded_report.panel_solves, grid_report.panel_solves);
+  check(exact[1].motion, seeded[0].motion, "motion on the seeded grid");
+  check(sectional_loads(db, exact[1], model, items, centreplane), sectional_loads(db, seeded[0], model, items, centreplane),
+        "centreplane load on the seeded grid");
+  std::printf("seeded grid: %d solves of its own and %d of the database\n", seeded_report.panel_solves, seeded_report.seeded_nodes);
 }

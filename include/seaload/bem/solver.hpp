@@ -88,6 +88,7 @@ Complex incident_wave_potential(const IncidentWave& wave, const Vec3& x, Real gr
 
 struct FrequencyResult {
   Real omega = 0;
+  std::vector<IncidentWave> waves;    // the diffraction problems solved, in the order of the per-wave results
   Eigen::MatrixXd added_mass;         // dofs x dofs: A(k, j), force k per unit acceleration of mode j
   Eigen::MatrixXd radiation_damping;  // B(k, j)
   std::vector<Eigen::VectorXcd> froude_krylov;  // per heading (or incident wave), per unit wave amplitude, per dof
@@ -109,6 +110,11 @@ class BemSolver {
   ~BemSolver();
   BemSolver(const BemSolver&) = delete;
   BemSolver& operator=(const BemSolver&) = delete;
+
+  // The incident waves over the body, independent of the solve frequency: per wave the mean
+  // potential over each panel (incident_potential), its first moment (incident_moment) and the
+  // Froude-Krylov force, as FrequencyResult holds them (its other members empty).
+  FrequencyResult incident_integrals(const std::vector<IncidentWave>& waves) const;
 
   FrequencyResult solve(Real omega) const;  // the options' headings
   // Radiation at omega and diffraction of the given waves (a forward-speed run: the encounter
@@ -150,12 +156,19 @@ class BemSolver {
 double bem_memory_estimate(long long base_unknowns, int subproblems);
 
 // The database of a run: the results of increasing frequencies, with the solver's dof names,
-// headings, density, gravity and reference point, and the panels with their potentials.
+// headings, density, gravity and reference point, and the panels with their potentials. Each
+// result's first waves are the options' headings; any waves after them are left out.
 HydroDatabase make_hydro_database(const BemSolver& solver, const BemOptions& options, const std::vector<FrequencyResult>& results);
 
 // The database of the solver at the increasing frequencies `omega` (rad/s), one solve each, the
 // frequencies solved shown as progress: what `seaload solve` and a study's [hydrodynamics] run.
-HydroDatabase solve_database(const BemSolver& solver, const std::vector<Real>& omega);
+// With `extra_waves` (one list per frequency) those waves are solved beside the headings, on the
+// same factorisation, and `results` receives every solve (e.g. the encounter-frequency grid's
+// nodes at the database's frequencies), of the extra waves their diffraction only (their
+// incident-wave integrals do not depend on the frequency: incident_integrals).
+HydroDatabase solve_database(const BemSolver& solver, const std::vector<Real>& omega,
+                             const std::vector<std::vector<IncidentWave>>& extra_waves = {},
+                             std::vector<FrequencyResult>* results = nullptr);
 
 // One frequency on a mesh: BemSolver(mesh, options).solve(omega).
 FrequencyResult solve_frequency(const Mesh& mesh, Real omega, const BemOptions& options);

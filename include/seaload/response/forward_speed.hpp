@@ -81,6 +81,7 @@ struct EncounterGridReport {
   int waves = 0;                  // distinct waves met (as solved: frequency, direction, wavenumber)
   int frequencies = 0;            // distinct encounter frequencies met: the exact method's panel solves
   int refinements = 0;            // rounds of refinement
+  int seeded_nodes = 0;           // nodes taken from the seed's solves (no panel solve of their own)
   // The largest change at a node left out, of the equations of motion's scale: the refinement's
   // indicator. It stays large next to a resonance narrower than the finest spacing, where the
   // interpolation leans on the poles; the error against the exact solve is measured in bench/.
@@ -92,10 +93,23 @@ struct EncounterGridReport {
 // Motions at the speeds U (m/s, may be 0) in waves of frequencies omega0 from the solver's
 // headings, one panel-solve grid shared by all speeds. The model's matrices are about the
 // solver's reference point. MotionRaos::encounter_frequency holds omega_e.
+// `seed`: solves of this solver the interpolated grid takes as nodes without solving them again
+// (their radiation, and the waves among theirs that are met: a wave's right-hand side depends on
+// its wavenumber, direction and omega0 only), e.g. the database's, solved with
+// encounter_grid_seed_waves beside its headings. Unused by the exact method and when the waves
+// meet no more frequencies than the initial grid.
 std::vector<MotionRaos> solve_motions_at_speeds(const BemSolver& solver, const std::vector<Real>& omega0,
                                                 const std::vector<Real>& headings_rad, const std::vector<Real>& speeds,
                                                 const MotionModel& model, const EncounterGridOptions& grid = {},
-                                                EncounterGridReport* report = nullptr);
+                                                EncounterGridReport* report = nullptr, const std::vector<FrequencyResult>& seed = {});
+
+// The waves met at the speeds that solve_motions_at_speeds' interpolated grid may need at each
+// of omega0 if that frequency's zero-speed solve is a node (those met within reach of a cubic
+// stencil around it; none of the zero-speed headings' own): what the database's solves can
+// carry for it (solve_database's extra waves). Empty lists for the exact method.
+std::vector<std::vector<IncidentWave>> encounter_grid_seed_waves(const BemSolver& solver, const std::vector<Real>& omega0,
+                                                                 const std::vector<Real>& headings_rad, const std::vector<Real>& speeds,
+                                                                 const EncounterGridOptions& grid = {});
 
 // One speed (the grid's defaults).
 MotionRaos solve_motions_at_speed(const BemSolver& solver, const std::vector<Real>& omega0, const std::vector<Real>& headings_rad,
