@@ -22,6 +22,7 @@ find_package(CLI11 REQUIRED)
 find_package(OpenMP REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++ plplot)
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 pkg_check_modules(CRYPTO REQUIRED IMPORTED_TARGET libcrypto)
 pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt_cxx)
 pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET netcdf)
@@ -94,11 +95,11 @@ seaload_module(design
   DEPS seaload_stats)
 seaload_module(report
   SOURCES src/report/plot.cpp src/report/report_dir.cpp src/report/page.cpp
-  DEPS seaload_core PkgConfig::PLPLOT)
+  DEPS seaload_core PkgConfig::PLPLOT PkgConfig::PNG)
 seaload_module(study
   SOURCES src/study/study.cpp src/study/schema.cpp src/study/settings.cpp src/study/runner.cpp src/study/results_json.cpp
           src/study/vessel_stage.cpp src/study/environment_stage.cpp src/study/hydrodynamics_stage.cpp src/study/response_stage.cpp
-          src/study/statistics_stage.cpp src/study/design_stage.cpp
+          src/study/statistics_stage.cpp src/study/design_stage.cpp src/study/checks_stage.cpp src/study/result_path.cpp
   DEPS seaload_hydrostatics seaload_mesh seaload_bem seaload_hydrodb seaload_response seaload_stats seaload_design seaload_report PkgConfig::TOMLPP
        nlohmann_json::nlohmann_json)
 

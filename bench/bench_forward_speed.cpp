@@ -85,8 +85,10 @@ int main(int argc, char** argv) {
                 g["seconds"]["equations_of_motion"].get<double>(), t.value("hydrodynamics", 0.0), t.value("responses", 0.0),
                 t.value("statistics", 0.0));
     if (method == EncounterGridMethod::interpolated)
-      std::printf("grid: %zu nodes for %d distinct encounter frequencies (%d waves), %d refinements, %zu poles\n", g["nodes_rad_s"].size(),
-                  g["encounter_frequencies"].get<int>(), g["waves"].get<int>(), g["refinements"].get<int>(), g["poles_rad_s"].size());
+      std::printf("grid: %zu nodes (%d of them the database's solves) for %d distinct encounter frequencies (%d waves), %d refinements, "
+                  "%zu poles\n",
+                  g["nodes_rad_s"].size(), g.value("database_nodes", 0), g["encounter_frequencies"].get<int>(), g["waves"].get<int>(),
+                  g["refinements"].get<int>(), g["poles_rad_s"].size());
   }
   const Raos exact = read_raos(dir / "exact"), grid = read_raos(dir / "interpolated");
   std::tuple<double, std::string, double> worst{0, "", 0};

@@ -7,7 +7,7 @@ packages=(
   build-essential cmake pkg-config git
   libeigen3-dev libnlopt-cxx-dev libtomlplusplus-dev libcli11-dev
   libfmt-dev libspdlog-dev nlohmann-json3-dev libssl-dev
-  libplplot-dev plplot-driver-cairo fonts-dejavu-core
+  libplplot-dev plplot-driver-cairo libpng-dev fonts-dejavu-core
   libnetcdf-dev libnetcdf-c++4-dev libopenblas-openmp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-xarray python3-netcdf4

@@ -378,7 +378,7 @@ FrequencyResult BemSolver::incident_integrals(const std::vector<IncidentWave>& w
   return out;
 }
 
-FrequencyResult BemSolver::solve(Real omega, const std::vector<IncidentWave>& waves) const {
+FrequencyResult BemSolver::solve(Real omega, const std::vector<IncidentWave>& waves, int incident_waves) const {
   const Impl& m = *impl_;
   const BemOptions& o = m.o;
   if (!(omega > 0)) throw InputError("the wave frequency must be positive");
@@ -464,7 +464,8 @@ FrequencyResult BemSolver::solve(Real omega, const std::vector<IncidentWave>& wa
       incident_normal(i, h) = e * (Complex(0, -k0 * (cb * nn.x() + sb * nn.y())) + slope * nn.z());
     }
   }
-  FrequencyResult incident = incident_integrals(waves);
+  const int HI = incident_waves < 0 ? H : std::min(H, incident_waves);
+  FrequencyResult incident = incident_integrals(std::vector<IncidentWave>(waves.begin(), waves.begin() + HI));
   out.incident_potential = std::move(incident.incident_potential);
   out.incident_moment = std::move(incident.incident_moment);
   // All right-hand sides at once: radiation (n_j) and diffraction (-dphi0/dn).
@@ -482,18 +483,17 @@ FrequencyResult BemSolver::solve(Real omega, const std::vector<IncidentWave>& wa
   out.added_mass = -o.water.density * force.real();
   out.radiation_damping = o.water.density * omega * force.imag();
   const Complex iwr(0, omega * o.water.density);
-  Eigen::MatrixXcd fk(D, H);
-  for (int h = 0; h < H; ++h) fk.col(h) = incident.froude_krylov[h];
   // Diffraction at this frequency: -Int p n_k with p = -i omega rho phi_D (the forward-speed part
   // -U d/dx of the pressure is the caller's, by Tuck's theorem).
   const Eigen::MatrixXcd fd = iwr * (weighted * out.diffraction_potential);
   // Haskind (zero speed, omega0 = omega): F_k = i omega rho Int (phi0 dphi_k/dn - phi_k dphi0/dn) dS.
-  const Eigen::MatrixXcd fh = fk - iwr * (out.radiation_potential.transpose() * area.asDiagonal() * incident_normal);
-  for (int h = 0; h < H; ++h) {
-    out.froude_krylov.push_back(fk.col(h));
-    out.diffraction.push_back(fd.col(h));
-    out.excitation.push_back(fk.col(h) + fd.col(h));
-    out.haskind.push_back(fh.col(h));
+  const Eigen::MatrixXcd fh = -iwr * (out.radiation_potential.transpose() * area.asDiagonal() * incident_normal.leftCols(HI));
+  for (int h = 0; h < H; ++h) out.diffraction.push_back(fd.col(h));
+  for (int h = 0; h < HI; ++h) {
+    const Eigen::VectorXcd& fk = incident.froude_krylov[h];
+    out.froude_krylov.push_back(fk);
+    out.excitation.push_back(fk + fd.col(h));
+    out.haskind.push_back(fk + fh.col(h));
   }
   out.timing.post_processing = seconds_since(t0);
   return out;
@@ -600,16 +600,8 @@ HydroDatabase solve_database(const BemSolver& solver, const std::vector<Real>& o
   for (size_t f = 0; f < omega.size(); ++f) {
     std::vector<IncidentWave> waves = heading_waves(o, omega[f]);
     if (!extra_waves.empty()) waves.insert(waves.end(), extra_waves[f].begin(), extra_waves[f].end());
-    results.push_back(solver.solve(omega[f], waves));
-    if (!extra_waves.empty()) {  // the extra waves' incident integrals: frequency independent, not kept at every frequency
-      FrequencyResult& r = results.back();
-      const long H = static_cast<long>(o.headings_rad.size());
-      r.incident_potential.conservativeResize(Eigen::NoChange, H);
-      r.incident_moment.conservativeResize(Eigen::NoChange, 3 * H);
-      r.froude_krylov.resize(H);
-      r.excitation.resize(H);
-      r.haskind.resize(H);
-    }
+    // The extra waves' incident integrals are left out: they do not depend on the frequency.
+    results.push_back(solver.solve(omega[f], waves, static_cast<int>(o.headings_rad.size())));
     progress.step();
   }
   progress.finish();

@@ -1,6 +1,7 @@
 #include "seaload/report/plot.hpp"
 
 #include <plplot/plstream.h>
+#include <png.h>
 
 #include <algorithm>
 #include <array>
@@ -32,12 +33,38 @@ int plot_exit_handler(const char* message) {
   return 1;  // PLplot exits with this status: an internal failure
 }
 
+// A PNG of an RGBA image (PLplot's memcairo page), written by libpng at a low zlib level with the
+// "sub" filter: plots are mostly flat colour, and cairo's own writer (the default level, every
+// filter tried) took 0.3 s of a 2900 x 1400 page, most of a report's plotting time.
+void write_png(const fs::path& file, int width, int height, const std::vector<unsigned char>& rgba) {
+  FILE* out = std::fopen(file.c_str(), "wb");
+  if (!out) throw Error("cannot write " + file.string());
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!png || !info || setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    std::fclose(out);
+    throw Error("libpng failed writing " + file.string());
+  }
+  png_init_io(png, out);
+  png_set_compression_level(png, 3);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8, PNG_COLOR_TYPE_RGB_ALPHA,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_BASE, PNG_FILTER_TYPE_BASE);
+  png_write_info(png, info);
+  for (int y = 0; y < height; ++y) png_write_row(png, rgba.data() + static_cast<size_t>(y) * width * 4);
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  if (std::fclose(out) != 0) throw Error("cannot write " + file.string());
+}
+
 // PLplot asks on stdin for a device it does not know: only start one that it lists.
 std::string cairo_device_for(const fs::path& file) {
   const std::string ext = lowercase_extension(file);
-  const std::string device = ext == "png" ? "pngcairo" : ext == "svg" ? "svgcairo" : "";
+  std::string device = ext == "png" ? "pngcairo" : ext == "svg" ? "svgcairo" : "";
   if (device.empty()) throw InputError("plots are .png or .svg files, not '" + file.string() + "'");
   // plgDevs fills caller-owned arrays; n is their size on input, the device count on output.
+  if (device == "pngcairo") device = "memcairo";  // drawn in memory, written by write_png
   std::vector<const char*> menu_store(256), name_store(256);
   const char** menu = menu_store.data();
   const char** names = name_store.data();
@@ -89,12 +116,17 @@ namespace {
 // installed for its lifetime, white background, a colour palette for curves.
 class PlotSession {
  public:
-  PlotSession(const fs::path& file, int width, int height) {
+  PlotSession(const fs::path& file, int width, int height) : file_(file), width_(width), height_(height) {
     const std::string device = cairo_device_for(file);
     plsexit(plot_exit_handler);
     pls_ = std::make_unique<plstream>();
     pls_->sdev(device.c_str());
-    pls_->sfnam(file.c_str());
+    if (device == "memcairo") {
+      image_.assign(static_cast<size_t>(width) * height * 4, 255);  // white, opaque: memcairo draws over it
+      pls_->smema(width, height, image_.data());
+    } else {
+      pls_->sfnam(file.c_str());
+    }
     pls_->spage(0, 0, width, height, 0, 0);
     pls_->scolbg(255, 255, 255);
     pls_->scol0(1, 0, 0, 0);  // axes and text: black
@@ -106,8 +138,14 @@ class PlotSession {
     pls_->init();
     pls_->adv(0);
   }
+  // Ends the page and writes the file: call once the page is drawn (a destructor must not throw).
+  void finish() {
+    pls_.reset();  // closes the page (and writes an SVG)
+    plsexit(nullptr);
+    if (!image_.empty()) write_png(file_, width_, height_, image_);
+  }
   ~PlotSession() {
-    pls_.reset();  // closes and writes the file
+    pls_.reset();
     plsexit(nullptr);
   }
   plstream& operator*() { return *pls_; }
@@ -149,6 +187,9 @@ class PlotSession {
 
  private:
   std::unique_ptr<plstream> pls_;
+  fs::path file_;
+  int width_, height_;
+  std::vector<unsigned char> image_;  // memcairo's RGBA page
 };
 
 }  // namespace
@@ -175,6 +216,7 @@ void plot_mesh_views(const std::vector<Polygon3>& wetted, const std::vector<Poly
   std::vector<PlotSession::Entry> entries = {{9, "wetted panels"}};
   if (!lid.empty()) entries.push_back({10, "lid (interior free-surface) panels"});
   pls.legend(entries, 0.40, 0.065);
+  pls.finish();
 }
 
 namespace {
@@ -224,6 +266,7 @@ void draw_frame(PlotSession& pls, const std::vector<Curve>& curves, const PlotLa
 void plot_curves(const std::vector<Curve>& curves, const PlotLabels& labels, const fs::path& file) {
   PlotSession pls(file, 1400, 900);
   draw_frame(pls, curves, labels, {0.10, 0.95, 0.18, 0.90}, std::nullopt, 0.56, 0.86);
+  pls.finish();
 }
 
 void plot_amplitude_and_phase(const std::vector<TransferFunctionAxis>& columns, const std::string& title, const std::string& y_label,
@@ -249,6 +292,7 @@ void plot_amplitude_and_phase(const std::vector<TransferFunctionAxis>& columns, 
   pls->schr(0, 1.0);
   pls->col0(1);
   pls->ptex(0.5, 0.95, 1.0, 0.0, 0.5, plot_text(title).c_str());
+  pls.finish();
 }
 
 void plot_scatter_diagram(const ScatterPlot& sp, const fs::path& file) {
@@ -305,6 +349,7 @@ void plot_scatter_diagram(const ScatterPlot& sp, const fs::path& file) {
   pls->width(1.0);
   pls->schr(0, 0.7);
   if (!entries.empty()) pls.legend(entries, 0.12, 0.87);
+  pls.finish();
 }
 
 }  // namespace seaload

@@ -276,7 +276,7 @@ void solve_pending(const BemSolver& solver, Grid& grid, EncounterGridReport& rep
     GridNode& node = grid.nodes[id];
     std::vector<IncidentWave> waves;
     for (size_t k : members) waves.push_back(grid.waves[k].wave);
-    const FrequencyResult r = solver.solve(node.w, waves);
+    const FrequencyResult r = solver.solve(node.w, waves, 0);  // the incident integrals once per wave, after the solves
     ++report.panel_solves;
     progress.step();
     if (!node.solved)
@@ -457,7 +457,7 @@ std::vector<MotionRaos> solve_motions_at_speeds(const BemSolver& solver, const s
   report.poles = grid.poles;
   for (size_t id : grid.ids_by_frequency()) report.nodes.push_back(grid.nodes[id].w);
 
-  // The incident-wave integrals the seed's solves left out.
+  // The incident-wave integrals (independent of the solve frequency), once per wave.
   auto t0 = Clock::now();
   std::vector<size_t> lacking;
   std::vector<IncidentWave> lacking_waves;

@@ -118,8 +118,11 @@ class BemSolver {
 
   FrequencyResult solve(Real omega) const;  // the options' headings
   // Radiation at omega and diffraction of the given waves (a forward-speed run: the encounter
-  // frequency and the waves met at it), one factorisation for all.
-  FrequencyResult solve(Real omega, const std::vector<IncidentWave>& waves) const;
+  // frequency and the waves met at it), one factorisation for all. The incident-wave integrals
+  // (incident potential and moment, Froude-Krylov, excitation, Haskind) of the first
+  // `incident_waves` waves only (every wave's when negative): the others get their diffraction
+  // potential and force alone.
+  FrequencyResult solve(Real omega, const std::vector<IncidentWave>& waves, int incident_waves = -1) const;
 
   // Added mass in the limits omega -> 0 (rigid free surface, dphi/dz = 0; deep water only: in
   // finite depth the heave added mass grows like ln(1/omega), InputError) and omega -> infinity
