@@ -1,8 +1,15 @@
 // The `seaload` subcommands; each registers itself on the app and runs from its callback.
 #pragma once
 #include <CLI/CLI.hpp>
+#include <stdexcept>
 
 namespace seaload::cli {
+
+// A study ran and wrote its report, but some of its [[checks]] failed: exit status 3.
+class ChecksFailed : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 void add_mesh_commands(CLI::App& app);
 void add_hydrostatics_command(CLI::App& app);

@@ -1,5 +1,6 @@
 // seaload: design loads, motions and sea-state statistics for ships, from hull and mass model.
-// Exit status: 0 success, 2 bad input (message on stderr), 1 internal failure.
+// Exit status: 0 success, 2 bad input (message on stderr), 1 internal failure, 3 a study's
+// [[checks]] failed (its report written).
 #include <CLI/CLI.hpp>
 #include <iostream>
 
@@ -31,6 +32,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return 2;
+  } catch (const seaload::cli::ChecksFailed& e) {
+    std::cerr << "checks: " << e.what() << "\n";
+    return 3;
   } catch (const seaload::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

@@ -40,6 +40,9 @@ void add_run_command(CLI::App& app) {
     if (!*no_cache) options.cache_dir = !cache->empty() ? std::filesystem::path(*cache) : default_cache_dir();
     const RunSummary summary = run_study(study, options);
     std::cout << "report: " << (summary.report_dir / "index.html").string() << "\n";
+    if (summary.failed_checks > 0)
+      throw ChecksFailed(std::to_string(summary.failed_checks) + " of " + std::to_string(summary.checks) +
+                         " checks failed (see the report's Checks)");
   });
 }
 

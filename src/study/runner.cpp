@@ -98,6 +98,10 @@ RunSummary run_study(const Study& st, const RunOptions& options) {
     ctx.results["stage_seconds"][stage.name] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     progress.step();
   }
+  if (!st.checks.empty()) {
+    summary.checks = static_cast<int>(st.checks.size());
+    summary.failed_checks = detail::run_checks_stage(ctx);
+  }
   write_summary(ctx, date);
   page.write(report.file("index.html"));
   report.commit();

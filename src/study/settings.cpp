@@ -189,6 +189,11 @@ nlohmann::json settings_json(const Study& st) {
   if (st.viscous) out["viscous"] = viscous_json(*st.viscous);
   if (st.modes) out["modes"] = modes_json(*st.modes, rel);
   for (const Fin& f : st.fins) out["fins"].push_back(fin_json(f));
+  for (const CheckSettings& c : st.checks) {
+    out["checks"].push_back({{"name", c.name}, {"result", c.result}});
+    if (c.below) out["checks"].back()["below"] = *c.below;
+    if (c.above) out["checks"].back()["above"] = *c.above;
+  }
   if (st.design) {
     out["design"] = {{"responses", st.design->responses}, {"duration_hours", st.design->duration_hours}, {"fractile", st.design->fractile}};
     for (const SpectrumRequest& r : st.design->sea_states) out["design"]["sea_states"].push_back(spectrum_json(r));

@@ -66,6 +66,8 @@ void run_hydrodynamics_stage(StudyContext& ctx);
 void run_response_stage(StudyContext& ctx);
 void run_statistics_stage(StudyContext& ctx);
 void run_design_stage(StudyContext& ctx);
+// The study's [[checks]] on the results so far; returns how many failed.
+int run_checks_stage(StudyContext& ctx);
 
 // The per-sea-state motions of every speed (ctx.sea_state_motions), made once.
 void prepare_sea_state_motions(StudyContext& ctx);

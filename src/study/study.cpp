@@ -9,6 +9,7 @@
 #include "seaload/core/names.hpp"
 #include "seaload/core/parse.hpp"
 #include "seaload/core/version.hpp"
+#include "study/result_path.hpp"
 #include "study/schema.hpp"
 
 namespace fs = std::filesystem;
@@ -473,6 +474,26 @@ DesignSettings read_design(Section& s) {
   return d;
 }
 
+// [[checks]]: the path's syntax checked here, its keys against the results after the run.
+CheckSettings read_check(Section& s) {
+  CheckSettings c;
+  c.where = s.where();
+  c.name = s.string_or("name", "");
+  if (c.name.empty()) s.fail("name", "must name the check (it is shown pass or fail under this name)");
+  c.result = s.string_or("result", "");
+  if (c.result.empty()) s.fail("result", "must give the path of a result in summary.json, e.g. \"hydrostatics.volume\"");
+  try {
+    detail::parse_result_path(c.result);
+  } catch (const InputError& e) {
+    s.fail("result", e.message());
+  }
+  c.below = s.optional_number("below");
+  c.above = s.optional_number("above");
+  if (c.below.has_value() == c.above.has_value()) s.fail(c.below ? "above" : "below", "a check needs exactly one of 'below' and 'above'");
+  s.finish();
+  return c;
+}
+
 // What needs generalised modes needs a [modes] section.
 void check_modal_requests(const Study& st) {
   if (st.statistics && !st.statistics->responses.empty() && !st.responses)
@@ -549,6 +570,11 @@ Study load_study(const fs::path& file) {
     st.statistics = read_statistics(*stats, base);
     if (!st.environment || st.environment->scatter.empty())
       throw InputError("[statistics] needs a scatter diagram: 'scatter' in [environment]", stats->where());
+  }
+  for (Section& c : top.array_of_tables("checks")) {
+    st.checks.push_back(read_check(c));
+    for (size_t k = 0; k + 1 < st.checks.size(); ++k)
+      if (st.checks[k].name == st.checks.back().name) c.fail("name", "'" + st.checks.back().name + "' names another check too");
   }
   if (auto vessel = top.optional_table("vessel")) {
     read_vessel_sections(top, *vessel, st, base);

@@ -246,6 +246,19 @@ TEST(Cli, RunWritesTheReportAndIsQuietWhenAsked) {
   EXPECT_TRUE(std::filesystem::exists(dir / "rep" / "summary.json"));
 }
 
+TEST(Cli, AFailingCheckExitsWithThreeAfterWritingTheReport) {
+  seaload::test::TempDir dir;
+  const std::string study = "seaload_study = 1\nname = \"box\"\n[vessel]\n[vessel.generator]\nshape = \"box\"\npanels = 300\n"
+                            "[[checks]]\nname = \"volume\"\nresult = \"hydrostatics.volume\"\n";
+  const std::string err = (dir / "err.txt").string();
+  seaload::test::write_text(dir / "pass.toml", study + "above = 0.5\n");  // the unit box: 1 m^3
+  EXPECT_EQ(run_seaload("run --quiet -o " + (dir / "pass").string() + " " + (dir / "pass.toml").string(), err).status, 0);
+  seaload::test::write_text(dir / "fail.toml", study + "below = 0.5\n");
+  EXPECT_EQ(run_seaload("run --quiet -o " + (dir / "fail").string() + " " + (dir / "fail.toml").string(), err).status, 3);
+  EXPECT_NE(read_file(err).find("1 of 1 checks failed"), std::string::npos) << read_file(err);
+  EXPECT_TRUE(std::filesystem::exists(dir / "fail" / "checks.csv"));
+}
+
 TEST(Cli, ExportWritesWamitFilesFromCapytainesDatabase) {
   seaload::test::TempDir dir;
   const std::string nc = std::string(SEALOAD_TEST_DATA) + "/peerfiles/capytaine_wecsim_sphere/sphere.nc";

@@ -18,6 +18,7 @@ struct RunSummary {
   std::optional<Hydrostatics> hydrostatics;  // when the study has a vessel
   std::optional<Stability> stability;
   int panels = 0;
+  int checks = 0, failed_checks = 0;  // [[checks]]
 };
 
 // The vessel's wetted-surface mesh, read from its file or generated.

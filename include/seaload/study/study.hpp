@@ -126,6 +126,17 @@ struct DesignSettings {
   Real fractile = 0.9;                     // p of the p-fractile extreme
 };
 
+// [[checks]]: a named condition on the run's results, shown pass or fail with its margin
+// (`seaload run` exits 3 when one fails). `result` is a path into summary.json's results: keys
+// joined by dots, an array's entries chosen by [field=value] (or [index]); a path reaching an
+// array without choosing takes every entry, so it may give several numbers, and each must hold.
+struct CheckSettings {
+  std::string name;
+  std::string result;                // e.g. statistics.design_values[response=centreplane_Mx].design_value
+  std::optional<Real> below, above;  // exactly one: every value < below, or every value > above
+  SourceLocation where;              // of the check in the study file
+};
+
 struct Study {
   std::filesystem::path file;
   std::string name;
@@ -141,6 +152,7 @@ struct Study {
   std::vector<Fin> fins;                     // [[fins]]
   std::optional<ModesSettings> modes;
   std::optional<DesignSettings> design;
+  std::vector<CheckSettings> checks;   // [[checks]]
   HydrostaticsOptions hydrostatics;    // the water (rho, g; the depth of [hydrodynamics]) and the reference point
   bool reference_point_given = false;  // otherwise the CoG (or the origin without a mass model)
   nlohmann::json settings;             // every setting as resolved, defaults included: settings_json(*this)
