@@ -4,6 +4,7 @@
 #include <png.h>
 
 #include <algorithm>
+#include <cmath>
 #include <array>
 #include <optional>
 #include <cstdio>
@@ -82,6 +83,14 @@ struct View {
   const char* v_label;
 };
 
+// A round tick interval (1, 2 or 5 times a power of ten) giving at most `ticks` intervals over `range`.
+PLFLT tick_interval(PLFLT range, int ticks) {
+  const PLFLT step = range / std::max(1, ticks), magnitude = std::pow(10.0, std::floor(std::log10(step)));
+  for (PLFLT m : {1.0, 2.0, 5.0})
+    if (m * magnitude >= step) return m * magnitude;
+  return 10 * magnitude;
+}
+
 void draw_view(plstream& pls, const View& view, const std::vector<Polygon3>& wetted, const std::vector<Polygon3>& lid,
                const Vec3& lo, const Vec3& hi, PLFLT x0, PLFLT x1, PLFLT y0, PLFLT y1) {
   const Real pad_u = 0.04 * (hi[view.u] - lo[view.u]) + 1e-9, pad_v = 0.04 * (hi[view.v] - lo[view.v]) + 1e-9;
@@ -90,7 +99,14 @@ void draw_view(plstream& pls, const View& view, const std::vector<Polygon3>& wet
   pls.col0(1);
   pls.vpas(x0, x1, y0, y1, (vmax - vmin) / (umax - umin));  // equal scale on both axes
   pls.wind(umin, umax, vmin, vmax);
-  pls.box("bcnst", 0, 0, "bcnstv", 0, 0);
+  // A flat view (the profile of a long hull) gets fewer vertical ticks, one per 35 pixels at most,
+  // so their labels do not run into each other.
+  PLFLT vx0, vx1, vy0, vy1, xp, yp;
+  PLINT width, height, xoff, yoff;
+  pls.gvpd(vx0, vx1, vy0, vy1);
+  pls.gpage(xp, yp, width, height, xoff, yoff);
+  const int vertical_ticks = static_cast<int>((vy1 - vy0) * height / 35);
+  pls.box("bcnst", 0, 0, "bcnstv", vertical_ticks < 6 ? tick_interval(vmax - vmin, vertical_ticks) : 0, 0);
   pls.lab(view.u_label, view.v_label, view.title);
   auto draw = [&](const std::vector<Polygon3>& polys, int colour) {
     pls.col0(colour);

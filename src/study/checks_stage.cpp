@@ -16,14 +16,16 @@ int run_checks_stage(StudyContext& ctx) {
   nlohmann::json& out = ctx.results["checks"];
   out = nlohmann::json::array();
   int failed = 0;
-  Table table{{{"check", ""}, {"result", ""}, {"values", ""}, {"governing value", ""}, {"limit", ""}, {"margin", "%"}, {"", ""}}, {}};
+  Table table{{{"check", ""}, {"result", ""}, {"values", ""}, {"governing value", ""}, {"limit", ""}, {"unit", ""}, {"margin", "%"}, {"", ""}},
+              {}};
   for (const CheckSettings& c : ctx.study.checks) {
-    std::vector<Real> values;
+    ResultValues found;
     try {
-      values = resolve_result_path(ctx.results, c.result);
+      found = resolve_result_path(ctx.results, c.result);
     } catch (const InputError& e) {
       throw InputError("check '" + c.name + "': " + e.message(), c.where);
     }
+    const std::vector<Real>& values = found.values;
     // The value nearest the limit: the largest for 'below', the smallest for 'above'; the margin
     // its distance from the limit, of the limit, positive when the check holds.
     const bool below = c.below.has_value();
@@ -34,8 +36,9 @@ int run_checks_stage(StudyContext& ctx) {
     if (!pass) ++failed;
     out.push_back({{"name", c.name}, {"result", c.result}, {"values", values.size()}, {"governing_value", governing},
                    {below ? "below" : "above", limit}, {"margin", margin}, {"pass", pass}});
+    if (!found.unit.empty()) out.back()["unit"] = found.unit;
     table.rows.push_back({c.name, html_code(c.result), format_number(values.size()), format_number(governing, 5),
-                          std::string(below ? "< " : "> ") + format_number(limit, 5), limit != 0 ? format_number(100 * margin, 3) : "—",
+                          std::string(below ? "< " : "> ") + format_number(limit, 5), Html{html_label(found.unit)}, limit != 0 ? format_number(100 * margin, 3) : "—",
                           Html{pass ? "<b>pass</b>" : "<b style=\"color:#b00\">FAIL</b>"}});
   }
   write_file_atomically(ctx.report.file("checks.csv"), [&](std::ostream& os) {

@@ -1,5 +1,6 @@
 #include "study/result_path.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -90,11 +91,13 @@ std::vector<ResultPathStep> parse_result_path(const std::string& path) {
   return steps;
 }
 
-std::vector<Real> resolve_result_path(const nlohmann::json& results, const std::string& path) {
+ResultValues resolve_result_path(const nlohmann::json& results, const std::string& path) {
   std::vector<const nlohmann::json*> at = {&results};
   std::string where = "results";
+  std::vector<std::string> units;  // of the tables holding the last key
   for (const ResultPathStep& step : parse_result_path(path)) {
     std::vector<const nlohmann::json*> next;
+    units.clear();
     for (const nlohmann::json* node : at) {
       // A key after an array that was not narrowed: every entry's.
       std::vector<const nlohmann::json*> objects;
@@ -107,6 +110,7 @@ std::vector<Real> resolve_result_path(const nlohmann::json& results, const std::
           throw InputError("path '" + path + "': " + where + " has no '" + step.key + "'" +
                            (o->is_object() ? " (it has: " + keys_of(*o) + ")" : " (it is not a table)"));
         next.push_back(&(*o)[step.key]);
+        units.push_back(o->contains("unit") && (*o)["unit"].is_string() ? (*o)["unit"].get<std::string>() : "");
       }
     }
     where += "." + step.key;
@@ -138,7 +142,9 @@ std::vector<Real> resolve_result_path(const nlohmann::json& results, const std::
     }
     at = std::move(next);
   }
-  std::vector<Real> out;
+  ResultValues out;
+  if (!units.empty() && std::all_of(units.begin(), units.end(), [&](const std::string& u) { return u == units.front(); }))
+    out.unit = units.front();
   for (const nlohmann::json* node : at) {
     std::vector<const nlohmann::json*> values;
     if (node->is_array())
@@ -147,7 +153,7 @@ std::vector<Real> resolve_result_path(const nlohmann::json& results, const std::
       values.push_back(node);
     for (const nlohmann::json* v : values) {
       if (!v->is_number()) throw InputError("path '" + path + "': " + where + " is " + (v->is_string() ? "text" : "not a number") + ", not a number");
-      out.push_back(v->get<Real>());
+      out.values.push_back(v->get<Real>());
     }
   }
   return out;

@@ -26,8 +26,13 @@ struct ResultPathStep {
 // InputError (no location: the caller's) when the path is not of that form.
 std::vector<ResultPathStep> parse_result_path(const std::string& path);
 
-// Every number the path reaches; InputError naming the first key not there (with the keys that
-// are), a choice that matches nothing, or a value that is not a number.
-std::vector<Real> resolve_result_path(const nlohmann::json& results, const std::string& path);
+// Every number the path reaches, and their unit when the tables holding the last key all give the
+// same "unit"; InputError naming the first key not there (with the keys that are), a choice that
+// matches nothing, or a value that is not a number.
+struct ResultValues {
+  std::vector<Real> values;
+  std::string unit;
+};
+ResultValues resolve_result_path(const nlohmann::json& results, const std::string& path);
 
 }  // namespace seaload::detail

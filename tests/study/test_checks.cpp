@@ -38,14 +38,17 @@ panels = 400
 
 TEST(ResultPath, ChoosesEntriesAndReachesEveryNumberOfAList) {
   const auto r = nlohmann::json::parse(R"({"a": {"b": 2}, "d": {"11.6 kn": 4},
-    "rows": [{"r": "x", "v": 1, "h": 0}, {"r": "x", "v": 3, "h": 180.0}, {"r": "y", "v": 5, "h": 180}]})");
-  EXPECT_EQ(resolve_result_path(r, "a.b"), std::vector<Real>({2}));
-  EXPECT_EQ(resolve_result_path(r, "rows[r=x].v"), std::vector<Real>({1, 3}));
-  EXPECT_EQ(resolve_result_path(r, "rows[r = x][h=180].v"), std::vector<Real>({3}));
-  EXPECT_EQ(resolve_result_path(r, "rows[r=\"y\"].v"), std::vector<Real>({5}));
-  EXPECT_EQ(resolve_result_path(r, "rows.v"), std::vector<Real>({1, 3, 5}));
-  EXPECT_EQ(resolve_result_path(r, "rows[2].v"), std::vector<Real>({5}));
-  EXPECT_EQ(resolve_result_path(r, "d.\"11.6 kn\""), std::vector<Real>({4}));
+    "rows": [{"r": "x", "v": 1, "h": 0, "unit": "m"}, {"r": "x", "v": 3, "h": 180.0, "unit": "m"}, {"r": "y", "v": 5, "h": 180}]})");
+  auto values = [&](const std::string& path) { return resolve_result_path(r, path).values; };
+  EXPECT_EQ(values("a.b"), std::vector<Real>({2}));
+  EXPECT_EQ(values("rows[r=x].v"), std::vector<Real>({1, 3}));
+  EXPECT_EQ(values("rows[r = x][h=180].v"), std::vector<Real>({3}));
+  EXPECT_EQ(values("rows[r=\"y\"].v"), std::vector<Real>({5}));
+  EXPECT_EQ(values("rows.v"), std::vector<Real>({1, 3, 5}));
+  EXPECT_EQ(values("rows[2].v"), std::vector<Real>({5}));
+  EXPECT_EQ(values("d.\"11.6 kn\""), std::vector<Real>({4}));
+  EXPECT_EQ(resolve_result_path(r, "rows[r=x].v").unit, "m");  // every table holding v says so
+  EXPECT_EQ(resolve_result_path(r, "rows.v").unit, "");        // not the third
   EXPECT_NE(message_of([&] { resolve_result_path(r, "a.c"); }).find("results.a has no 'c' (it has: b)"), std::string::npos);
   EXPECT_NE(message_of([&] { resolve_result_path(r, "rows[r=z].v"); }).find("no entry of results.rows has r = z"), std::string::npos);
   EXPECT_NE(message_of([&] { resolve_result_path(r, "rows[r=x].r"); }).find("not a number"), std::string::npos);
