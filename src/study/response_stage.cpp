@@ -80,6 +80,14 @@ void solve_motions_over_speeds(StudyContext& ctx, nlohmann::json& r) {
   std::vector<MotionRaos> at_speed;
   if (!moving.empty()) {
     if (!ctx.solver) ctx.solver = std::make_unique<BemSolver>(*ctx.mesh, bem_options(ctx.study), study_modes(ctx.study));
+    // The grid's seed comes from the hydrodynamics stage when it solved; a cached database (or one
+    // read from a file) has no factorisations, so its frequencies are solved here the same way:
+    // the grid, and so the results, do not depend on the cache.
+    if (ctx.grid_seed.empty()) {
+      const auto extra = encounter_grid_seed_waves(*ctx.solver, db.omega, db.wave_direction, moving, ctx.study.encounter_grid);
+      if (std::any_of(extra.begin(), extra.end(), [](const auto& waves) { return !waves.empty(); }))
+        solve_database(*ctx.solver, db.omega, extra, &ctx.grid_seed);
+    }
     EncounterGridReport grid;
     at_speed = solve_motions_at_speeds(*ctx.solver, db.omega, db.wave_direction, moving, *ctx.model, ctx.study.encounter_grid, &grid,
                                        ctx.grid_seed);

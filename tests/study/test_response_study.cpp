@@ -142,6 +142,32 @@ span = 0.6
     for (size_t w = 0; w < 4; ++w) EXPECT_NEAR(fore.amplitude_grid()[1][h][w], aft.amplitude_grid()[1][h][w], 1e-6 * (fore.amplitude_grid()[1][h][w] + 1));
 }
 
+TEST(ResponseStudy, TheEncounterGridAndItsResultsDoNotDependOnTheCache) {
+  // 16 frequencies x 3 headings at 4 kn meet more encounter frequencies than the initial grid:
+  // the grid is seeded with the database's solves, from the hydrodynamics stage when it solves,
+  // from the response stage when the database comes from the cache.
+  test::TempDir dir;
+  std::string study = box_study;
+  study.replace(study.find("omega = [0.5, 1.5, 2.5, 3.5]"), 28, "omega_range = [0.5, 2.0, 16]");
+  study.replace(study.find("headings_deg = [180, 135]"), 25, "headings_deg = [180, 135, 45]");
+  test::write_text(dir / "s.toml", study + "[speeds]\nknots = [0.0, 4.0]\n");
+  const Study s = load_study(dir / "s.toml");
+  run_study(s, {dir / "solved", dir / "cache"});
+  run_study(s, {dir / "cached", dir / "cache"});
+  const auto solved = nlohmann::json::parse(read_file(dir / "solved" / "summary.json"))["results"];
+  const auto cached = nlohmann::json::parse(read_file(dir / "cached" / "summary.json"))["results"];
+  EXPECT_FALSE(solved["hydrodynamics"]["from_cache"].get<bool>());
+  EXPECT_TRUE(cached["hydrodynamics"]["from_cache"].get<bool>());
+  EXPECT_EQ(solved["responses"]["encounter_grid"]["database_nodes"], 16);
+  EXPECT_EQ(cached["responses"]["encounter_grid"]["nodes_rad_s"], solved["responses"]["encounter_grid"]["nodes_rad_s"]);
+  for (const char* table : {"heave.csv", "pitch.csv", "midship_fore_My.csv", "bow_relative_motion.csv"}) {
+    const TransferFunction a = read_transfer_function(dir / "solved" / "raos" / table), b = read_transfer_function(dir / "cached" / "raos" / table);
+    for (size_t h = 0; h < 3; ++h)
+      for (size_t w = 0; w < 16; ++w)
+        EXPECT_NEAR(a.amplitude_grid()[1][h][w], b.amplitude_grid()[1][h][w], 1e-9 * (1 + a.amplitude_grid()[1][h][w])) << table;
+  }
+}
+
 TEST(ResponseStudy, RunsFromADatabaseFileOursOrWamits) {
   // The box solved once; then the same responses from its NetCDF file and from WAMIT files made
   // from it (WAMIT User Manual ch. 4 non-dimensionalisation, ULEN 2 m, about the CoG).
