@@ -21,7 +21,8 @@ std::string unquoted(const std::string& s) {
   return t.size() >= 2 && t.front() == '"' && t.back() == '"' ? t.substr(1, t.size() - 2) : t;
 }
 
-bool all_digits(const std::string& s) { return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos; }
+// An index: up to 9 digits.
+bool all_digits(const std::string& s) { return !s.empty() && s.size() <= 9 && s.find_first_not_of("0123456789") == std::string::npos; }
 
 // Whether an entry's field equals the value a path gives: as numbers when both are, else as text.
 bool matches(const nlohmann::json& entry, const ResultPathStep::Choice& c) {

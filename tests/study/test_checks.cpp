@@ -53,7 +53,7 @@ TEST(ResultPath, ChoosesEntriesAndReachesEveryNumberOfAList) {
   EXPECT_NE(message_of([&] { resolve_result_path(r, "rows[r=z].v"); }).find("no entry of results.rows has r = z"), std::string::npos);
   EXPECT_NE(message_of([&] { resolve_result_path(r, "rows[r=x].r"); }).find("not a number"), std::string::npos);
   EXPECT_NE(message_of([&] { resolve_result_path(r, "rows[7].v"); }).find("has 3 entries"), std::string::npos);
-  for (const char* bad : {"", "a..b", "a.", "a[", "a[x]", "a[=1]", "a]b", "\"a"})
+  for (const char* bad : {"", "a..b", "a.", "a[", "a[x]", "a[=1]", "a]b", "\"a", "a[12345678901234567890]"})
     EXPECT_THROW(detail::parse_result_path(bad), InputError) << bad;
 }
 
