@@ -38,6 +38,16 @@ bool matches(const nlohmann::json& entry, const ResultPathStep::Choice& c) {
   return false;
 }
 
+// A list's entries, or the node itself when it is not a list.
+std::vector<const nlohmann::json*> entries_of(const nlohmann::json& node) {
+  std::vector<const nlohmann::json*> out;
+  if (node.is_array())
+    for (const nlohmann::json& e : node) out.push_back(&e);
+  else
+    out.push_back(&node);
+  return out;
+}
+
 std::string keys_of(const nlohmann::json& object) {
   std::string out;
   for (const auto& [k, v] : object.items()) out += (out.empty() ? "" : ", ") + k;
@@ -100,13 +110,7 @@ ResultValues resolve_result_path(const nlohmann::json& results, const std::strin
     std::vector<const nlohmann::json*> next;
     units.clear();
     for (const nlohmann::json* node : at) {
-      // A key after an array that was not narrowed: every entry's.
-      std::vector<const nlohmann::json*> objects;
-      if (node->is_array())
-        for (const nlohmann::json& e : *node) objects.push_back(&e);
-      else
-        objects.push_back(node);
-      for (const nlohmann::json* o : objects) {
+      for (const nlohmann::json* o : entries_of(*node)) {  // a key after a list not narrowed: every entry's
         if (!o->is_object() || !o->contains(step.key))
           throw InputError("path '" + path + "': " + where + " has no '" + step.key + "'" +
                            (o->is_object() ? " (it has: " + keys_of(*o) + ")" : " (it is not a table)"));
@@ -121,9 +125,8 @@ ResultValues resolve_result_path(const nlohmann::json& results, const std::strin
       std::vector<const nlohmann::json*> entries;
       for (const nlohmann::json* node : next) {
         if (!node->is_array()) throw InputError("path '" + path + "': " + where + " is not a list to choose from");
-        for (const nlohmann::json& e : *node) entries.push_back(&e);
+        for (const nlohmann::json* e : entries_of(*node)) entries.push_back(e);
       }
-      const std::string list = where;
       for (const ResultPathStep::Choice& c : step.choices) {
         std::vector<const nlohmann::json*> chosen;
         if (c.index) {
@@ -146,17 +149,11 @@ ResultValues resolve_result_path(const nlohmann::json& results, const std::strin
   ResultValues out;
   if (!units.empty() && std::all_of(units.begin(), units.end(), [&](const std::string& u) { return u == units.front(); }))
     out.unit = units.front();
-  for (const nlohmann::json* node : at) {
-    std::vector<const nlohmann::json*> values;
-    if (node->is_array())
-      for (const nlohmann::json& e : *node) values.push_back(&e);
-    else
-      values.push_back(node);
-    for (const nlohmann::json* v : values) {
-      if (!v->is_number()) throw InputError("path '" + path + "': " + where + " is " + (v->is_string() ? "text" : "not a number") + ", not a number");
+  for (const nlohmann::json* node : at)
+    for (const nlohmann::json* v : entries_of(*node)) {
+      if (!v->is_number()) throw InputError("path '" + path + "': " + where + " is " + (v->is_string() ? "text" : std::string("a ") + v->type_name()) + ", not a number");
       out.values.push_back(v->get<Real>());
     }
-  }
   return out;
 }
 
