@@ -12,6 +12,8 @@ class DenseLU {
   // Factorises `matrix` in place (it must outlive this object). NumericalError when singular.
   explicit DenseLU(Eigen::MatrixXcd& matrix);
   Eigen::MatrixXcd solve(const Eigen::MatrixXcd& rhs) const;
+  // x with A^T x = rhs (the plain transpose, not the adjoint).
+  Eigen::MatrixXcd solve_transposed(const Eigen::MatrixXcd& rhs) const;
 
  private:
   Eigen::MatrixXcd* lu_;
@@ -21,5 +23,7 @@ class DenseLU {
 // a * b by BLAS's zgemm (the influence matrices times many right-hand sides: several times
 // Eigen's own product on this machine).
 Eigen::MatrixXcd matrix_product(const Eigen::Ref<const Eigen::MatrixXcd>& a, const Eigen::MatrixXcd& b);
+// a^T * b, the same way.
+Eigen::MatrixXcd transposed_product(const Eigen::Ref<const Eigen::MatrixXcd>& a, const Eigen::MatrixXcd& b);
 
 }  // namespace seaload::bem_detail

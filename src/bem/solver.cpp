@@ -135,6 +135,26 @@ struct BemSolver::Impl {
     return phi;
   }
 
+  // The transpose of that map applied to l (full surface x functionals): psi with
+  // l^T phi = psi^T v for every v, so a functional of any problem's potentials is a dot product
+  // with its normal velocities (one transposed solve per functional instead of one per problem).
+  template <class LU>
+  Eigen::MatrixXcd transposed_potentials(const Eigen::MatrixXcd& l, const std::vector<Eigen::MatrixXcd>& S, const std::vector<LU>& lu) const {
+    Eigen::MatrixXcd psi = Eigen::MatrixXcd::Zero(full(), l.cols());
+    for (int s = 0; s < groups(); ++s) {
+      Eigen::MatrixXcd ls = Eigen::MatrixXcd::Zero(S[s].rows(), l.cols());  // the transpose of phi's expansion from the part
+      for (int g = 0; g < groups(); ++g) ls.topRows(nb) += chi[s][g] * l.middleRows(g * nb, nb);
+      if (ls.norm() == 0) continue;
+      Eigen::MatrixXcd part;
+      if (o.formulation == BemFormulation::potential)
+        part = -transposed_product(S[s].leftCols(nb), lu[s].solve_transposed(ls));  // (-L^{-1} S)^T
+      else
+        part = lu[s].solve_transposed(transposed_product(S[s], ls));  // (S L^{-1})^T
+      for (int g = 0; g < groups(); ++g) psi.middleRows(g * nb, nb) += (chi[s][g] / groups()) * part;  // project's transpose
+    }
+    return psi;
+  }
+
   // The potential formulation's diagonal: 2 pi on the body and -4 pi on the lid. The extended
   // equation (after Lee, Newman & Zhu 1996): lid unknowns phi' with, at lid points,
   //   -4 pi phi' - Int_B phi dG/dn - Int_L phi' dG/dzeta = -Int_B G dphi/dn,
@@ -378,7 +398,27 @@ FrequencyResult BemSolver::incident_integrals(const std::vector<IncidentWave>& w
   return out;
 }
 
-FrequencyResult BemSolver::solve(Real omega, const std::vector<IncidentWave>& waves, int incident_waves) const {
+Eigen::MatrixXcd BemSolver::incident_normal_velocity(const std::vector<IncidentWave>& waves) const {
+  // The normal derivative at the centroids (the diffraction condition), the potential of
+  // incident_wave_potential with its vertical slope.
+  const Impl& m = *impl_;
+  const int H = static_cast<int>(waves.size()), F = m.full();
+  Eigen::MatrixXcd out(F, H);
+  for (int h = 0; h < H; ++h) {
+    const IncidentWave& wave = waves[h];
+    const Real k0 = wave.wavenumber, cb = std::cos(wave.direction_rad), sb = std::sin(wave.direction_rad);
+    for (int i = 0; i < F; ++i) {
+      const Vec3& nn = m.normals[i];
+      Real slope;
+      const Complex e = incident_wave_potential(wave, m.centroids[i], m.o.water.gravity, m.o.water.depth, &slope);
+      out(i, h) = e * (Complex(0, -k0 * (cb * nn.x() + sb * nn.y())) + slope * nn.z());
+    }
+  }
+  return out;
+}
+
+FrequencyResult BemSolver::solve(Real omega, const std::vector<IncidentWave>& waves, int incident_waves,
+                                 const Eigen::MatrixXd& functionals) const {
   const Impl& m = *impl_;
   const BemOptions& o = m.o;
   if (!(omega > 0)) throw InputError("the wave frequency must be positive");
@@ -450,20 +490,8 @@ FrequencyResult BemSolver::solve(Real omega, const std::vector<IncidentWave>& wa
   out.timing.factorization = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
 
-  // The incident waves' normal derivative at the centroids (the diffraction condition), the
-  // potential of incident_wave_potential with its vertical slope.
   const int H = static_cast<int>(waves.size()), D = static_cast<int>(m.dof_normals.cols());
-  Eigen::MatrixXcd incident_normal(F, H);
-  for (int h = 0; h < H; ++h) {
-    const IncidentWave& wave = waves[h];
-    const Real k0 = wave.wavenumber, cb = std::cos(wave.direction_rad), sb = std::sin(wave.direction_rad);
-    for (int i = 0; i < F; ++i) {
-      const Vec3& nn = m.normals[i];
-      Real slope;
-      const Complex e = incident_wave_potential(wave, m.centroids[i], o.water.gravity, o.water.depth, &slope);
-      incident_normal(i, h) = e * (Complex(0, -k0 * (cb * nn.x() + sb * nn.y())) + slope * nn.z());
-    }
-  }
+  const Eigen::MatrixXcd incident_normal = incident_normal_velocity(waves);
   const int HI = incident_waves < 0 ? H : std::min(H, incident_waves);
   FrequencyResult incident = incident_integrals(std::vector<IncidentWave>(waves.begin(), waves.begin() + HI));
   out.incident_potential = std::move(incident.incident_potential);
@@ -473,6 +501,11 @@ FrequencyResult BemSolver::solve(Real omega, const std::vector<IncidentWave>& wa
   v.leftCols(D) = m.dof_normals.cast<Complex>();
   v.rightCols(H) = -incident_normal;
   const Eigen::MatrixXcd phi = m.potentials(v, S, lu);
+  if (functionals.size()) {
+    if (functionals.cols() != F)
+      throw InputError("diffraction functionals over " + std::to_string(functionals.cols()) + " panels; the body has " + std::to_string(F));
+    out.diffraction_adjoint = -m.transposed_potentials(functionals.transpose().cast<Complex>(), S, lu);
+  }
   out.radiation_potential = phi.leftCols(D);
   out.diffraction_potential = phi.rightCols(H);
   // Forces on mode k: -Int p n_k dS with p = -i omega rho phi (n into the fluid).
@@ -555,6 +588,7 @@ std::vector<Mat3> BemSolver::panel_second_moments() const {
   return out;
 }
 
+const Eigen::MatrixXd& BemSolver::dof_normals() const { return impl_->dof_normals; }
 int BemSolver::lid_panel_count() const { return impl_->nl * impl_->groups(); }
 int BemSolver::symmetry_subproblems() const { return impl_->groups(); }
 double BemSolver::memory_estimate_bytes() const { return bem_memory_estimate(impl_->n, impl_->groups()); }
@@ -589,19 +623,13 @@ HydroDatabase make_hydro_database(const BemSolver& solver, const BemOptions& o, 
   return db;
 }
 
-HydroDatabase solve_database(const BemSolver& solver, const std::vector<Real>& omega,
-                             const std::vector<std::vector<IncidentWave>>& extra_waves, std::vector<FrequencyResult>* results_out) {
-  if (!extra_waves.empty() && extra_waves.size() != omega.size())
-    throw InputError("solve_database: " + std::to_string(extra_waves.size()) + " lists of extra waves for " + std::to_string(omega.size()) +
-                     " frequencies");
+HydroDatabase solve_database(const BemSolver& solver, const std::vector<Real>& omega, const Eigen::MatrixXd& functionals,
+                             std::vector<FrequencyResult>* results_out) {
   const BemOptions& o = solver.options();
   std::vector<FrequencyResult> results;
   Progress progress("frequencies solved", static_cast<int>(omega.size()));
-  for (size_t f = 0; f < omega.size(); ++f) {
-    std::vector<IncidentWave> waves = heading_waves(o, omega[f]);
-    if (!extra_waves.empty()) waves.insert(waves.end(), extra_waves[f].begin(), extra_waves[f].end());
-    // The extra waves' incident integrals are left out: they do not depend on the frequency.
-    results.push_back(solver.solve(omega[f], waves, static_cast<int>(o.headings_rad.size())));
+  for (Real w : omega) {
+    results.push_back(solver.solve(w, heading_waves(o, w), -1, functionals));
     progress.step();
   }
   progress.finish();

@@ -7,17 +7,27 @@
 
 #include "seaload/bem/solver.hpp"
 #include "seaload/response/motions.hpp"
+#include "seaload/response/sectional_loads.hpp"
 
 namespace seaload::detail {
 
 // The zero-speed panel potentials of one case as solved at its frequency (the database's panel
-// order), for the pressures of sectional loads; empty when the database has no panels.
+// order), for the pressures of sectional loads; empty when the database has no panels. The
+// scattered wave either on the panels (`diffraction`) or, from the encounter-frequency grid, as
+// the values of the grid's functionals (rows over the panels) on it.
 struct CasePotentials {
   std::shared_ptr<const Eigen::MatrixXcd> radiation;  // panels x dofs, per unit velocity
   Eigen::VectorXcd incident, diffraction;             // panels: the incident wave's panel mean, the scattered wave
   Eigen::MatrixXcd incident_moment;                   // panels x 3: Int phi_incident (x - c) dA
+  std::shared_ptr<const Eigen::MatrixXd> functionals; // when diffraction is empty: l (rows over the panels)
+  Eigen::VectorXcd diffraction_values;                // l phi_D
   bool empty() const { return !radiation; }
 };
+
+// A cut's part as functionals over the panels (6 x panels): the area-weighted generalised normals
+// (n, (x - r) x n) of the part's panels, zero elsewhere; its pressure force is -W p.
+Eigen::MatrixXd cut_panel_weights(const std::vector<Vec3>& centroid, const std::vector<Vec3>& normal, const std::vector<Real>& area,
+                                  const Vec3& reference, const Cut& cut);
 
 struct MotionCase {
   Real w = 0;                  // the frequency solved at, > 0

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -160,17 +161,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-// One wave as solved (frequency, direction, wavenumber), met at one or more (speed, omega0, heading).
-struct GridWave {
-  IncidentWave wave;
-  Real w = 0;                                // the solve frequency, |omega_e| (at least the floor)
-  detail::Stencil stencil;                   // node ids
-  Eigen::VectorXcd froude_krylov, incident;  // independent of the solve frequency
-  Eigen::MatrixXcd incident_moment;
-  // node id -> the scattered potential on the panels and Int phi_D n_k dS per dof, solved there
-  std::map<size_t, std::pair<Eigen::VectorXcd, Eigen::VectorXcd>> solution;
-};
-
 // Int phi_j n_k dS per unit velocity of a solve, -(A + B / (i w)) / rho.
 Eigen::MatrixXcd radiation_integral(const FrequencyResult& r, Real rho) {
   return -(r.added_mass.cast<Complex>() + r.radiation_damping.cast<Complex>() / Complex(0, r.omega)) / rho;
@@ -182,40 +172,20 @@ struct GridNode {
   // Int phi_j n_k dS per unit velocity, -(A + B / (i w)) / rho: analytic in w, poles at resonances.
   Eigen::MatrixXcd radiation_integral;
   Eigen::MatrixXcd radiation_potential;
+  Eigen::MatrixXcd diffraction_adjoint;  // panels x functionals (FrequencyResult::diffraction_adjoint)
 };
 
-// The nodes (ids in creation order), the waves they serve and the poles of the resonances.
+// The nodes (ids in creation order) and the poles of the resonances.
 struct Grid {
   std::vector<GridNode> nodes;
-  std::vector<GridWave> waves;
-  std::vector<Real> met;  // the distinct solve frequencies of the waves, increasing
+  std::vector<Real> met;  // the distinct solve frequencies of the waves the grid is built for, increasing
   std::vector<Complex> poles;
-  // The waves by what their right-hand side depends on (wavenumber, direction, omega0): a
-  // solution at a node serves every wave with the same ones, whatever its own frequency.
-  std::map<std::tuple<Real, Real, Real>, std::vector<size_t>> by_incident_wave;
-  static std::tuple<Real, Real, Real> incident_key(const IncidentWave& w) { return {w.wavenumber, w.direction_rad, w.omega0}; }
 
-  // Node `id`'s solution of wave m of the solve r, for every wave with that incident wave.
-  void take_solution(size_t id, const FrequencyResult& r, size_t m, Real rho) {
-    const auto it = by_incident_wave.find(incident_key(r.waves[m]));
-    if (it == by_incident_wave.end()) return;
-    for (size_t k : it->second) {
-      GridWave& g = waves[k];
-      if (g.froude_krylov.size() == 0 && m < r.froude_krylov.size()) {  // a seed may leave them out
-        g.froude_krylov = r.froude_krylov[m];
-        g.incident = r.incident_potential.col(static_cast<long>(m));
-        g.incident_moment = r.incident_moment.middleCols(3 * static_cast<long>(m), 3);
-      }
-      // r.diffraction = -Int p n dS with p = -i w rho phi_D: Int phi_D n dS = r.diffraction / (i w rho).
-      g.solution[id] = {r.diffraction_potential.col(static_cast<long>(m)), r.diffraction[m] / Complex(0, r.omega * rho)};
-    }
+  static GridNode solved_node(const FrequencyResult& r, Real rho) {
+    return {r.omega, true, radiation_integral(r, rho), r.radiation_potential, r.diffraction_adjoint};
   }
-  // A solved node from the solve r (its radiation and whichever waves it has).
-  void add_solved_node(const FrequencyResult& r, Real rho) {
-    const size_t id = nodes.size();
-    nodes.push_back({r.omega, true, radiation_integral(r, rho), r.radiation_potential});
-    for (size_t m = 0; m < r.waves.size(); ++m) take_solution(id, r, m, rho);
-  }
+  void add_solved_node(const FrequencyResult& r, Real rho) { nodes.push_back(solved_node(r, rho)); }
+  void add_node(Real w) { nodes.push_back({w, false, {}, {}, {}}); }
 
   // The frequency met nearest to t strictly inside (a, b); 0 when none is.
   Real met_near(Real t, Real a, Real b) const {
@@ -236,16 +206,12 @@ struct Grid {
     for (size_t id : ids) w.push_back(nodes[id].w);
     return w;
   }
-  // Every wave's stencil (node ids) from the current nodes and poles.
-  void assign_stencils() {
-    const std::vector<size_t> ids = ids_by_frequency();
-    const std::vector<Real> w = frequencies(ids);
-    for (GridWave& g : waves) {
-      g.stencil = detail::interpolation_stencil(w, g.w, poles);
-      for (auto& [i, weight] : g.stencil) i = ids[i];
-    }
+  // The nodes in increasing frequency (after the refinement: ids become positions).
+  void sort() {
+    std::vector<GridNode> sorted;
+    for (size_t id : ids_by_frequency()) sorted.push_back(std::move(nodes[id]));
+    nodes = std::move(sorted);
   }
-  void add_node(Real w) { nodes.push_back({w, false, {}, {}}); }
   // The poles of the radiation integrals over the solved nodes.
   void find_poles(Real tolerance) {
     const std::vector<size_t> ids = ids_by_frequency();
@@ -261,27 +227,18 @@ struct Grid {
   }
 };
 
-// Solves every node that is new or lacks a wave of its stencil, with those waves.
-void solve_pending(const BemSolver& solver, Grid& grid, EncounterGridReport& report) {
-  std::map<size_t, std::vector<size_t>> pending;  // node id -> waves
+// Solves every node not solved yet (its radiation and the functionals' adjoint).
+void solve_pending(const BemSolver& solver, Grid& grid, const Eigen::MatrixXd& functionals, EncounterGridReport& report) {
+  std::vector<size_t> pending;
   for (size_t id = 0; id < grid.nodes.size(); ++id)
-    if (!grid.nodes[id].solved) pending[id];
-  for (size_t k = 0; k < grid.waves.size(); ++k)
-    for (const auto& [id, weight] : grid.waves[k].stencil)
-      if (!grid.waves[k].solution.count(id)) pending[id].push_back(k);
+    if (!grid.nodes[id].solved) pending.push_back(id);
   const Real rho = solver.options().water.density;
   Progress progress("encounter frequencies solved", static_cast<int>(pending.size()));
   const auto t0 = Clock::now();
-  for (const auto& [id, members] : pending) {
-    GridNode& node = grid.nodes[id];
-    std::vector<IncidentWave> waves;
-    for (size_t k : members) waves.push_back(grid.waves[k].wave);
-    const FrequencyResult r = solver.solve(node.w, waves, 0);  // the incident integrals once per wave, after the solves
+  for (size_t id : pending) {
+    grid.nodes[id] = Grid::solved_node(solver.solve(grid.nodes[id].w, {}, 0, functionals), rho);
     ++report.panel_solves;
     progress.step();
-    if (!node.solved)
-      node = {node.w, true, radiation_integral(r, rho), r.radiation_potential};
-    for (size_t m = 0; m < members.size(); ++m) grid.take_solution(id, r, m, rho);
   }
   progress.finish();
   report.panel_seconds += seconds_since(t0);
@@ -340,53 +297,39 @@ bool refine(Grid& grid, const EncounterGridOptions& options, Real finest, const 
   return true;
 }
 
-// The zero-speed coefficients and radiation potentials interpolated to w.
-struct Radiation {
-  Eigen::MatrixXd added_mass, damping;
-  std::shared_ptr<const Eigen::MatrixXcd> potential;
+// The waves met at every (omega0, heading) at speed U, each distinct one once (as solved:
+// frequency, direction, wavenumber): index [f][h].
+struct MetWaves {
+  std::vector<Encounter> waves;
+  std::vector<std::vector<size_t>> index;
 };
-
-Radiation interpolated_radiation(const Grid& grid, Real w, const detail::Stencil& stencil, Real rho) {
-  const GridNode& first = grid.nodes[stencil[0].first];
-  Eigen::MatrixXcd integral = Eigen::MatrixXcd::Zero(first.radiation_integral.rows(), first.radiation_integral.cols());
-  Eigen::MatrixXcd potential = Eigen::MatrixXcd::Zero(first.radiation_potential.rows(), first.radiation_potential.cols());
-  for (const auto& [id, weight] : stencil) {
-    integral += weight * grid.nodes[id].radiation_integral;
-    potential += weight * grid.nodes[id].radiation_potential;
-  }
-  // -rho c = A + B / (i w): A = -rho Re c, B = rho w Im c.
-  return {-rho * integral.real(), rho * w * integral.imag(), std::make_shared<const Eigen::MatrixXcd>(std::move(potential))};
-}
-
-// The waves met at every (speed, omega0, heading), each distinct one once: index [speed][f][h].
-std::vector<std::vector<std::vector<size_t>>> collect_waves(const BemSolver& solver, const std::vector<Real>& omega0,
-                                                            const std::vector<Real>& headings, const std::vector<Real>& speeds,
-                                                            Grid& grid) {
-  const WaterProperties& water = solver.options().water;
+MetWaves collect_waves(const WaterProperties& water, const std::vector<Real>& omega0, const std::vector<Real>& headings, Real U) {
+  MetWaves out;
   std::map<std::tuple<Real, Real, Real, Real>, size_t> index;
-  std::vector<std::vector<std::vector<size_t>>> out(speeds.size(), std::vector<std::vector<size_t>>(omega0.size()));
-  for (size_t v = 0; v < speeds.size(); ++v)
-    for (size_t f = 0; f < omega0.size(); ++f)
-      for (Real heading : headings) {
-        const Encounter e = encounter(omega0[f], heading, speeds[v], water.gravity, water.depth);
-        const auto key = std::make_tuple(e.solve_omega, e.wave.wavenumber, e.wave.direction_rad, e.wave.omega0);
-        auto it = index.find(key);
-        if (it == index.end()) {
-          it = index.emplace(key, grid.waves.size()).first;
-          grid.by_incident_wave[Grid::incident_key(e.wave)].push_back(grid.waves.size());
-          grid.waves.push_back({e.wave, e.solve_omega, {}, {}, {}, {}, {}});
-        }
-        out[v][f].push_back(it->second);
+  out.index.assign(omega0.size(), {});
+  for (size_t f = 0; f < omega0.size(); ++f)
+    for (Real heading : headings) {
+      const Encounter e = encounter(omega0[f], heading, U, water.gravity, water.depth);
+      const auto key = std::make_tuple(e.solve_omega, e.wave.wavenumber, e.wave.direction_rad, e.wave.omega0);
+      auto it = index.find(key);
+      if (it == index.end()) {
+        it = index.emplace(key, out.waves.size()).first;
+        out.waves.push_back(e);
       }
+      out.index[f].push_back(it->second);
+    }
   return out;
 }
 
-// The distinct solve frequencies of the waves, increasing, into grid.met.
-void collect_frequencies(Grid& grid) {
-  std::vector<Real>& w = grid.met;
-  for (const GridWave& g : grid.waves) w.push_back(g.w);
+// The distinct solve frequencies of the waves at the speeds, increasing.
+std::vector<Real> frequencies_met(const WaterProperties& water, const std::vector<Real>& omega0, const std::vector<Real>& headings,
+                                  const std::vector<Real>& speeds) {
+  std::vector<Real> w;
+  for (Real U : speeds)
+    for (const Encounter& e : collect_waves(water, omega0, headings, U).waves) w.push_back(e.solve_omega);
   std::sort(w.begin(), w.end());
   w.erase(std::unique(w.begin(), w.end()), w.end());
+  return w;
 }
 
 // The initial grid's spacing: `initial_nodes` evenly over the frequencies met.
@@ -396,9 +339,9 @@ Real initial_spacing(const std::vector<Real>& met, const EncounterGridOptions& o
 }
 
 // The first nodes: every distinct solve frequency when there are no more of them than the
-// initial grid (or for the exact method), else the seed's solves and the frequencies met nearest
-// to the initial grid evenly spaced over their range where no node is within half its spacing
-// (true). Every node solved here is a frequency met, so the grid never solves more than the
+// initial grid (or for the exact method), else the seed's solves, both ends of the range met and
+// the frequencies met nearest to the initial grid evenly spaced over it where no node is within
+// half its spacing (true). Every node solved here is a frequency met, so the grid never solves more than the
 // exact method.
 bool initial_nodes(Grid& grid, const EncounterGridOptions& options, Real finest, const std::vector<FrequencyResult>& seed, Real rho,
                    EncounterGridReport& report) {
@@ -414,8 +357,9 @@ bool initial_nodes(Grid& grid, const EncounterGridOptions& options, Real finest,
   for (int i = 0; i < options.initial_nodes; ++i) {
     const Real t = w.front() + spacing * i;
     const Real x = *std::min_element(w.begin(), w.end(), [&](Real a, Real b) { return std::abs(a - t) < std::abs(b - t); });
-    const bool taken = std::any_of(grid.nodes.begin(), grid.nodes.end(),
-                                   [&](const GridNode& n) { return std::abs(n.w - x) < std::max(finest, 0.5 * spacing); });
+    // The range's ends are always nodes (the grid interpolates, never extrapolates).
+    const Real near = i == 0 || i + 1 == options.initial_nodes ? 1e-12 * x : std::max(finest, 0.5 * spacing);
+    const bool taken = std::any_of(grid.nodes.begin(), grid.nodes.end(), [&](const GridNode& n) { return std::abs(n.w - x) <= near; });
     if (!taken) grid.add_node(x);
   }
   return true;
@@ -429,139 +373,162 @@ Real finest_spacing(const std::vector<Real>& omega0, const EncounterGridOptions&
   return finest;
 }
 
+// sum_n weight_n x_n over a stencil.
+Eigen::MatrixXcd weighted_sum(const std::vector<GridNode>& nodes, const detail::Stencil& stencil, Eigen::MatrixXcd GridNode::* member) {
+  Eigen::MatrixXcd out = Eigen::MatrixXcd::Zero((nodes[stencil[0].first].*member).rows(), (nodes[stencil[0].first].*member).cols());
+  for (const auto& [id, weight] : stencil) out += weight * nodes[id].*member;
+  return out;
+}
+
+// The zero-speed coefficients and radiation potentials interpolated to w.
+struct Interpolated {
+  Eigen::MatrixXd added_mass, damping;
+  std::shared_ptr<const Eigen::MatrixXcd> potential;
+};
+
 }  // namespace
 
-std::vector<MotionRaos> solve_motions_at_speeds(const BemSolver& solver, const std::vector<Real>& omega0, const std::vector<Real>& headings,
-                                                const std::vector<Real>& speeds, const MotionModel& model,
-                                                const EncounterGridOptions& options, EncounterGridReport* report_out,
-                                                const std::vector<FrequencyResult>& seed) {
+Eigen::MatrixXd encounter_grid_functionals(const BemSolver& solver, const std::vector<Cut>& cuts) {
+  const std::vector<Real>& area = solver.panel_areas();
+  Eigen::MatrixXd out(solver.dof_normals().cols() + 6 * static_cast<long>(cuts.size()), static_cast<long>(area.size()));
+  out.topRows(solver.dof_normals().cols()) = solver.dof_normals().transpose() * Eigen::Map<const Eigen::VectorXd>(area.data(), area.size()).asDiagonal();
+  for (size_t c = 0; c < cuts.size(); ++c)
+    out.middleRows(solver.dof_normals().cols() + 6 * static_cast<long>(c), 6) =
+        detail::cut_panel_weights(solver.panel_centroids(), solver.panel_normals(), area, solver.options().reference_point, cuts[c]);
+  return out;
+}
+
+struct EncounterGrid::Impl {
+  const BemSolver& solver;
+  MotionModel model;
+  Grid grid;
+  std::shared_ptr<const Eigen::MatrixXd> functionals;
+  EncounterGridReport report;
+};
+
+EncounterGrid::EncounterGrid(const BemSolver& solver, const std::vector<Real>& omega0, const std::vector<Real>& headings,
+                             const std::vector<Real>& speeds, const MotionModel& model, const EncounterGridOptions& options,
+                             const std::vector<FrequencyResult>& seed, const std::vector<Cut>& cuts)
+    : impl_(std::make_unique<Impl>(Impl{solver, model, {}, {}, {}})) {
   const BemOptions& o = solver.options();
   const long D = static_cast<long>(solver.dof_names().size());
   if (model.mass.rows() != D || model.stiffness.rows() != D || (model.damping.size() && model.damping.rows() != D))
     throw InputError("the motion model's matrices do not match the solver's " + std::to_string(D) + " dofs");
   if (!(options.tolerance > 0)) throw InputError("the encounter-frequency grid's tolerance must be positive");
-  EncounterGridReport report;
-  Grid grid;
-  const auto met = collect_waves(solver, omega0, headings, speeds, grid);
-  collect_frequencies(grid);
-  report.waves = static_cast<int>(grid.waves.size());
+  if (omega0.empty() || headings.empty() || speeds.empty()) throw InputError("the encounter-frequency grid needs waves and speeds");
+  Impl& m = *impl_;
+  m.functionals = std::make_shared<const Eigen::MatrixXd>(encounter_grid_functionals(solver, cuts));
+  for (const FrequencyResult& r : seed)
+    if (r.diffraction_adjoint.cols() != m.functionals->rows())
+      throw InputError("the encounter-frequency grid's seed was solved without its functionals (encounter_grid_functionals)");
+  Grid& grid = m.grid;
+  EncounterGridReport& report = m.report;
+  grid.met = frequencies_met(o.water, omega0, headings, speeds);
+  for (Real U : speeds) report.waves += static_cast<int>(collect_waves(o.water, omega0, headings, U).waves.size());
   const Real finest = finest_spacing(omega0, options);
   const bool adaptive = initial_nodes(grid, options, finest, seed, o.water.density, report);
   const Real rational_tolerance = 0.1 * options.tolerance;
   do {
-    grid.assign_stencils();
-    solve_pending(solver, grid, report);
+    solve_pending(solver, grid, *m.functionals, report);
     if (adaptive) grid.find_poles(rational_tolerance);
   } while (adaptive && refine(grid, options, finest, model, o.water.density, report));
-  grid.assign_stencils();  // the same nodes, the final poles' weights
+  grid.sort();
   report.poles = grid.poles;
-  for (size_t id : grid.ids_by_frequency()) report.nodes.push_back(grid.nodes[id].w);
+  for (const GridNode& n : grid.nodes) report.nodes.push_back(n.w);
+}
 
-  // The incident-wave integrals (independent of the solve frequency), once per wave.
+EncounterGrid::~EncounterGrid() = default;
+
+const EncounterGridReport& EncounterGrid::report() const { return impl_->report; }
+
+MotionRaos EncounterGrid::motions(const std::vector<Real>& omega0, const std::vector<Real>& headings, Real U,
+                                  EncounterGridReport* timing) const {
+  const Impl& m = *impl_;
+  const BemOptions& o = m.solver.options();
+  const Real rho = o.water.density;
+  const long D = static_cast<long>(m.solver.dof_names().size());
+  const std::vector<GridNode>& nodes = m.grid.nodes;
+  const std::vector<Real>& w_nodes = m.report.nodes;
   auto t0 = Clock::now();
-  std::vector<size_t> lacking;
-  std::vector<IncidentWave> lacking_waves;
-  for (size_t k = 0; k < grid.waves.size(); ++k)
-    if (grid.waves[k].froude_krylov.size() == 0) {
-      lacking.push_back(k);
-      lacking_waves.push_back(grid.waves[k].wave);
+  const MetWaves met = collect_waves(o.water, omega0, headings, U);
+  std::vector<IncidentWave> waves;
+  for (const Encounter& e : met.waves) {
+    const Real tolerance = 1e-9 * w_nodes.back();
+    if (e.solve_omega < w_nodes.front() - tolerance || e.solve_omega > w_nodes.back() + tolerance) {
+      char text[200];
+      std::snprintf(text, sizeof text, "a wave of %.4g rad/s at %.4g m/s is met at %.4g rad/s, outside the encounter-frequency grid's %.4g to %.4g rad/s",
+                    std::abs(e.wave.omega0), U, e.omega_e, w_nodes.front(), w_nodes.back());
+      throw InputError(text);
     }
-  if (!lacking.empty()) {
-    const FrequencyResult incident = solver.incident_integrals(lacking_waves);
-    for (size_t m = 0; m < lacking.size(); ++m) {
-      GridWave& g = grid.waves[lacking[m]];
-      g.froude_krylov = incident.froude_krylov[m];
-      g.incident = incident.incident_potential.col(static_cast<long>(m));
-      g.incident_moment = incident.incident_moment.middleCols(3 * static_cast<long>(m), 3);
+    waves.push_back(e.wave);
+  }
+  // The incident-wave integrals and normal velocities (independent of the solve frequency).
+  const FrequencyResult incident = m.solver.incident_integrals(waves);
+  const Eigen::MatrixXcd incident_normal = m.solver.incident_normal_velocity(waves);
+  // Per distinct solve frequency the interpolated radiation, and every wave's functionals
+  // (l phi_D = psi^T dphi0/dn) and diffraction force from the interpolated adjoint.
+  std::map<Real, std::vector<size_t>> by_frequency;
+  for (size_t k = 0; k < met.waves.size(); ++k) by_frequency[met.waves[k].solve_omega].push_back(k);
+  std::map<Real, Interpolated> at;
+  std::vector<Eigen::VectorXcd> diffraction(waves.size()), values(waves.size());
+  for (const auto& [w, members] : by_frequency) {
+    const detail::Stencil stencil = detail::interpolation_stencil(w_nodes, w, m.grid.poles);
+    const Eigen::MatrixXcd integral = weighted_sum(nodes, stencil, &GridNode::radiation_integral);  // -(A + B / (i w)) / rho
+    at[w] = {-rho * integral.real(), rho * w * integral.imag(),
+             std::make_shared<const Eigen::MatrixXcd>(weighted_sum(nodes, stencil, &GridNode::radiation_potential))};
+    const Eigen::MatrixXcd adjoint = weighted_sum(nodes, stencil, &GridNode::diffraction_adjoint);
+    for (size_t k : members) {
+      values[k] = adjoint.transpose() * incident_normal.col(static_cast<long>(k));
+      diffraction[k] = Complex(0, w * rho) * values[k].head(D);  // -Int p n dS with p = -i w rho phi_D
     }
   }
-  // Every wave's potentials and forces at its own frequency, the radiation shared by equal ones.
-  std::map<Real, Radiation> radiation;
-  std::vector<detail::CasePotentials> potentials(grid.waves.size());
-  std::vector<Eigen::VectorXcd> diffraction(grid.waves.size());  // zero-speed diffraction force at the wave's frequency
-  for (size_t k = 0; k < grid.waves.size(); ++k) {
-    GridWave& g = grid.waves[k];
-    auto it = radiation.find(g.w);
-    if (it == radiation.end()) it = radiation.emplace(g.w, interpolated_radiation(grid, g.w, g.stencil, o.water.density)).first;
-    Eigen::VectorXcd phi = Eigen::VectorXcd::Zero(g.incident.size()), integral = Eigen::VectorXcd::Zero(D);
-    for (const auto& [id, weight] : g.stencil) {
-      phi += weight * g.solution.at(id).first;
-      integral += weight * g.solution.at(id).second;
-    }
-    g.solution.clear();
-    diffraction[k] = Complex(0, g.w * o.water.density) * integral;
-    potentials[k] = {it->second.potential, g.incident, std::move(phi), g.incident_moment};
-  }
-  report.interpolation_seconds = seconds_since(t0);
-
+  const double interpolation = seconds_since(t0);
   t0 = Clock::now();
-  std::vector<MotionRaos> out(speeds.size());
-  for (size_t v = 0; v < speeds.size(); ++v) {
-    const Real U = speeds[v];
-    MotionRaos& m = out[v];
-    m.omega = omega0;
-    m.wave_direction = headings;
-    m.dofs = solver.dof_names();
-    m.reference_point = o.reference_point;
-    m.speed = U;
-    m.encounter_frequency.assign(omega0.size(), Eigen::VectorXd::Zero(headings.size()));
-    std::vector<std::vector<detail::MotionCase>> cases(omega0.size(), std::vector<detail::MotionCase>(headings.size()));
-    for (size_t f = 0; f < omega0.size(); ++f)
-      for (size_t h = 0; h < headings.size(); ++h) {
-        const size_t k = met[v][f][h];
-        const GridWave& g = grid.waves[k];
-        const Encounter e = encounter(omega0[f], headings[h], U, o.water.gravity, o.water.depth);
-        const Radiation& r = radiation.at(g.w);
-        Eigen::MatrixXd a, b;
-        forward_speed_radiation(r.added_mass, r.damping, g.w, U, a, b);
-        cases[f][h] = {g.w, e.omega_e, g.wave, e.conjugated, a, b, g.froude_krylov + forward_speed_diffraction(diffraction[k], g.w, U),
-                       potentials[k]};
-        m.encounter_frequency[f][h] = e.omega_e;
-      }
-    detail::solve_motion_cases(std::move(cases), model, {U, o.water}, m);
+  MotionRaos out;
+  out.omega = omega0;
+  out.wave_direction = headings;
+  out.dofs = m.solver.dof_names();
+  out.reference_point = o.reference_point;
+  out.speed = U;
+  out.encounter_frequency.assign(omega0.size(), Eigen::VectorXd::Zero(headings.size()));
+  std::vector<std::vector<detail::MotionCase>> cases(omega0.size(), std::vector<detail::MotionCase>(headings.size()));
+  for (size_t f = 0; f < omega0.size(); ++f)
+    for (size_t h = 0; h < headings.size(); ++h) {
+      const size_t k = met.index[f][h];
+      const Encounter& e = met.waves[k];
+      const Real w = e.solve_omega;
+      const Interpolated& r = at.at(w);
+      Eigen::MatrixXd a, b;
+      forward_speed_radiation(r.added_mass, r.damping, w, U, a, b);
+      const detail::CasePotentials potentials{r.potential, incident.incident_potential.col(static_cast<long>(k)), {},
+                                              incident.incident_moment.middleCols(3 * static_cast<long>(k), 3), m.functionals, values[k]};
+      cases[f][h] = {w, e.omega_e, e.wave, e.conjugated, a, b, incident.froude_krylov[k] + forward_speed_diffraction(diffraction[k], w, U),
+                     potentials};
+      out.encounter_frequency[f][h] = e.omega_e;
+    }
+  detail::solve_motion_cases(std::move(cases), m.model, {U, o.water}, out);
+  if (timing) {
+    timing->interpolation_seconds += interpolation;
+    timing->motion_seconds += seconds_since(t0);
   }
-  report.motion_seconds = seconds_since(t0);
-  if (report_out) *report_out = std::move(report);
   return out;
 }
 
-std::vector<std::vector<IncidentWave>> encounter_grid_seed_waves(const BemSolver& solver, const std::vector<Real>& omega0,
-                                                                 const std::vector<Real>& headings, const std::vector<Real>& speeds,
-                                                                 const EncounterGridOptions& options) {
-  std::vector<std::vector<IncidentWave>> out(omega0.size());
-  std::vector<Real> moving;
-  for (Real U : speeds)
-    if (U != 0) moving.push_back(U);
-  if (options.method == EncounterGridMethod::exact || moving.empty() || omega0.empty()) return out;
-  Grid grid;
-  collect_waves(solver, omega0, headings, moving, grid);
-  collect_frequencies(grid);
-  if (static_cast<int>(grid.met.size()) <= options.initial_nodes) return out;  // the grid will be the frequencies met
-  // A wave's stencil reaches two nodes either side: within the database's range its neighbours'
-  // neighbours, beyond its ends the initial grid's nodes, at most (m + 1/2) spacings out.
-  const Real spacing = initial_spacing(grid.met, options);
-  const long K = static_cast<long>(omega0.size());
-  auto node = [&](long j) {
-    return j < 0 ? omega0.front() + (j - 0.5) * spacing : j >= K ? omega0.back() + (j - K + 1.5) * spacing : omega0[static_cast<size_t>(j)];
-  };
-  const WaterProperties& water = solver.options().water;
-  for (long k = 0; k < K; ++k) {
-    const Real lo = node(k - 2), hi = node(k + 2), k0 = wavenumber(omega0[static_cast<size_t>(k)], water.gravity, water.depth);
-    for (const auto& [key, ids] : grid.by_incident_wave) {
-      const GridWave& g = grid.waves[ids.front()];
-      bool inside = false;
-      for (size_t id : ids) inside = inside || (grid.waves[id].w > lo && grid.waves[id].w < hi);
-      const bool heading_wave = g.wave.wavenumber == k0 && g.wave.omega0 == omega0[static_cast<size_t>(k)] &&
-                                std::find(headings.begin(), headings.end(), g.wave.direction_rad) != headings.end();
-      if (inside && !heading_wave) out[static_cast<size_t>(k)].push_back(g.wave);
-    }
-  }
-  return out;
+std::vector<MotionRaos> solve_motions_at_speeds(const BemSolver& solver, const std::vector<Real>& omega0, const std::vector<Real>& headings,
+                                                const std::vector<Real>& speeds, const MotionModel& model,
+                                                const EncounterGridOptions& options, EncounterGridReport* report,
+                                                const std::vector<FrequencyResult>& seed, const std::vector<Cut>& cuts) {
+  const EncounterGrid grid(solver, omega0, headings, speeds, model, options, seed, cuts);
+  EncounterGridReport out = grid.report();
+  std::vector<MotionRaos> motions;
+  for (Real U : speeds) motions.push_back(grid.motions(omega0, headings, U, &out));
+  if (report) *report = std::move(out);
+  return motions;
 }
 
 MotionRaos solve_motions_at_speed(const BemSolver& solver, const std::vector<Real>& omega0, const std::vector<Real>& headings, Real speed,
-                                  const MotionModel& model, const EncounterGridOptions& grid) {
-  return std::move(solve_motions_at_speeds(solver, omega0, headings, {speed}, model, grid).front());
+                                  const MotionModel& model, const EncounterGridOptions& grid, const std::vector<Cut>& cuts) {
+  return std::move(solve_motions_at_speeds(solver, omega0, headings, {speed}, model, grid, nullptr, {}, cuts).front());
 }
 
 }  // namespace seaload

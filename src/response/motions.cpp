@@ -52,7 +52,7 @@ MotionRaos solve_motions(const HydroDatabase& db, const MotionModel& model) {
     for (size_t h = 0; h < db.wave_direction.size(); ++h) {
       detail::CasePotentials potentials;
       if (radiation)
-        potentials = {radiation, pp.incident[f].col(h), pp.diffraction[f].col(h), pp.incident_moment[f].middleCols(3 * h, 3)};
+        potentials = {radiation, pp.incident[f].col(h), pp.diffraction[f].col(h), pp.incident_moment[f].middleCols(3 * h, 3), nullptr, {}};
       cases[f].push_back({w, w, {k, db.wave_direction[h], w}, false, db.added_mass[f], db.radiation_damping[f],
                           force.row(h).transpose(), potentials});
     }

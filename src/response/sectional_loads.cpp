@@ -78,6 +78,33 @@ Eigen::Matrix<Complex, 6, 1> about(const Eigen::Matrix<Complex, 6, 1>& load, con
 
 }  // namespace
 
+namespace detail {
+
+Eigen::MatrixXd cut_panel_weights(const std::vector<Vec3>& centroid, const std::vector<Vec3>& normal, const std::vector<Real>& area,
+                                  const Vec3& r, const Cut& cut) {
+  Eigen::MatrixXd W = Eigen::MatrixXd::Zero(6, static_cast<long>(area.size()));
+  for (size_t i = 0; i < area.size(); ++i)
+    if (inside(cut, centroid[i])) {
+      W.block<3, 1>(0, static_cast<long>(i)) = area[i] * normal[i];
+      W.block<3, 1>(3, static_cast<long>(i)) = area[i] * (centroid[i] - r).cross(normal[i]);
+    }
+  return W;
+}
+
+}  // namespace detail
+
+namespace {
+
+// The first row of the 6-row block of `functionals` equal to W; -1 when none is.
+long block_of(const Eigen::MatrixXd& functionals, const Eigen::MatrixXd& W) {
+  if (functionals.cols() != W.cols()) return -1;
+  for (long row = 0; row + 6 <= functionals.rows(); ++row)
+    if (functionals.middleRows(row, 6) == W) return row;
+  return -1;
+}
+
+}  // namespace
+
 CutLoads::CutLoads(const HydroDatabase& db, const MotionRaos& motions, const MotionModel& model, const std::vector<MassItem>& mass_items,
                    const Cut& cut)
     : solved_(motions.solved), drag_(model.drag), reference_(db.rotation_center), point_(cut.plane.point) {
@@ -86,23 +113,26 @@ CutLoads::CutLoads(const HydroDatabase& db, const MotionRaos& motions, const Mot
     throw InputError("sectional loads by pressure integration need a rigid body (the database has " + std::to_string(db.dofs.size()) +
                      " dofs): with generalised modes, give the cut's modal loads");
   const detail::SolvedCases* solved = solved_.get();
-  if (!solved || solved->cases.size() != db.omega.size() || solved->cases.front().size() != db.wave_direction.size() ||
-      solved->cases.front().front().potentials.empty() ||
-      solved->cases.front().front().potentials.radiation->rows() != static_cast<long>(db.panels.area.size()))
-    throw InputError("sectional loads need motions solved with this database's panel potentials");
   const PanelPotentials& pp = db.panels;
-  const std::vector<size_t> panels = panels_of(pp, cut);
+  if (!solved || solved->cases.empty() || solved->cases.front().empty() || solved->cases.front().front().potentials.empty() ||
+      solved->cases.front().front().potentials.radiation->rows() != static_cast<long>(pp.area.size()))
+    throw InputError("sectional loads need motions solved with this database's panel potentials");
   const MassProperties mass = part_mass(items_of(mass_items, cut));
   const Vec3 r = db.rotation_center;
   const Real rho = db.water.density, g = db.water.gravity, depth = db.water.depth, U = solved->environment.speed;
   const Eigen::MatrixXcd inertia = (mass.mass > 0 ? rigid_body_mass_matrix(mass, r) : Mat6::Zero()).cast<Complex>();
+  const std::vector<size_t> panels = panels_of(pp, cut);
   const Eigen::MatrixXcd restoring = part_restoring(pp, panels, mass, r, rho, g).cast<Complex>();
-  // W: generalised normals times areas of the part's panels, 6 x panels; F_pressure = -W p.
-  Eigen::MatrixXcd W(6, panels.size());
-  for (size_t c = 0; c < panels.size(); ++c) {
-    const size_t i = panels[c];
-    W.block<3, 1>(0, c) = (pp.area[i] * pp.normal[i]).cast<Complex>();
-    W.block<3, 1>(3, c) = (pp.area[i] * (pp.centroid[i] - r).cross(pp.normal[i])).cast<Complex>();
+  // W: generalised normals times areas of the part's panels; F_pressure = -W p.
+  const Eigen::MatrixXd weights = detail::cut_panel_weights(pp.centroid, pp.normal, pp.area, r, cut);
+  const Eigen::MatrixXcd W = weights.cast<Complex>();
+  // Motions from the encounter-frequency grid carry the scattered wave as functionals' values.
+  const detail::CasePotentials& first = solved->cases.front().front().potentials;
+  long values_row = -1;
+  if (first.diffraction.size() == 0) {
+    values_row = first.functionals ? block_of(*first.functionals, weights) : -1;
+    if (values_row < 0)
+      throw InputError("cut '" + cut.name + "': the motions at speed come from an encounter-frequency grid prepared without this cut");
   }
   // Share of a point force in the part: a strip or fin centred on the cut's plane (a monohull's
   // section at y = 0) is shared half and half.
@@ -121,30 +151,24 @@ CutLoads::CutLoads(const HydroDatabase& db, const MotionRaos& motions, const Mot
     fin_c.push_back(detail::fin_coefficient(f, U, rho));
     fin_n.push_back(detail::generalised_direction(f.position, Vec3::UnitZ(), r, 6).cast<Complex>());
   }
-  cases_.assign(db.omega.size(), std::vector<Case>(db.wave_direction.size()));
-  for (size_t f = 0; f < db.omega.size(); ++f)
-    for (size_t h = 0; h < db.wave_direction.size(); ++h) {
+  cases_.assign(solved->cases.size(), std::vector<Case>(solved->cases.front().size()));
+  for (size_t f = 0; f < cases_.size(); ++f)
+    for (size_t h = 0; h < cases_[f].size(); ++h) {
       // Everything in the frame of the problem solved (frequency w > 0).
       const detail::MotionCase& c = solved->cases[f][h];
       const detail::CasePotentials& p = c.potentials;
       const Real w = c.w, w0 = c.wave.omega0;
       const Complex iw(0, w);
-      Eigen::MatrixXcd radiation(panels.size(), 6);
-      Eigen::VectorXcd incident(panels.size()), scattered(panels.size());
-      for (size_t k = 0; k < panels.size(); ++k) {
-        radiation.row(k) = p.radiation->row(panels[k]);
-        incident[k] = p.incident[panels[k]];
-        scattered[k] = p.diffraction[panels[k]];
-      }
       // The part's radiation force per unit displacement, Z_P = rho W phi at zero speed, with the
       // m-terms and Tuck's theorem applied to the part's panels as to the whole body's.
-      const Eigen::MatrixXcd radiation_force = detail::radiation_force_at_speed(rho * (W * radiation), w, U);
+      const Eigen::MatrixXcd radiation_force = detail::radiation_force_at_speed(rho * (W * *p.radiation), w, U);
       // Diffraction (pressure -i w rho phi_D) and Froude-Krylov (-i omega0 rho phi_I, its moment
       // over each panel included).
-      Eigen::Matrix<Complex, 6, 1> froude_krylov = Complex(0, w0 * rho) * (W * incident);
+      Eigen::Matrix<Complex, 6, 1> froude_krylov = Complex(0, w0 * rho) * (W * p.incident);
       for (size_t i : panels)
         froude_krylov.tail<3>() += Complex(0, w0 * rho) * complex_cross(p.incident_moment.row(i).transpose(), pp.normal[i].cast<Complex>());
-      const Eigen::VectorXcd diffraction = forward_speed_diffraction(Complex(0, w * rho) * (W * scattered), w, U);
+      const Eigen::VectorXcd scattered = values_row < 0 ? Eigen::VectorXcd(W * p.diffraction) : Eigen::VectorXcd(p.diffraction_values.segment(values_row, 6));
+      const Eigen::VectorXcd diffraction = forward_speed_diffraction(Complex(0, w * rho) * scattered, w, U);
       // The cut carries the part's inertia minus the external forces: load = L x - F_wave + drag.
       Case& out = cases_[f][h];
       out.per_motion = -w * w * inertia - radiation_force + restoring;

@@ -41,6 +41,15 @@ std::vector<Real> moving_speeds(const Study& st) {
   return out;
 }
 
+std::vector<Cut> study_cuts(const Study& st) {
+  std::vector<Cut> out;
+  if (st.responses)
+    for (const CutRequest& c : st.responses->requests.cuts) out.push_back(c.cut);
+  return out;
+}
+
+Eigen::MatrixXd grid_functionals(const Study& st, const BemSolver& solver) { return encounter_grid_functionals(solver, study_cuts(st)); }
+
 BemOptions bem_options(const Study& st) {
   const HydrodynamicsSettings& hs = *st.hydrodynamics;
   BemOptions b;
@@ -118,14 +127,12 @@ HydroDatabase solve(StudyContext& ctx, const fs::path& cached, nlohmann::json& r
   const auto t0 = std::chrono::steady_clock::now();
   ctx.solver = std::make_unique<BemSolver>(*ctx.mesh, bem_options(ctx.study), study_modes(ctx.study));
   const BemSolver& solver = *ctx.solver;
-  // At speed, the waves met near each frequency solved on its factorisation too: the
-  // encounter-frequency grid then takes these solves as nodes.
+  // At speed the database's solves are the encounter-frequency grid's first nodes: each also
+  // solves the adjoint problems of the grid's functionals.
   const std::vector<Real>& omega = ctx.study.hydrodynamics->omega;
-  const std::vector<Real> moving = moving_speeds(ctx.study);
-  const auto extra_waves =
-      moving.empty() ? std::vector<std::vector<IncidentWave>>{}
-                     : encounter_grid_seed_waves(solver, omega, solver.options().headings_rad, moving, ctx.study.encounter_grid);
-  HydroDatabase db = solve_database(solver, omega, extra_waves, moving.empty() ? nullptr : &ctx.grid_seed);
+  const bool at_speed = !moving_speeds(ctx.study).empty();
+  HydroDatabase db = solve_database(solver, omega, at_speed ? grid_functionals(ctx.study, solver) : Eigen::MatrixXd(),
+                                    at_speed ? &ctx.grid_seed : nullptr);
   r["solve_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r["lid_panels"] = solver.lid_panel_count();
   r["symmetry_subproblems"] = solver.symmetry_subproblems();

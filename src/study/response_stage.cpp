@@ -83,14 +83,11 @@ void solve_motions_over_speeds(StudyContext& ctx, nlohmann::json& r) {
     // The grid's seed comes from the hydrodynamics stage when it solved; a cached database (or one
     // read from a file) has no factorisations, so its frequencies are solved here the same way:
     // the grid, and so the results, do not depend on the cache.
-    if (ctx.grid_seed.empty()) {
-      const auto extra = encounter_grid_seed_waves(*ctx.solver, db.omega, db.wave_direction, moving, ctx.study.encounter_grid);
-      if (std::any_of(extra.begin(), extra.end(), [](const auto& waves) { return !waves.empty(); }))
-        solve_database(*ctx.solver, db.omega, extra, &ctx.grid_seed);
-    }
+    if (ctx.grid_seed.empty() && ctx.study.encounter_grid.method == EncounterGridMethod::interpolated)
+      solve_database(*ctx.solver, db.omega, grid_functionals(ctx.study, *ctx.solver), &ctx.grid_seed);
     EncounterGridReport grid;
     at_speed = solve_motions_at_speeds(*ctx.solver, db.omega, db.wave_direction, moving, *ctx.model, ctx.study.encounter_grid, &grid,
-                                       ctx.grid_seed);
+                                       ctx.grid_seed, study_cuts(ctx.study));
     ctx.grid_seed.clear();
     ctx.solver.reset();  // its matrices are not needed after the grid
     nlohmann::json poles = nlohmann::json::array();

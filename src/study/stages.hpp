@@ -52,7 +52,7 @@ struct StudyContext {
   std::optional<HydroDatabase> database;
   // From the hydrodynamics stage to the response stage's encounter-frequency grid (released there):
   std::unique_ptr<BemSolver> solver;       // the database's, when this run solved it
-  std::vector<FrequencyResult> grid_seed;  // its solves, with the waves met at speed near each frequency
+  std::vector<FrequencyResult> grid_seed;  // its solves, with the grid's functionals' adjoints (at speed)
   // responses
   std::optional<MotionModel> model;
   std::unique_ptr<ResponseSet> responses;
@@ -85,6 +85,10 @@ std::string response_unit(StudyContext& ctx, const std::string& name);
 BemOptions bem_options(const Study& study);
 // The study's non-zero speeds (m/s).
 std::vector<Real> moving_speeds(const Study& study);
+// The encounter-frequency grid's functionals for the study (the solver's dofs and the study's
+// cuts: encounter_grid_functionals), what the database's solves give the grid as its seed.
+Eigen::MatrixXd grid_functionals(const Study& study, const BemSolver& solver);
+std::vector<Cut> study_cuts(const Study& study);
 // The study's generalised modes (none without [modes]).
 std::vector<GeneralizedMode> study_modes(const Study& study);
 // Everything a solved database depends on, hashed: the build, the study's settings of the solve

@@ -315,3 +315,38 @@ TEST(BemFiniteDepth, BottomMountedCylinderMatchesMcCamyFuchs) {
     }
   }
 }
+
+TEST(BemAdjoint, FunctionalsOfAnyWavesScatteredPotentialEqualTheDirectSolve) {
+  // l phi_D = psi^T dphi0/dn: the transposed solve of a functional gives its value for any
+  // incident wave, here the diffraction force (area-weighted normals) and a functional of one
+  // panel in three, against the direct solve of waves from off-axis directions with omega0 other
+  // than the solve frequency (forward speed's waves). Each formulation, with the lid and without,
+  // on the full mesh and in four symmetry sub-problems.
+  const Mesh full = hemisphere(300);
+  const std::vector<IncidentWave> waves = {{0.8, 0.3, 2.0}, {2.1, 2.5, -1.4}, {1.2, pi / 2, 3.1}};
+  for (BemFormulation formulation : {BemFormulation::potential, BemFormulation::source})
+    for (bool symmetry : {false, true}) {
+      BemOptions o;
+      o.formulation = formulation;
+      o.remove_irregular_frequencies = formulation == BemFormulation::potential;
+      o.use_symmetry = symmetry;
+      const BemSolver solver(full, o);
+      const long F = static_cast<long>(solver.panel_areas().size());
+      Eigen::MatrixXd l(solver.dof_normals().cols() + 1, F);
+      l.topRows(solver.dof_normals().cols()) =
+          solver.dof_normals().transpose() * Eigen::Map<const Eigen::VectorXd>(solver.panel_areas().data(), F).asDiagonal();
+      for (long i = 0; i < F; ++i) l(l.rows() - 1, i) = i % 3 == 0 ? 1.0 + 0.01 * i : 0.0;
+      const Real omega = 1.7;
+      const FrequencyResult r = solver.solve(omega, waves, -1, l);
+      ASSERT_EQ(r.diffraction_adjoint.rows(), F);
+      ASSERT_EQ(r.diffraction_adjoint.cols(), l.rows());
+      const Eigen::MatrixXcd by_adjoint = r.diffraction_adjoint.transpose() * solver.incident_normal_velocity(waves);
+      const Eigen::MatrixXcd direct = l.cast<Complex>() * r.diffraction_potential;
+      EXPECT_LT((by_adjoint - direct).cwiseAbs().maxCoeff(), 1e-10 * direct.cwiseAbs().maxCoeff())
+          << enum_name(formulation) << (symmetry ? " with symmetry" : "");
+      // The first rows are the diffraction force over i omega rho.
+      for (size_t h = 0; h < waves.size(); ++h)
+        EXPECT_LT((Complex(0, omega * o.water.density) * by_adjoint.col(h).head(6) - r.diffraction[h]).cwiseAbs().maxCoeff(),
+                  1e-10 * r.diffraction[h].cwiseAbs().maxCoeff());
+    }
+}

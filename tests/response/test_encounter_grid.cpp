@@ -86,10 +86,13 @@ TEST(EncounterGrid, MotionsAndLoadsAtSpeedMatchTheExactSolveWithFewerPanelSolves
   const Real U = 11.6 * 1852.0 / 3600.0;
   EncounterGridOptions exact_grid, interpolated;
   exact_grid.method = EncounterGridMethod::exact;
-  EncounterGridReport exact_report, grid_report;
+  EncounterGridReport exact_report;
+  const Cut centreplane{"centreplane", {Vec3(0, 0, 0), Vec3(0, 1, 0)}, {}};
   // At rest and at 11.6 kn on one grid: the waves at rest are met at their own frequencies.
-  const std::vector<MotionRaos> exact = solve_motions_at_speeds(solver, omega, headings, {0.0, U}, model, exact_grid, &exact_report);
-  const std::vector<MotionRaos> grid = solve_motions_at_speeds(solver, omega, headings, {0.0, U}, model, interpolated, &grid_report);
+  const std::vector<MotionRaos> exact =
+      solve_motions_at_speeds(solver, omega, headings, {0.0, U}, model, exact_grid, &exact_report, {}, {centreplane});
+  const EncounterGrid grid(solver, omega, headings, {0.0, U}, model, interpolated, {}, {centreplane});
+  const EncounterGridReport& grid_report = grid.report();
   EXPECT_EQ(exact_report.panel_solves, exact_report.frequencies);
   EXPECT_LT(grid_report.panel_solves, 0.75 * exact_report.panel_solves);
   EXPECT_FALSE(grid_report.poles.empty());
@@ -104,32 +107,53 @@ TEST(EncounterGrid, MotionsAndLoadsAtSpeedMatchTheExactSolveWithFewerPanelSolves
       EXPECT_LT(worst, 0.01 * peak) << what << " " << k;
     }
   };
+  // At rest the grid's cases (diffraction by the adjoint functionals) equal the database's
+  // (diffraction potentials on the panels).
   const MotionRaos at_rest = solve_motions(db, model);
   for (size_t f = 0; f < omega.size(); ++f) EXPECT_LT((exact[0].motion[f] - at_rest.motion[f]).norm(), 1e-10 * at_rest.motion[f].norm());
-  check(at_rest.motion, grid[0].motion, "motion at rest");
-  check(exact[1].motion, grid[1].motion, "motion");
-  const Cut centreplane{"centreplane", {Vec3(0, 0, 0), Vec3(0, 1, 0)}, {}};
-  check(sectional_loads(db, exact[1], model, items, centreplane), sectional_loads(db, grid[1], model, items, centreplane), "centreplane load");
+  const auto loads_at_rest = sectional_loads(db, at_rest, model, items, centreplane), exact_loads_at_rest = sectional_loads(db, exact[0], model, items, centreplane);
+  for (size_t f = 0; f < omega.size(); ++f) EXPECT_LT((exact_loads_at_rest[f] - loads_at_rest[f]).norm(), 1e-9 * loads_at_rest[f].norm());
+  const MotionRaos grid_at_rest = grid.motions(omega, headings, 0.0), grid_at_speed = grid.motions(omega, headings, U);
+  check(at_rest.motion, grid_at_rest.motion, "motion at rest");
+  check(exact[1].motion, grid_at_speed.motion, "motion");
+  check(sectional_loads(db, exact[1], model, items, centreplane), sectional_loads(db, grid_at_speed, model, items, centreplane),
+        "centreplane load");
   std::printf("exact %d solves, grid %d solves (%zu nodes, %d refinements, leave-one-out %.3g, %zu poles)\n", exact_report.panel_solves,
               grid_report.panel_solves, grid_report.nodes.size(), grid_report.refinements, grid_report.leave_one_out_error, grid_report.poles.size());
 
-  // The database's solves as nodes: solved with the waves met near each of its frequencies, the
-  // database is unchanged and the grid needs fewer solves of its own, within the same bound.
+  // Headings and a speed the grid was not built for, from the same nodes (no panel solve),
+  // against their own exact solve.
+  const std::vector<Real> other_headings{75 * pi / 180, 165 * pi / 180};
+  const Real other_speed = 8 * 1852.0 / 3600.0;
+  const MotionRaos other_exact =
+      solve_motions_at_speeds(solver, omega, other_headings, {other_speed}, model, exact_grid, nullptr, {}, {centreplane}).front();
+  const MotionRaos other = grid.motions(omega, other_headings, other_speed);
+  check(other_exact.motion, other.motion, "motion at 8 kn, 75 and 165 deg");
+  check(sectional_loads(db, other_exact, model, items, centreplane), sectional_loads(db, other, model, items, centreplane),
+        "centreplane load at 8 kn, 75 and 165 deg");
+  // A wave met below the nodes' range is refused, not extrapolated.
+  EXPECT_THROW(grid.motions({0.3}, {0.0}, 2 * U), InputError);
+  // A cut the grid was not prepared for has no functionals.
+  const Cut other_cut{"x = 0", {Vec3(0, 0, 0), Vec3(1, 0, 0)}, {}};
+  EXPECT_THROW(sectional_loads(db, other, model, items, other_cut), InputError);
+
+  // The database's solves as nodes: solved with the grid's functionals, the database is
+  // unchanged and the grid needs fewer solves of its own, within the same bound.
   std::vector<FrequencyResult> seed;
-  const HydroDatabase seeded_db = solve_database(solver, omega, encounter_grid_seed_waves(solver, omega, headings, {U}), &seed);
+  const HydroDatabase seeded_db = solve_database(solver, omega, encounter_grid_functionals(solver, {centreplane}), &seed);
   ASSERT_EQ(seed.size(), omega.size());
   for (size_t f = 0; f < omega.size(); ++f) {
-    EXPECT_GT(seed[f].waves.size(), headings.size()) << f;
     EXPECT_LT((seeded_db.added_mass[f] - db.added_mass[f]).norm(), 1e-12 * db.added_mass[f].norm());
     EXPECT_LT((seeded_db.diffraction[f] - db.diffraction[f]).norm(), 1e-12 * db.diffraction[f].norm());
-    EXPECT_EQ(seeded_db.panels.diffraction[f].cols(), db.panels.diffraction[f].cols());
   }
   EncounterGridReport seeded_report;
-  const std::vector<MotionRaos> seeded = solve_motions_at_speeds(solver, omega, headings, {U}, model, interpolated, &seeded_report, seed);
+  const std::vector<MotionRaos> seeded =
+      solve_motions_at_speeds(solver, omega, headings, {U}, model, interpolated, &seeded_report, seed, {centreplane});
   EXPECT_EQ(seeded_report.seeded_nodes, static_cast<int>(omega.size()));
   EXPECT_LT(seeded_report.panel_solves, grid_report.panel_solves);
   check(exact[1].motion, seeded[0].motion, "motion on the seeded grid");
   check(sectional_loads(db, exact[1], model, items, centreplane), sectional_loads(db, seeded[0], model, items, centreplane),
         "centreplane load on the seeded grid");
+  EXPECT_THROW(EncounterGrid(solver, omega, headings, {U}, model, interpolated, seed, {}), InputError);  // seed of other functionals
   std::printf("seeded grid: %d solves of its own and %d of the database\n", seeded_report.panel_solves, seeded_report.seeded_nodes);
 }

@@ -215,7 +215,11 @@ TEST(SectionalLoads, AtSpeedThePartsStillAddUpToTheEquationsOfMotion) {
   model.drag = drag_strips(db.panels, {"all", {}, 1.0, 1.0}, 6.0);
   for (Real y : {-p.hull_spacing / 2, p.hull_spacing / 2}) model.fins.push_back({"aft", Vec3(xb - 25, y * 1.2, -6.0), 6.0, 2.0, 0.0, 2.2});
   const Real U = 11.6 * 1852.0 / 3600.0;  // 11.6 kn
-  const MotionRaos at_speed = solve_motions_at_speed(solver, omega, o.headings_rad, U, model);
+  // The cuts whose loads the motions at speed carry (the grid's functionals of the scattered wave).
+  std::vector<Cut> cuts;
+  for (const auto& [point, normal] : {std::pair{Vec3(0, 0, 0), Vec3(0, 1, 0)}, std::pair{Vec3(xb + 1, 0, 0), Vec3(1, 0, 0)}})
+    for (Real side : {1.0, -1.0}) cuts.push_back({"", {point, side * normal}, {}});
+  const MotionRaos at_speed = solve_motions_at_speed(solver, omega, o.headings_rad, U, model, {}, cuts);
   bool met_negative = false;
   for (const auto& e : at_speed.encounter_frequency) met_negative |= (e.array() < 0).any();
   EXPECT_TRUE(met_negative);
@@ -237,7 +241,7 @@ TEST(SectionalLoads, AtSpeedThePartsStillAddUpToTheEquationsOfMotion) {
   const MotionRaos at_rest = solve_motions(db, model);
   const auto rest = sectional_loads(db, at_rest, model, items, {"centreplane", {Vec3(0, 0, 0), Vec3(0, 1, 0)}, {}});
   EXPECT_GT((centre[1] - rest[1]).cwiseAbs().maxCoeff(), 0.05 * rest[1].cwiseAbs().maxCoeff());
-  const MotionRaos zero = solve_motions_at_speed(solver, omega, o.headings_rad, 0.0, model);
+  const MotionRaos zero = solve_motions_at_speed(solver, omega, o.headings_rad, 0.0, model, {}, cuts);
   const auto again = sectional_loads(db, zero, model, items, {"centreplane", {Vec3(0, 0, 0), Vec3(0, 1, 0)}, {}});
   for (size_t f = 0; f < rest.size(); ++f)
     EXPECT_LT((again[f] - rest[f]).cwiseAbs().maxCoeff(), 1e-9 * rest[f].cwiseAbs().maxCoeff()) << "frequency " << f;

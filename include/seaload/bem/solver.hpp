@@ -99,6 +99,10 @@ struct FrequencyResult {
   Eigen::MatrixXcd diffraction_potential; // body panels x headings: the scattered potential
   Eigen::MatrixXcd incident_potential;    // body panels x headings: the incident wave's mean over each panel
   Eigen::MatrixXcd incident_moment;       // body panels x 3 headings: Int phi0 (x - c) dA, columns 3h..3h+2
+  // With functionals l (rows over the body panels) asked for: body panels x functionals, psi with
+  // l phi_D = psi^T dphi0/dn for the scattered potential phi_D of ANY incident wave phi0 at this
+  // frequency (the transpose of the discrete solution map: exactly the direct solve's value).
+  Eigen::MatrixXcd diffraction_adjoint;
   SolveTiming timing;
 };
 
@@ -122,7 +126,14 @@ class BemSolver {
   // (incident potential and moment, Froude-Krylov, excitation, Haskind) of the first
   // `incident_waves` waves only (every wave's when negative): the others get their diffraction
   // potential and force alone.
-  FrequencyResult solve(Real omega, const std::vector<IncidentWave>& waves, int incident_waves = -1) const;
+  // `functionals` (rows over the body panels, e.g. area-weighted normals of a part): their
+  // diffraction_adjoint at omega.
+  FrequencyResult solve(Real omega, const std::vector<IncidentWave>& waves, int incident_waves = -1,
+                        const Eigen::MatrixXd& functionals = Eigen::MatrixXd()) const;
+
+  // The incident waves' normal velocity dphi0/dn at the body panels' centroids (panels x waves):
+  // minus the diffraction problems' right-hand side.
+  Eigen::MatrixXcd incident_normal_velocity(const std::vector<IncidentWave>& waves) const;
 
   // Added mass in the limits omega -> 0 (rigid free surface, dphi/dz = 0; deep water only: in
   // finite depth the heave added mass grows like ln(1/omega), InputError) and omega -> infinity
@@ -138,6 +149,8 @@ class BemSolver {
   const BemOptions& options() const;
   // dof names: surge, sway, heave, roll, pitch, yaw, then the generalised modes.
   const std::vector<std::string>& dof_names() const;
+  // The modes' normal velocity at the body panels (panels x dofs): the radiation conditions.
+  const Eigen::MatrixXd& dof_normals() const;
   // The full body surface the results refer to: panel centroids, unit normals (into the fluid), areas.
   const std::vector<Vec3>& panel_centroids() const;
   const std::vector<Vec3>& panel_normals() const;
@@ -165,12 +178,9 @@ HydroDatabase make_hydro_database(const BemSolver& solver, const BemOptions& opt
 
 // The database of the solver at the increasing frequencies `omega` (rad/s), one solve each, the
 // frequencies solved shown as progress: what `seaload solve` and a study's [hydrodynamics] run.
-// With `extra_waves` (one list per frequency) those waves are solved beside the headings, on the
-// same factorisation, and `results` receives every solve (e.g. the encounter-frequency grid's
-// nodes at the database's frequencies), of the extra waves their diffraction only (their
-// incident-wave integrals do not depend on the frequency: incident_integrals).
-HydroDatabase solve_database(const BemSolver& solver, const std::vector<Real>& omega,
-                             const std::vector<std::vector<IncidentWave>>& extra_waves = {},
+// With `results`, it receives every solve, with the diffraction_adjoint of `functionals` when
+// given (e.g. the encounter-frequency grid's nodes at the database's frequencies).
+HydroDatabase solve_database(const BemSolver& solver, const std::vector<Real>& omega, const Eigen::MatrixXd& functionals = Eigen::MatrixXd(),
                              std::vector<FrequencyResult>* results = nullptr);
 
 // One frequency on a mesh: BemSolver(mesh, options).solve(omega).

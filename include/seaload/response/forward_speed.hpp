@@ -12,11 +12,13 @@
 // faster than the waves) are solved at |omega_e| with the wave direction turned by pi and the
 // response conjugated back: Re{X e^{i omega_e t}} = Re{conj(X) e^{i |omega_e| t}}.
 #pragma once
+#include <memory>
 #include <vector>
 
 #include "seaload/bem/solver.hpp"
 #include "seaload/core/names.hpp"
 #include "seaload/response/motions.hpp"
+#include "seaload/response/sectional_loads.hpp"
 
 namespace seaload {
 
@@ -40,15 +42,17 @@ void forward_speed_radiation(const Eigen::MatrixXd& a0, const Eigen::MatrixXd& b
 Eigen::VectorXcd forward_speed_diffraction(const Eigen::VectorXcd& diffraction0, Real w, Real speed);
 
 // How the panel problems of the waves met at speed are solved. `exact`: once per distinct
-// encounter frequency, with every wave met at it. `interpolated`: on a grid of encounter
-// frequencies met; each wave's diffraction problem (its own right-hand side) solved at the four
-// nodes around its encounter frequency and the potentials, added mass and damping interpolated to
-// it by Lagrange's cubic with the resonances' poles divided out (the operator depends smoothly on
-// the solve frequency except near the resonances, the right-hand side not at all; the poles from
-// an AAA rational fit of the radiation coefficients over all nodes). Every node is a frequency
-// met and a wave met at a node takes that node's solution, so the grid never solves more than the
-// exact method, and when the waves meet no more distinct frequencies than the initial grid, the
-// grid is those frequencies and both methods agree.
+// encounter frequency. `interpolated`: on a grid of encounter frequencies met; at each node the
+// radiation problems and the transposed (adjoint) problems of the functionals the responses need
+// of the scattered wave (the body's diffraction force, each cut's part: encounter_grid_functionals)
+// are solved, so any wave's value of them is a dot product with its normal velocity, exactly the
+// direct solve's (FrequencyResult::diffraction_adjoint); added mass, damping, radiation potentials
+// and adjoints are interpolated to each wave's frequency by Lagrange's cubic with the resonances'
+// poles divided out (the operator depends smoothly on the solve frequency except near the
+// resonances; the poles from an AAA rational fit of the radiation coefficients over all nodes).
+// Every node is a frequency met and a wave met at a node takes that node's solution, so the grid
+// never solves more than the exact method, and when the waves meet no more distinct frequencies
+// than the initial grid, the grid is those frequencies and both methods agree.
 enum class EncounterGridMethod { interpolated, exact };
 template <>
 struct EnumNames<EncounterGridMethod> {
@@ -77,8 +81,8 @@ struct EncounterGridOptions {
 // What a run of solve_motions_at_speeds did: the panel solves and where the time went.
 struct EncounterGridReport {
   std::vector<Real> nodes;        // rad/s, increasing: the encounter frequencies solved
-  int panel_solves = 0;           // factorisations (nodes, and any solved again for more waves)
-  int waves = 0;                  // distinct waves met (as solved: frequency, direction, wavenumber)
+  int panel_solves = 0;           // factorisations of its own (the seed's not counted)
+  int waves = 0;                  // distinct waves met per speed, summed over the speeds
   int frequencies = 0;            // distinct encounter frequencies met: the exact method's panel solves
   int refinements = 0;            // rounds of refinement
   int seeded_nodes = 0;           // nodes taken from the seed's solves (no panel solve of their own)
@@ -90,29 +94,51 @@ struct EncounterGridReport {
   double panel_seconds = 0, interpolation_seconds = 0, motion_seconds = 0;
 };
 
-// Motions at the speeds U (m/s, may be 0) in waves of frequencies omega0 from the solver's
-// headings, one panel-solve grid shared by all speeds. The model's matrices are about the
-// solver's reference point. MotionRaos::encounter_frequency holds omega_e.
-// `seed`: solves of this solver the interpolated grid takes as nodes without solving them again
-// (their radiation, and the waves among theirs that are met: a wave's right-hand side depends on
-// its wavenumber, direction and omega0 only), e.g. the database's, solved with
-// encounter_grid_seed_waves beside its headings. Unused by the exact method and when the waves
-// meet no more frequencies than the initial grid.
+// The functionals the grid evaluates on every wave's scattered potential (rows over the solver's
+// panels): the area-weighted normal velocities of the dofs (the diffraction force), then 6 per
+// cut (its part's area-weighted generalised normals about the reference point), so the cuts'
+// loads at speed need no solve per wave. Solves that seed a grid must be given the same.
+Eigen::MatrixXd encounter_grid_functionals(const BemSolver& solver, const std::vector<Cut>& cuts = {});
+
+// The panel solves of the encounter frequencies that waves of frequencies omega0 from the
+// headings meet at the speeds (m/s, may be 0), and from them the motions at any heading and speed
+// whose encounter frequencies lie within the nodes' range: a search or a polar plot over heading
+// and speed costs no panel solve. The model's matrices are about the solver's reference point;
+// the solver must outlive the grid. `seed`: solves of this solver with
+// encounter_grid_functionals(solver, cuts) the interpolated grid takes as nodes without solving
+// them again (e.g. the database's). `cuts`: the cuts whose loads (CutLoads) the motions must carry.
+class EncounterGrid {
+ public:
+  EncounterGrid(const BemSolver& solver, const std::vector<Real>& omega0, const std::vector<Real>& headings_rad,
+                const std::vector<Real>& speeds, const MotionModel& model, const EncounterGridOptions& options = {},
+                const std::vector<FrequencyResult>& seed = {}, const std::vector<Cut>& cuts = {});
+  ~EncounterGrid();
+  EncounterGrid(const EncounterGrid&) = delete;
+  EncounterGrid& operator=(const EncounterGrid&) = delete;
+
+  // Motions at speed U (m/s) in waves of frequencies omega0 from the headings, no panel solve;
+  // MotionRaos::encounter_frequency holds omega_e. InputError when a wave is met outside the
+  // nodes' range. `timing` (when given) gains the interpolation and equations-of-motion seconds.
+  MotionRaos motions(const std::vector<Real>& omega0, const std::vector<Real>& headings_rad, Real speed,
+                     EncounterGridReport* timing = nullptr) const;
+  // What the construction did (nodes, poles, panel solves and their time, the error indicator).
+  const EncounterGridReport& report() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// The grid of the waves and speeds, and the motions at each of those speeds.
 std::vector<MotionRaos> solve_motions_at_speeds(const BemSolver& solver, const std::vector<Real>& omega0,
                                                 const std::vector<Real>& headings_rad, const std::vector<Real>& speeds,
                                                 const MotionModel& model, const EncounterGridOptions& grid = {},
-                                                EncounterGridReport* report = nullptr, const std::vector<FrequencyResult>& seed = {});
-
-// The waves met at the speeds that solve_motions_at_speeds' interpolated grid may need at each
-// of omega0 if that frequency's zero-speed solve is a node (those met within reach of a cubic
-// stencil around it; none of the zero-speed headings' own): what the database's solves can
-// carry for it (solve_database's extra waves). Empty lists for the exact method.
-std::vector<std::vector<IncidentWave>> encounter_grid_seed_waves(const BemSolver& solver, const std::vector<Real>& omega0,
-                                                                 const std::vector<Real>& headings_rad, const std::vector<Real>& speeds,
-                                                                 const EncounterGridOptions& grid = {});
+                                                EncounterGridReport* report = nullptr, const std::vector<FrequencyResult>& seed = {},
+                                                const std::vector<Cut>& cuts = {});
 
 // One speed (the grid's defaults).
 MotionRaos solve_motions_at_speed(const BemSolver& solver, const std::vector<Real>& omega0, const std::vector<Real>& headings_rad,
-                                  Real speed, const MotionModel& model, const EncounterGridOptions& grid = {});
+                                  Real speed, const MotionModel& model, const EncounterGridOptions& grid = {},
+                                  const std::vector<Cut>& cuts = {});
 
 }  // namespace seaload
