@@ -247,19 +247,25 @@ void solve_pending(const BemSolver& solver, Grid& grid, const Eigen::MatrixXd& f
 // Per node (by frequency), the largest leave-one-out change of the radiation force
 // w^2 dA - i w dB relative to the scale of the equations of motion there, sqrt(S_kk S_jj) with
 // S_kk = w^2 (M_kk + |A_kk|) + w |B_kk| + |C_kk|: the interpolation error as the motions feel it.
+// The change of the radiation integrals c = -(A + B / (i w)) / rho at w from `predicted`, as the
+// largest |w^2 dA - i w dB| over the equations of motion's scale sqrt(S_kk S_jj).
+Real radiation_change(const Eigen::MatrixXcd& c, const Eigen::MatrixXcd& predicted, Real w, const MotionModel& model, Real rho) {
+  const Real w2 = w * w;
+  const Eigen::VectorXd a = (-rho * c.diagonal().real()).cwiseAbs(), b = (rho * w * c.diagonal().imag()).cwiseAbs();
+  const Eigen::VectorXd scale = w2 * (model.mass.diagonal().cwiseAbs() + a) + w * b + model.stiffness.diagonal().cwiseAbs();
+  const Eigen::MatrixXd change = (rho * w2 * (predicted - c)).cwiseAbs();
+  return change.cwiseQuotient((scale * scale.transpose()).cwiseSqrt()).maxCoeff();
+}
+
 std::vector<Real> leave_one_out_errors(const Grid& grid, const std::vector<size_t>& ids, const MotionModel& model, Real rho) {
   const std::vector<Real> w = grid.frequencies(ids);
   std::vector<Real> error(ids.size(), 0);
   if (ids.size() < 5) return error;
   for (size_t i = 0; i < ids.size(); ++i) {
-    const Eigen::MatrixXcd& c = grid.nodes[ids[i]].radiation_integral;  // -(A + B / (i w)) / rho
+    const Eigen::MatrixXcd& c = grid.nodes[ids[i]].radiation_integral;
     Eigen::MatrixXcd predicted = Eigen::MatrixXcd::Zero(c.rows(), c.cols());
     for (const auto& [m, weight] : detail::leave_one_out_stencil(w, i, grid.poles)) predicted += weight * grid.nodes[ids[m]].radiation_integral;
-    const Real w2 = w[i] * w[i];
-    const Eigen::VectorXd a = (-rho * c.diagonal().real()).cwiseAbs(), b = (rho * w[i] * c.diagonal().imag()).cwiseAbs();
-    const Eigen::VectorXd scale = w2 * (model.mass.diagonal().cwiseAbs() + a) + w[i] * b + model.stiffness.diagonal().cwiseAbs();
-    const Eigen::MatrixXd change = (rho * w2 * (predicted - c)).cwiseAbs();  // |w^2 dA - i w dB|
-    error[i] = change.cwiseQuotient((scale * scale.transpose()).cwiseSqrt()).maxCoeff();
+    error[i] = radiation_change(c, predicted, w[i], model, rho);
   }
   return error;
 }
@@ -295,6 +301,60 @@ bool refine(Grid& grid, const EncounterGridOptions& options, Real finest, const 
   for (Real w : added) grid.add_node(w);
   ++report.refinements;
   return true;
+}
+
+// sum_n weight_n x_n over a stencil.
+Eigen::MatrixXcd weighted_sum(const std::vector<GridNode>& nodes, const detail::Stencil& stencil, Eigen::MatrixXcd GridNode::* member) {
+  Eigen::MatrixXcd out = Eigen::MatrixXcd::Zero((nodes[stencil[0].first].*member).rows(), (nodes[stencil[0].first].*member).cols());
+  for (const auto& [id, weight] : stencil) out += weight * nodes[id].*member;
+  return out;
+}
+
+// The interpolation error measured on the final grid (sorted): at frequencies met inside the
+// intervals where it is likeliest largest (half next to the largest leave-one-out errors, half in
+// the widest intervals), solved and compared with what the grid predicts there, then kept as nodes.
+void check_interpolation(const BemSolver& solver, Grid& grid, const Eigen::MatrixXd& functionals, const EncounterGridOptions& options,
+                         Real finest, const MotionModel& model, EncounterGridReport& report) {
+  const Real rho = solver.options().water.density;
+  const std::vector<size_t> ids = grid.ids_by_frequency();
+  const std::vector<Real> w = grid.frequencies(ids);
+  const std::vector<Real> error = leave_one_out_errors(grid, ids, model, rho);
+  std::vector<std::pair<size_t, Real>> intervals;  // (interval, the frequency met inside)
+  for (size_t i = 0; i + 1 < w.size(); ++i) {
+    const Real inside = grid.met_near(0.5 * (w[i] + w[i + 1]), w[i] + finest, w[i + 1] - finest);
+    if (inside > 0) intervals.push_back({i, inside});
+  }
+  std::vector<Real> checks;
+  auto take_largest = [&](auto score, int count) {
+    std::sort(intervals.begin(), intervals.end(), [&](const auto& a, const auto& b) { return score(a.first) > score(b.first); });
+    for (int k = 0; k < count && !intervals.empty(); ++k) {
+      checks.push_back(intervals.front().second);
+      intervals.erase(intervals.begin());
+    }
+  };
+  const int half = options.check_frequencies / 2;
+  take_largest([&](size_t i) { return std::max(error[i], error[i + 1]); }, half);
+  take_largest([&](size_t i) { return w[i + 1] - w[i]; }, options.check_frequencies - half);
+  const auto t0 = Clock::now();
+  for (Real x : checks) {
+    const FrequencyResult r = solver.solve(x, {}, 0, functionals);
+    ++report.panel_solves;
+    const detail::Stencil stencil = detail::interpolation_stencil(w, x, grid.poles);
+    detail::Stencil by_id = stencil;
+    for (auto& [i, weight] : by_id) i = ids[i];
+    const GridNode solved = Grid::solved_node(r, rho);
+    report.check_radiation_error =
+        std::max(report.check_radiation_error, radiation_change(solved.radiation_integral, weighted_sum(grid.nodes, by_id, &GridNode::radiation_integral), x, model, rho));
+    const Eigen::MatrixXcd adjoint = weighted_sum(grid.nodes, by_id, &GridNode::diffraction_adjoint);
+    for (long c = 0; c < adjoint.cols(); ++c)
+      if (solved.diffraction_adjoint.col(c).norm() > 0)
+        report.check_diffraction_error = std::max(report.check_diffraction_error,
+                                                  (adjoint.col(c) - solved.diffraction_adjoint.col(c)).norm() / solved.diffraction_adjoint.col(c).norm());
+    report.check_frequencies.push_back(x);
+    grid.nodes.push_back(solved);
+  }
+  report.panel_seconds += seconds_since(t0);
+  grid.sort();
 }
 
 // The waves met at every (omega0, heading) at speed U, each distinct one once (as solved:
@@ -373,13 +433,6 @@ Real finest_spacing(const std::vector<Real>& omega0, const EncounterGridOptions&
   return finest;
 }
 
-// sum_n weight_n x_n over a stencil.
-Eigen::MatrixXcd weighted_sum(const std::vector<GridNode>& nodes, const detail::Stencil& stencil, Eigen::MatrixXcd GridNode::* member) {
-  Eigen::MatrixXcd out = Eigen::MatrixXcd::Zero((nodes[stencil[0].first].*member).rows(), (nodes[stencil[0].first].*member).cols());
-  for (const auto& [id, weight] : stencil) out += weight * nodes[id].*member;
-  return out;
-}
-
 // The zero-speed coefficients and radiation potentials interpolated to w.
 struct Interpolated {
   Eigen::MatrixXd added_mass, damping;
@@ -433,6 +486,7 @@ EncounterGrid::EncounterGrid(const BemSolver& solver, const std::vector<Real>& o
     if (adaptive) grid.find_poles(rational_tolerance);
   } while (adaptive && refine(grid, options, finest, model, o.water.density, report));
   grid.sort();
+  if (adaptive) check_interpolation(solver, grid, *m.functionals, options, finest, model, report);
   report.poles = grid.poles;
   for (const GridNode& n : grid.nodes) report.nodes.push_back(n.w);
 }

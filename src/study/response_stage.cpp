@@ -101,6 +101,9 @@ void solve_motions_over_speeds(StudyContext& ctx, nlohmann::json& r) {
                            {"database_nodes", grid.seeded_nodes},
                            {"poles_rad_s", poles},
                            {"leave_one_out_error", grid.leave_one_out_error},
+                           {"check_frequencies_rad_s", grid.check_frequencies},
+                           {"check_radiation_error", grid.check_radiation_error},
+                           {"check_diffraction_error", grid.check_diffraction_error},
                            {"seconds", {{"panel_solves", grid.panel_seconds}, {"interpolation", grid.interpolation_seconds},
                                         {"equations_of_motion", grid.motion_seconds}}}};
   }

@@ -76,6 +76,9 @@ struct EncounterGridOptions {
   // No two nodes closer than the wave frequencies' largest step over this (narrower features are
   // the poles' to carry).
   Real finest_fraction = 32;
+  // The interpolation error measured after the refinement at this many frequencies met between
+  // nodes (solved, compared with the grid's prediction there, then kept as nodes).
+  int check_frequencies = 4;
 };
 
 // What a run of solve_motions_at_speeds did: the panel solves and where the time went.
@@ -90,6 +93,12 @@ struct EncounterGridReport {
   // indicator. It stays large next to a resonance narrower than the finest spacing, where the
   // interpolation leans on the poles; the error against the exact solve is measured in bench/.
   Real leave_one_out_error = 0;
+  // The interpolation error measured at check_frequencies (before they became nodes): the
+  // radiation force's change in the leave-one-out's measure, and the largest |d psi| / |psi| over
+  // the functionals' adjoints (any wave's functional error over the largest value a wave of the
+  // same normal-velocity norm can give, by Cauchy-Schwarz).
+  std::vector<Real> check_frequencies;
+  Real check_radiation_error = 0, check_diffraction_error = 0;
   std::vector<Complex> poles;     // rad/s: the resonances divided out of the interpolation
   double panel_seconds = 0, interpolation_seconds = 0, motion_seconds = 0;
 };
