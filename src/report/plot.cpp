@@ -175,7 +175,24 @@ class PlotSession {
     int colour;  // PLplot colour index
     std::string text;
     int line_style = 1;
+    int marker = 0;  // a symbol instead of a line
+    Real marker_size = 1;
   };
+  // A curve's points as symbols, or its line.
+  void draw(const Curve& c, int colour) {
+    pls_->col0(colour);
+    if (c.marker > 0) {
+      pls_->ssym(0, c.marker_size);
+      pls_->poin(static_cast<PLINT>(c.x.size()), c.x.data(), c.y.data(), c.marker);
+      pls_->ssym(0, 1.0);
+      return;
+    }
+    pls_->width(2.5);
+    pls_->lsty(c.line_style);
+    pls_->line(static_cast<PLINT>(c.x.size()), c.x.data(), c.y.data());
+    pls_->lsty(1);
+    pls_->width(1.0);
+  }
   void legend(const std::vector<Entry>& entries, PLFLT x, PLFLT y) {
     pls_->vpor(0.0, 1.0, 0.0, 1.0);
     pls_->wind(0.0, 1.0, 0.0, 1.0);
@@ -187,16 +204,12 @@ class PlotSession {
     pls_->col0(0);
     pls_->fill(4, bx, by);
     pls_->col0(1);
-    for (const auto& [colour, text, style] : entries) {
-      const PLFLT lx[2] = {x, x + 0.04}, ly[2] = {y, y};
-      pls_->col0(colour);
-      pls_->width(2.5);
-      pls_->lsty(style);
-      pls_->line(2, lx, ly);
-      pls_->lsty(1);
-      pls_->width(1.0);
+    for (const Entry& e : entries) {
+      Curve sample{"", {x, x + 0.04}, {y, y}, 0, e.line_style, e.marker, e.marker_size};
+      if (e.marker > 0) sample.x = {x + 0.02}, sample.y = {y};
+      draw(sample, e.colour);
       pls_->col0(1);
-      pls_->ptex(x + 0.05, y, 1.0, 0.0, 0.0, plot_text(text).c_str());
+      pls_->ptex(x + 0.05, y, 1.0, 0.0, 0.0, plot_text(e.text).c_str());
       y -= step;
     }
   }
@@ -251,7 +264,13 @@ void draw_frame(PlotSession& pls, const std::vector<Curve>& curves, const PlotLa
       ymax = std::max(ymax, c.y[i]);
     }
   if (!(ymax > 0)) ymax = 1;
-  const auto [y0, y1] = y_range ? *y_range : std::pair<Real, Real>{0.0, 1.05 * ymax};
+  const auto [y0, y1] = y_range ? *y_range : std::pair<Real, Real>{0.0, labels.y_headroom * ymax};
+  // Points drawn as symbols stay clear of the frame.
+  if (std::any_of(curves.begin(), curves.end(), [](const Curve& c) { return c.marker > 0; })) {
+    const Real pad = 0.02 * std::max<Real>(xmax - xmin, 1e-9);
+    xmin -= pad;
+    xmax += pad;
+  }
   pls->schr(0, 0.9);
   pls->col0(1);
   pls->vpor(viewport[0], viewport[1], viewport[2], viewport[3]);
@@ -265,14 +284,9 @@ void draw_frame(PlotSession& pls, const std::vector<Curve>& curves, const PlotLa
   std::vector<PlotSession::Entry> entries;
   for (size_t i = 0; i < curves.size(); ++i) {
     const int colour = PlotSession::curve_colour(curves[i], i);
-    pls->col0(colour);
-    pls->width(2.5);
-    pls->lsty(curves[i].line_style);
-    pls->line(static_cast<PLINT>(curves[i].x.size()), curves[i].x.data(), curves[i].y.data());
-    entries.push_back({colour, curves[i].label, curves[i].line_style});
+    pls.draw(curves[i], colour);
+    entries.push_back({colour, curves[i].label, curves[i].line_style, curves[i].marker, curves[i].marker_size});
   }
-  pls->lsty(1);
-  pls->width(1.0);
   pls->schr(0, 0.7);
   if (legend_x >= 0) pls.legend(entries, legend_x, legend_y);
 }
@@ -355,14 +369,9 @@ void plot_scatter_diagram(const ScatterPlot& sp, const fs::path& file) {
   for (size_t i = 0; i < sp.overlays.size(); ++i) {
     const Curve& c = sp.overlays[i];
     const int colour = PlotSession::curve_colour(c, i + 1);
-    pls->col0(colour);
-    pls->width(2.5);
-    pls->lsty(c.line_style);
-    pls->line(static_cast<PLINT>(c.x.size()), c.x.data(), c.y.data());
-    entries.push_back({colour, c.label, c.line_style});
+    pls.draw(c, colour);
+    entries.push_back({colour, c.label, c.line_style, c.marker, c.marker_size});
   }
-  pls->lsty(1);
-  pls->width(1.0);
   pls->schr(0, 0.7);
   if (!entries.empty()) pls.legend(entries, 0.12, 0.87);
   pls.finish();

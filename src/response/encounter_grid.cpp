@@ -523,19 +523,24 @@ MotionRaos EncounterGrid::motions(const std::vector<Real>& omega0, const std::ve
   // (l phi_D = psi^T dphi0/dn) and diffraction force from the interpolated adjoint.
   std::map<Real, std::vector<size_t>> by_frequency;
   for (size_t k = 0; k < met.waves.size(); ++k) by_frequency[met.waves[k].solve_omega].push_back(k);
-  std::map<Real, Interpolated> at;
+  const std::vector<std::pair<Real, std::vector<size_t>>> groups(by_frequency.begin(), by_frequency.end());
+  std::vector<Interpolated> interpolated(groups.size());
   std::vector<Eigen::VectorXcd> diffraction(waves.size()), values(waves.size());
-  for (const auto& [w, members] : by_frequency) {
+#pragma omp parallel for schedule(dynamic)
+  for (size_t g = 0; g < groups.size(); ++g) {
+    const auto& [w, members] = groups[g];
     const detail::Stencil stencil = detail::interpolation_stencil(w_nodes, w, m.grid.poles);
     const Eigen::MatrixXcd integral = weighted_sum(nodes, stencil, &GridNode::radiation_integral);  // -(A + B / (i w)) / rho
-    at[w] = {-rho * integral.real(), rho * w * integral.imag(),
-             std::make_shared<const Eigen::MatrixXcd>(weighted_sum(nodes, stencil, &GridNode::radiation_potential))};
+    interpolated[g] = {-rho * integral.real(), rho * w * integral.imag(),
+                       std::make_shared<const Eigen::MatrixXcd>(weighted_sum(nodes, stencil, &GridNode::radiation_potential))};
     const Eigen::MatrixXcd adjoint = weighted_sum(nodes, stencil, &GridNode::diffraction_adjoint);
     for (size_t k : members) {
       values[k] = adjoint.transpose() * incident_normal.col(static_cast<long>(k));
       diffraction[k] = Complex(0, w * rho) * values[k].head(D);  // -Int p n dS with p = -i w rho phi_D
     }
   }
+  std::map<Real, const Interpolated*> at;
+  for (size_t g = 0; g < groups.size(); ++g) at[groups[g].first] = &interpolated[g];
   const double interpolation = seconds_since(t0);
   t0 = Clock::now();
   MotionRaos out;
@@ -551,7 +556,7 @@ MotionRaos EncounterGrid::motions(const std::vector<Real>& omega0, const std::ve
       const size_t k = met.index[f][h];
       const Encounter& e = met.waves[k];
       const Real w = e.solve_omega;
-      const Interpolated& r = at.at(w);
+      const Interpolated& r = *at.at(w);
       Eigen::MatrixXd a, b;
       forward_speed_radiation(r.added_mass, r.damping, w, U, a, b);
       const detail::CasePotentials potentials{r.potential, incident.incident_potential.col(static_cast<long>(k)), {},

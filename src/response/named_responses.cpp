@@ -158,6 +158,11 @@ const CutLoads* ResponseSet::cut_loads(const MotionRaos& motions, size_t k) {
   return &it->second;
 }
 
+void ResponseSet::forget(const MotionRaos& motions) {
+  const std::lock_guard<std::mutex> guard(prepared_lock_);
+  for (size_t k = 0; k < requests_.cuts.size(); ++k) prepared_.erase({motions.solved.get(), k});
+}
+
 std::vector<NamedResponse> ResponseSet::evaluate(const MotionRaos& motions, const std::vector<std::string>& wanted) {
   auto asked = [&](const std::string& name) {
     return wanted.empty() || std::any_of(wanted.begin(), wanted.end(), [&](const std::string& w) { return w.rfind(name + "_", 0) == 0; });

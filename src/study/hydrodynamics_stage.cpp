@@ -48,6 +48,8 @@ std::vector<Cut> study_cuts(const Study& st) {
   return out;
 }
 
+bool uses_encounter_grid(const Study& st) { return !moving_speeds(st).empty() || !st.searches.empty(); }
+
 Eigen::MatrixXd grid_functionals(const Study& st, const BemSolver& solver) { return encounter_grid_functionals(solver, study_cuts(st)); }
 
 BemOptions bem_options(const Study& st) {
@@ -130,7 +132,7 @@ HydroDatabase solve(StudyContext& ctx, const fs::path& cached, nlohmann::json& r
   // At speed the database's solves are the encounter-frequency grid's first nodes: each also
   // solves the adjoint problems of the grid's functionals.
   const std::vector<Real>& omega = ctx.study.hydrodynamics->omega;
-  const bool at_speed = !moving_speeds(ctx.study).empty();
+  const bool at_speed = uses_encounter_grid(ctx.study);
   HydroDatabase db = solve_database(solver, omega, at_speed ? grid_functionals(ctx.study, solver) : Eigen::MatrixXd(),
                                     at_speed ? &ctx.grid_seed : nullptr);
   r["solve_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

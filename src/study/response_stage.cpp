@@ -30,6 +30,9 @@ void check_database(const Study& st, const HydroDatabase& db) {
   if (st.viscous) throw InputError("[viscous] needs the panels of a database seaload solved; " + file + " has none");
   if (st.speeds_kn.back() > 0)
     throw InputError("[speeds] above 0 need the panel solver (forward speed solves at the encounter frequencies): remove 'database' from [hydrodynamics]");
+  if (!st.searches.empty())
+    throw InputError("[[search]] '" + st.searches.front().name + "' needs the panel solver (transfer functions at any heading and speed): "
+                     "remove 'database' from [hydrodynamics]");
 }
 
 MotionModelSettings motion_model_settings(const StudyContext& ctx) {
@@ -72,24 +75,46 @@ void model_results(const StudyContext& ctx, nlohmann::json& r) {
   if (ctx.study.responses->roll_damping_fraction > 0) r["added_roll_damping"] = ctx.model->damping(3, 3);
 }
 
-// The motions at every speed: zero speed from the database, the other speeds solved together on
-// one encounter-frequency grid.
+// The headings (rad) and speeds (m/s) the encounter-frequency grid covers: the study's, and the
+// ends of every search's ranges (with beam seas when inside them: the encounter frequencies met
+// between the ends lie between theirs and the wave frequencies').
+std::pair<std::vector<Real>, std::vector<Real>> grid_waves(const Study& st, const HydroDatabase& db) {
+  std::vector<Real> headings = db.wave_direction, speeds = moving_speeds(st);
+  for (const SearchSettings& s : st.searches) {
+    for (Real deg : {s.heading_from_deg, s.heading_to_deg}) headings.push_back(deg * pi / 180);
+    if (s.heading_from_deg < 90 && s.heading_to_deg > 90) headings.push_back(pi / 2);
+    for (Real kn : {s.speed_from_kn, s.speed_to_kn}) speeds.push_back(kn * metres_per_second_per_knot);
+  }
+  for (std::vector<Real>* v : {&headings, &speeds}) {
+    std::sort(v->begin(), v->end());
+    v->erase(std::unique(v->begin(), v->end()), v->end());
+  }
+  return {headings, speeds};
+}
+
+// The motions at every speed: zero speed from the database, the other speeds from one
+// encounter-frequency grid (kept for the searches when the study has any).
 void solve_motions_over_speeds(StudyContext& ctx, nlohmann::json& r) {
   const HydroDatabase& db = *ctx.database;
   const std::vector<Real> moving = moving_speeds(ctx.study);
   std::vector<MotionRaos> at_speed;
-  if (!moving.empty()) {
+  if (uses_encounter_grid(ctx.study)) {
     if (!ctx.solver) ctx.solver = std::make_unique<BemSolver>(*ctx.mesh, bem_options(ctx.study), study_modes(ctx.study));
     // The grid's seed comes from the hydrodynamics stage when it solved; a cached database (or one
     // read from a file) has no factorisations, so its frequencies are solved here the same way:
     // the grid, and so the results, do not depend on the cache.
     if (ctx.grid_seed.empty() && ctx.study.encounter_grid.method == EncounterGridMethod::interpolated)
       solve_database(*ctx.solver, db.omega, grid_functionals(ctx.study, *ctx.solver), &ctx.grid_seed);
-    EncounterGridReport grid;
-    at_speed = solve_motions_at_speeds(*ctx.solver, db.omega, db.wave_direction, moving, *ctx.model, ctx.study.encounter_grid, &grid,
-                                       ctx.grid_seed, study_cuts(ctx.study));
+    const auto [headings, speeds] = grid_waves(ctx.study, db);
+    ctx.grid = std::make_unique<EncounterGrid>(*ctx.solver, db.omega, headings, speeds, *ctx.model, ctx.study.encounter_grid, ctx.grid_seed,
+                                               study_cuts(ctx.study));
     ctx.grid_seed.clear();
-    ctx.solver.reset();  // its matrices are not needed after the grid
+    EncounterGridReport grid = ctx.grid->report();
+    for (Real U : moving) at_speed.push_back(ctx.grid->motions(db.omega, db.wave_direction, U, &grid));
+    if (ctx.study.searches.empty()) {
+      ctx.grid.reset();
+      ctx.solver.reset();  // its matrices are not needed after the grid
+    }
     nlohmann::json poles = nlohmann::json::array();
     for (Complex p : grid.poles) poles.push_back({p.real(), p.imag()});
     r["encounter_grid"] = {{"method", enum_name(ctx.study.encounter_grid.method)},

@@ -198,6 +198,19 @@ nlohmann::json settings_json(const Study& st) {
     out["design"] = {{"responses", st.design->responses}, {"duration_hours", st.design->duration_hours}, {"fractile", st.design->fractile}};
     for (const SpectrumRequest& r : st.design->sea_states) out["design"]["sea_states"].push_back(spectrum_json(r));
   }
+  for (const SearchSettings& s : st.searches) {
+    nlohmann::json j = {{"name", s.name}, {"response", s.response}, {"statistic", enum_name(s.statistic)}, {"sea_state", enum_name(s.sea_state)},
+                        {"heading_deg", {s.heading_from_deg, s.heading_to_deg}}, {"speed_kn", {s.speed_from_kn, s.speed_to_kn}},
+                        {"duration_hours", s.duration_hours}, {"fractile", s.fractile}, {"algorithm", enum_name(s.options.global)},
+                        {"polish", enum_name(s.options.polish)}, {"evaluations", s.options.global_evaluations},
+                        {"polish_evaluations", s.options.polish_evaluations}};
+    if (s.allowable) j["allowable"] = *s.allowable;
+    if (s.sea_state == SearchSeaState::fixed)
+      j["sea_state_spectrum"] = spectrum_json(s.fixed_sea_state);
+    else
+      j["return_period_years"] = s.return_period_years;
+    out["search"].push_back(j);
+  }
   return out;
 }
 

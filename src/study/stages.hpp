@@ -53,6 +53,9 @@ struct StudyContext {
   // From the hydrodynamics stage to the response stage's encounter-frequency grid (released there):
   std::unique_ptr<BemSolver> solver;       // the database's, when this run solved it
   std::vector<FrequencyResult> grid_seed;  // its solves, with the grid's functionals' adjoints (at speed)
+  // From the response stage to the search stage (when the study has [[search]]): the grid and the
+  // solver it refers to.
+  std::unique_ptr<EncounterGrid> grid;
   // responses
   std::optional<MotionModel> model;
   std::unique_ptr<ResponseSet> responses;
@@ -66,6 +69,7 @@ void run_hydrodynamics_stage(StudyContext& ctx);
 void run_response_stage(StudyContext& ctx);
 void run_statistics_stage(StudyContext& ctx);
 void run_design_stage(StudyContext& ctx);
+void run_search_stage(StudyContext& ctx);
 // The study's [[checks]] on the results so far; returns how many failed.
 int run_checks_stage(StudyContext& ctx);
 
@@ -85,6 +89,8 @@ std::string response_unit(StudyContext& ctx, const std::string& name);
 BemOptions bem_options(const Study& study);
 // The study's non-zero speeds (m/s).
 std::vector<Real> moving_speeds(const Study& study);
+// Whether the study needs the encounter-frequency grid (a speed above 0, or a [[search]]).
+bool uses_encounter_grid(const Study& study);
 // The encounter-frequency grid's functionals for the study (the solver's dofs and the study's
 // cuts: encounter_grid_functionals), what the database's solves give the grid as its seed.
 Eigen::MatrixXd grid_functionals(const Study& study, const BemSolver& solver);

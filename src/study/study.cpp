@@ -474,6 +474,47 @@ DesignSettings read_design(Section& s) {
   return d;
 }
 
+// [[search]]: its ranges and budgets checked here (before any evaluation), its response against
+// the study's responses when it runs.
+SearchSettings read_search(Section& s, const Study& st) {
+  SearchSettings r;
+  r.where = s.where();
+  r.name = s.string_or("name", "");
+  if (r.name.empty()) s.fail("name", "must name the search (its log is search_NAME.csv)");
+  if (r.name.find_first_of("/\\") != std::string::npos) s.fail("name", "must not contain a path separator, found '" + r.name + "'");
+  r.response = s.string_or("response", "");
+  if (r.response.empty()) s.fail("response", "must name the response to maximise (as in raos/, e.g. \"centreplane_Mx\")");
+  r.statistic = s.enum_or("statistic", r.statistic);
+  r.allowable = s.optional_number("allowable", Range::positive());
+  r.sea_state = s.enum_or("sea_state", r.sea_state);
+  if (r.sea_state == SearchSeaState::fixed) {
+    auto sea = s.optional_table("sea_state_spectrum");
+    if (!sea) s.fail("sea_state", "\"fixed\" needs its sea state in [search.sea_state_spectrum] (type, hs, tp/tz/t1, gamma)");
+    r.fixed_sea_state = read_spectrum_request(*sea);
+  } else {
+    if (!st.environment || st.environment->joint_model.empty())
+      s.fail("sea_state", "\"" + std::string(enum_name(r.sea_state)) + "\" needs a joint Hs-T model: 'joint_model' in [environment]");
+    r.return_period_years = s.number("return_period_years", Range::positive());
+  }
+  auto range = [&](const char* key, Real from, Real to, Range allowed) {
+    const std::vector<Real> v = s.number_array(key, allowed);
+    if (v.empty()) return std::pair{from, to};
+    if (v.size() != 2 || v[0] > v[1]) s.fail(key, "must be [from, to] with from <= to");
+    return std::pair{v[0], v[1]};
+  };
+  std::tie(r.heading_from_deg, r.heading_to_deg) = range("heading_deg", 0, 180, Range::between(0.0, 360.0));
+  std::tie(r.speed_from_kn, r.speed_to_kn) = range("speed_kn", st.speeds_kn.front(), st.speeds_kn.back(), Range::non_negative());
+  r.duration_hours = s.number_or("duration_hours", 0.0, Range::non_negative());
+  r.fractile = s.number_or("fractile", r.fractile, {0.0, 1.0, true});
+  if (!(r.fractile < 1)) s.fail("fractile", "must be below 1");
+  r.options.global = s.enum_or("algorithm", r.options.global);
+  r.options.polish = s.enum_or("polish", r.options.polish);
+  r.options.global_evaluations = s.integer_or("evaluations", r.options.global_evaluations, Range::between(1.0, 100000.0));
+  r.options.polish_evaluations = s.integer_or("polish_evaluations", r.options.polish_evaluations, Range::between(1.0, 100000.0));
+  s.finish();
+  return r;
+}
+
 // [[checks]]: the path's syntax checked here, its keys against the results after the run.
 CheckSettings read_check(Section& s) {
   CheckSettings c;
@@ -528,6 +569,12 @@ void read_vessel_sections(Section& top, Section& vessel, Study& st, const fs::pa
     if (!st.responses) throw InputError("[design] tabulates the study's responses: it needs a [responses] section", d->where());
     st.design = read_design(*d);
   }
+  for (Section& s : top.array_of_tables("search")) {
+    if (!st.responses) throw InputError("[[search]] maximises one of the study's responses: it needs a [responses] section", s.where());
+    st.searches.push_back(read_search(s, st));
+    for (size_t k = 0; k + 1 < st.searches.size(); ++k)
+      if (st.searches[k].name == st.searches.back().name) s.fail("name", "'" + st.searches.back().name + "' names another search too");
+  }
   read_hydrostatics(top, st);
 }
 
@@ -580,7 +627,7 @@ Study load_study(const fs::path& file) {
     read_vessel_sections(top, *vessel, st, base);
   } else {
     if (!st.environment) throw InputError("a study needs a [vessel] or an [environment] section", {source, 1, 1});
-    for (const char* section : {"hydrostatics", "hydrodynamics", "responses", "speeds", "viscous", "fins", "modes", "design"}) {
+    for (const char* section : {"hydrostatics", "hydrodynamics", "responses", "speeds", "viscous", "fins", "modes", "design", "search"}) {
       if (top.has(section)) throw InputError("[" + std::string(section) + "] needs a [vessel] to apply to", top.where(section));
       top.accept(section);
     }

@@ -18,14 +18,18 @@ void plot_mesh_views(const std::vector<Polygon3>& wetted_panels, const std::vect
 
 // Line plots: one curve per entry with a legend, labelled axes (units in the labels).
 // colour: an index into the palette of 7 (-1: by the curve's position); line_style: PLplot's
-// 1 (solid) to 8 (dashed and dotted patterns).
+// 1 (solid) to 8 (dashed and dotted patterns); marker > 0: the points alone, as PLplot's symbol
+// of that code (plpoin: 2 a cross, 4 a circle, 17 a dot ...), scaled by marker_size.
 struct Curve {
   std::string label;
   std::vector<Real> x, y;
   int colour = -1, line_style = 1;
+  int marker = 0;
+  Real marker_size = 1;
 };
 struct PlotLabels {
   std::string title, x_label, y_label;
+  Real y_headroom = 1.05;  // the y axis's top over the largest value (room for the legend above the data)
 };
 void plot_curves(const std::vector<Curve>& curves, const PlotLabels& labels, const std::filesystem::path& file);
 

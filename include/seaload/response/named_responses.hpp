@@ -79,6 +79,8 @@ class ResponseSet {
   // `wanted` belong to (NAME_...). InputError when a generalised mode lacks its modal values.
   // Safe to call from several threads at once.
   std::vector<NamedResponse> evaluate(const MotionRaos& motions, const std::vector<std::string>& wanted = {});
+  // Drops what evaluate kept for the cases of `motions` (a search evaluates many once each).
+  void forget(const MotionRaos& motions);
   const ResponseRequests& requests() const { return requests_; }
 
  private:

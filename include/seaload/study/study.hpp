@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "seaload/bem/solver.hpp"
+#include "seaload/design/search.hpp"
 #include "seaload/environment/contour.hpp"
 #include "seaload/environment/spectrum.hpp"
 #include "seaload/environment/spreading.hpp"
@@ -126,6 +127,44 @@ struct DesignSettings {
   Real fractile = 0.9;                     // p of the p-fractile extreme
 };
 
+// [[search]]: the worst condition for one response, by NLopt over heading, speed and the sea
+// state (on the environmental contour of a return period, parametrised by its angle; inside it,
+// by the angle and the fraction of the way from the median sea state out to the contour; or one
+// fixed sea state). The transfer functions at any heading and speed come from the study's
+// encounter-frequency grid (interpolated, no panel solve), the drag linearized in each sea state.
+enum class SearchStatistic { rms, significant, mpm, extreme };
+template <>
+struct EnumNames<SearchStatistic> {
+  static const std::vector<std::pair<SearchStatistic, const char*>>& list() {
+    static const std::vector<std::pair<SearchStatistic, const char*>> v = {
+        {SearchStatistic::rms, "rms"}, {SearchStatistic::significant, "significant"}, {SearchStatistic::mpm, "mpm"}, {SearchStatistic::extreme, "extreme"}};
+    return v;
+  }
+};
+enum class SearchSeaState { contour, inside_contour, fixed };
+template <>
+struct EnumNames<SearchSeaState> {
+  static const std::vector<std::pair<SearchSeaState, const char*>>& list() {
+    static const std::vector<std::pair<SearchSeaState, const char*>> v = {
+        {SearchSeaState::contour, "contour"}, {SearchSeaState::inside_contour, "inside_contour"}, {SearchSeaState::fixed, "fixed"}};
+    return v;
+  }
+};
+struct SearchSettings {
+  std::string name, response;
+  SearchStatistic statistic = SearchStatistic::mpm;  // extreme: the p-fractile extreme in the sea state's duration
+  std::optional<Real> allowable;                     // given: the utilisation statistic / allowable is maximised
+  SearchSeaState sea_state = SearchSeaState::contour;
+  Real return_period_years = 0;                      // of the contour ([environment] joint_model, contour_method)
+  SpectrumRequest fixed_sea_state;                   // [search.sea_state] for `fixed`
+  Real heading_from_deg = 0, heading_to_deg = 180;
+  Real speed_from_kn = 0, speed_to_kn = 0;           // default: the study's lowest and highest speeds
+  Real duration_hours = 0;                           // 0: [environment] sea_state_hours, else 3 h
+  Real fractile = 0.9;
+  SearchOptions options;                             // algorithm, polish, evaluations, polish_evaluations
+  SourceLocation where;
+};
+
 // [[checks]]: a named condition on the run's results, shown pass or fail with its margin
 // (`seaload run` exits 3 when one fails). `result` is a path into summary.json's results: keys
 // joined by dots, an array's entries chosen by [field=value] (or [index]); a path reaching an
@@ -152,6 +191,7 @@ struct Study {
   std::vector<Fin> fins;                     // [[fins]]
   std::optional<ModesSettings> modes;
   std::optional<DesignSettings> design;
+  std::vector<SearchSettings> searches;  // [[search]]
   std::vector<CheckSettings> checks;   // [[checks]]
   HydrostaticsOptions hydrostatics;    // the water (rho, g; the depth of [hydrodynamics]) and the reference point
   bool reference_point_given = false;  // otherwise the CoG (or the origin without a mass model)

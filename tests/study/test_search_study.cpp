@@ -1,0 +1,148 @@
+// The [[search]] study section: the worst condition for a response with several local maxima
+// over heading and speed against a dense brute force of the same transfer functions (the design
+// table at every heading and speed of a fine grid), its complete log, and its refusals.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <sstream>
+
+#include "seaload/core/errors.hpp"
+#include "seaload/core/files.hpp"
+#include "seaload/study/runner.hpp"
+#include "test_util.hpp"
+
+using namespace seaload;
+
+namespace {
+
+// A 6 x 2 x 1 m box with two mass items and a midship cut, headings every 4 deg and speeds every
+// 0.5 kn (the brute force), ISSC Hs 2 m, Tz 5 s.
+std::string box_study(const std::string& search) {
+  std::ostringstream headings, speeds;
+  for (int h = 0; h <= 180; h += 4) headings << (h ? ", " : "") << h;
+  for (int v = 0; v <= 8; ++v) speeds << (v ? ", " : "") << 0.5 * v;
+  return R"(seaload_study = 1
+name = "box"
+[vessel]
+[vessel.generator]
+shape = "box"
+length = 6.0
+beam = 2.0
+draft = 1.0
+panels = 300
+[[vessel.mass.items]]
+name = "aft"
+mass = 6150.0
+position = [-1.5, 0.0, -0.3]
+radii_of_gyration = [0.6, 1.0, 1.0]
+[[vessel.mass.items]]
+name = "fore"
+mass = 6150.0
+position = [1.5, 0.0, -0.3]
+radii_of_gyration = [0.6, 1.0, 1.0]
+[hydrodynamics]
+omega_range = [0.5, 2.5, 21]
+headings_deg = [)" + headings.str() + R"(]
+[responses]
+roll_damping_fraction = 0.1
+[[responses.cuts]]
+name = "midship"
+point = [0.0, 0.0, 0.0]
+normal = [1.0, 0.0, 0.0]
+components = ["My"]
+[speeds]
+knots = [)" + speeds.str() + R"(]
+[design]
+responses = ["midship_My"]
+[[design.sea_states]]
+type = "issc"
+hs = 2.0
+tz = 5.0
+)" + search;
+}
+
+const char* search_section = R"([[search]]
+name = "midship"
+response = "midship_My"
+statistic = "mpm"
+sea_state = "fixed"
+heading_deg = [0, 180]
+speed_kn = [0, 4]
+evaluations = 150
+polish_evaluations = 40
+[search.sea_state_spectrum]
+type = "issc"
+hs = 2.0
+tz = 5.0
+)";
+
+}  // namespace
+
+TEST(SearchStudy, ReachesTheBruteForceMaximumOfAResponseWithSeveralLocalMaxima) {
+  test::TempDir dir;
+  test::write_text(dir / "s.toml", box_study(search_section));
+  run_study(load_study(dir / "s.toml"), {dir / "out", {}});
+  const auto results = nlohmann::json::parse(read_file(dir / "out" / "summary.json"))["results"];
+  // The brute force: the design table's MPM at 46 headings x 9 speeds (414 conditions).
+  Real brute = 0, brute_heading = 0, brute_speed = 0;
+  std::map<Real, std::vector<std::pair<Real, Real>>> by_speed;
+  for (const auto& row : results["design"]["short_term"]) {
+    const Real v = row["most_probable_maximum"], h = row["heading_deg"], u = row["speed_kn"];
+    by_speed[u].push_back({h, v});
+    if (v > brute) brute = v, brute_heading = h, brute_speed = u;
+  }
+  ASSERT_EQ(by_speed.size(), 9u);
+  // Several local maxima over heading (following seas and near head seas at least).
+  int local_maxima = 0;
+  for (auto& [u, values] : by_speed) {
+    std::sort(values.begin(), values.end());
+    for (size_t i = 0; i < values.size(); ++i)
+      local_maxima += (i == 0 || values[i].second > values[i - 1].second) && (i + 1 == values.size() || values[i].second > values[i + 1].second);
+  }
+  EXPECT_GE(local_maxima, 9 + 5);  // more than one at most speeds
+  const auto& found = results["search"][0];
+  const int evaluations = found["evaluations"];
+  EXPECT_LT(evaluations, 414 / 2);
+  // Within the brute force's resolution (4 deg, 0.5 kn): at least its largest value less 1 %.
+  EXPECT_GE(found["value"].get<Real>(), 0.99 * brute);
+  EXPECT_NEAR(found["heading_deg"].get<Real>(), brute_heading, 8.0);
+  EXPECT_NEAR(found["speed_kn"].get<Real>(), brute_speed, 1.0);
+  // The condition recomputed with its own exact solve: the grid's interpolation error there.
+  EXPECT_NEAR(found["exact_value"].get<Real>(), found["value"].get<Real>(), 0.01 * found["value"].get<Real>());
+  // The log: a header and one row per evaluation, the best of them the value found.
+  std::ifstream log(dir / "out" / found["log"].get<std::string>());
+  std::string line;
+  std::getline(log, line);
+  EXPECT_EQ(line, "evaluation,phase,heading_deg,speed_kn,hs_m,period_s,value,unit");
+  int rows = 0;
+  Real best = 0;
+  while (std::getline(log, line)) {
+    ++rows;
+    best = std::max(best, std::stod(line.substr(line.find_last_of(',', line.rfind(',') - 1) + 1)));
+  }
+  EXPECT_EQ(rows, evaluations);
+  EXPECT_NEAR(best, found["value"].get<Real>(), 1e-8 * best);
+  EXPECT_TRUE(std::filesystem::is_regular_file(dir / "out" / "search_midship_conditions.png"));
+}
+
+TEST(SearchStudy, BadSearchesAreRefusedWithTheirKey) {
+  test::TempDir dir;
+  auto refused = [&](const std::string& from, const std::string& to, const std::string& expected) {
+    std::string s = search_section;
+    s.replace(s.find(from), from.size(), to);
+    test::write_text(dir / "bad.toml", box_study(s));
+    try {
+      load_study(dir / "bad.toml");
+      ADD_FAILURE() << "accepted: " << to;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
+  };
+  refused("heading_deg = [0, 180]", "heading_deg = [180, 0]", "heading_deg");
+  refused("evaluations = 150", "evaluations = 150\nbudget = 3", "budget");
+  refused("sea_state = \"fixed\"", "sea_state = \"contour\"", "joint_model");
+  refused("statistic = \"mpm\"", "statistic = \"largest\"", "statistic");
+  refused("evaluations = 150", "algorithm = \"simplex\"", "algorithm");
+}
