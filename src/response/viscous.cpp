@@ -109,7 +109,7 @@ namespace {
 struct Prepared {
   Eigen::MatrixXcd system;  // without the drag
   Eigen::VectorXcd force;
-  std::vector<Complex> strip_wave;  // wave velocity along each strip's direction
+  Eigen::VectorXcd strip_wave;  // wave velocity along each strip's direction
 };
 
 }  // namespace
@@ -122,8 +122,8 @@ void solve_cases(const std::vector<std::vector<MotionCase>>& cases, const Motion
   const long D = model.mass.rows();
   const Vec3 r = out.reference_point;
   const Eigen::MatrixXd extra = model.damping.size() ? model.damping : Eigen::MatrixXd::Zero(D, D);
-  std::vector<Eigen::VectorXd> strip_n;
-  for (const DragStrip& s : model.drag) strip_n.push_back(generalised_direction(s.position, s.direction, r, D));
+  Eigen::MatrixXd strip_n(D, static_cast<long>(S));  // each strip's generalised direction, a column
+  for (size_t s = 0; s < S; ++s) strip_n.col(static_cast<long>(s)) = generalised_direction(model.drag[s].position, model.drag[s].direction, r, D);
   const FinTerms fin = fin_terms(model.fins, env.speed, env.water.density, r, D);
   const Eigen::MatrixXd &fin_damping = fin.damping, &fin_stiffness = fin.stiffness;
   std::vector<std::pair<Real, Eigen::VectorXd>> fins;  // c and N of each fin, for its excitation c w_wave N
@@ -139,21 +139,20 @@ void solve_cases(const std::vector<std::vector<MotionCase>>& cases, const Motion
       p.force = c.excitation;
       for (size_t k = 0; k < model.fins.size(); ++k)
         p.force += fins[k].first * orbital_velocity(c.wave, model.fins[k].position, env.water.gravity, env.water.depth)[2] * fins[k].second.cast<Complex>();
-      for (const DragStrip& s : model.drag) p.strip_wave.push_back(s.direction.cast<Complex>().dot(orbital_velocity(c.wave, s.position, env.water.gravity, env.water.depth)));
+      p.strip_wave.resize(static_cast<long>(S));
+      for (size_t k = 0; k < S; ++k)
+        p.strip_wave[static_cast<long>(k)] =
+            model.drag[k].direction.cast<Complex>().dot(orbital_velocity(c.wave, model.drag[k].position, env.water.gravity, env.water.depth));
     }
   // Solves one case with strip dampings b; returns xi and the strips' relative velocities.
   auto solve_case = [&](size_t f, size_t h, const Eigen::VectorXd& b, Eigen::VectorXcd& relative) {
     const Prepared& p = prepared[f][h];
-    Eigen::MatrixXcd system = p.system;
-    Eigen::VectorXcd force = p.force;
     const Complex iw(0, cases[f][h].w);
-    for (size_t s = 0; s < S; ++s) {
-      system += iw * b[s] * (strip_n[s] * strip_n[s].transpose()).cast<Complex>();
-      force += b[s] * p.strip_wave[s] * strip_n[s].cast<Complex>();
-    }
+    // sum_s b_s (i w n_s n_s^T, w_s n_s): the strips' damping and wave force, N diag(b) N^T.
+    const Eigen::MatrixXcd system = p.system + iw * (strip_n * b.asDiagonal() * strip_n.transpose()).cast<Complex>();
+    const Eigen::VectorXcd force = p.force + strip_n.cast<Complex>() * b.cast<Complex>().cwiseProduct(p.strip_wave);
     const Eigen::VectorXcd xi = system.partialPivLu().solve(force);
-    relative.resize(S);
-    for (size_t s = 0; s < S; ++s) relative[s] = iw * strip_n[s].cast<Complex>().dot(xi) - p.strip_wave[s];  // a.dot(b) conjugates a: real here
+    relative = iw * (strip_n.transpose().cast<Complex>() * xi) - p.strip_wave;
     return xi;
   };
   const Real half_rho = 0.5 * env.water.density;

@@ -154,7 +154,10 @@ std::vector<std::string> plot_log(StudyContext& ctx, const SearchSettings& s, co
     return std::vector<Curve>{tried_points, found};
   };
   std::vector<std::string> files = {stem + "_conditions.png"};
-  plot_curves(points(false), {title, "heading (deg)", "speed (kn)", 1.4}, ctx.report.file(files.back()));
+  std::vector<Curve> conditions = points(false);
+  const Real h0 = s.heading_from_deg, h1 = s.heading_to_deg, u0 = s.speed_from_kn, u1 = s.speed_to_kn;
+  conditions.insert(conditions.begin(), Curve{"search range", {h0, h1, h1, h0, h0}, {u0, u0, u1, u1, u0}, 6, 2});
+  plot_curves(conditions, {title, "heading (deg)", "speed (kn)", 1.4}, ctx.report.file(files.back()));
   if (s.sea_state != SearchSeaState::fixed) {
     Curve contour{format_number(s.return_period_years) + "-year contour", {}, {}, 0};
     for (const auto& [hs, t] : region.contour) contour.x.push_back(t), contour.y.push_back(hs);
