@@ -4,14 +4,16 @@
 #include <map>
 
 #include "seaload/core/files.hpp"
+#include "seaload/design/contour_line.hpp"
 #include "seaload/design/short_term.hpp"
+#include "seaload/environment/contour.hpp"
 #include "study/stages.hpp"
 
 namespace seaload::detail {
 
 namespace {
 
-std::vector<ShortTermDesignRow> short_term_rows(StudyContext& ctx) {
+ShortTermDesignOptions short_term_options(const StudyContext& ctx) {
   const DesignSettings& d = *ctx.study.design;
   ShortTermDesignOptions o;
   o.duration_hours = d.duration_hours > 0 ? d.duration_hours : ctx.study.environment && ctx.study.environment->sea_state_hours > 0
@@ -19,6 +21,12 @@ std::vector<ShortTermDesignRow> short_term_rows(StudyContext& ctx) {
                                                                    : 3.0;
   o.fractile = d.fractile;
   o.gravity = ctx.database->water.gravity;
+  return o;
+}
+
+std::vector<ShortTermDesignRow> short_term_rows(StudyContext& ctx) {
+  const DesignSettings& d = *ctx.study.design;
+  const ShortTermDesignOptions o = short_term_options(ctx);
   std::vector<ShortTermDesignRow> rows;
   prepare_sea_state_motions(ctx);
   for (const SpectrumRequest& r : d.sea_states) {
@@ -31,6 +39,105 @@ std::vector<ShortTermDesignRow> short_term_rows(StudyContext& ctx) {
   }
   ctx.results["design"]["short_term_duration_hours"] = o.duration_hours;
   return rows;
+}
+
+std::string contributions_text(const std::vector<Contribution>& list, size_t top) {
+  std::string out;
+  for (size_t k = 0; k < list.size() && k < top; ++k)
+    out += (out.empty() ? "" : "; ") + list[k].what + " " + format_number(100 * list[k].fraction, 3) + " %";
+  return out;
+}
+
+nlohmann::json contributions_json(const std::vector<Contribution>& list) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Contribution& c : list) out.push_back({{"what", c.what}, {"fraction", c.fraction}});
+  return out;
+}
+
+// The long-term design values of each response at the probability and return periods, with the
+// shares of their exceedances by sea state, heading and speed; the values by (response, years).
+std::map<std::pair<std::string, Real>, Real> long_term_part(StudyContext& ctx, const std::map<std::string, std::string>& units) {
+  const DesignSettings& d = *ctx.study.design;
+  std::vector<std::vector<LongTermCase>> cases = long_term_cases_of_responses(ctx, d.responses);
+  nlohmann::json& results = ctx.results["design"]["long_term"];
+  results = nlohmann::json::array();
+  Table table{{{"response", ""}, {"level", ""}, {"probability per cycle", ""}, {"design value", ""}, {"dominant sea states", ""},
+               {"headings", ""}, {"speeds", ""}},
+              {}};
+  std::map<std::pair<std::string, Real>, Real> by_return_period;
+  for (size_t k = 0; k < d.responses.size(); ++k) {
+    const LongTermStatistics st(std::move(cases[k]), ctx.sea_state_hours);
+    std::vector<std::pair<std::string, Real>> levels = {{"probability " + format_number(d.probability, 3), d.probability}};
+    for (Real years : d.return_periods_years) levels.push_back({format_number(years) + " years", 1 / st.cycles(years)});
+    for (size_t l = 0; l < levels.size(); ++l) {
+      const auto& [level, q] = levels[l];
+      const Real x = st.value_at_probability(q);
+      if (l > 0) by_return_period[{d.responses[k], d.return_periods_years[l - 1]}] = x;
+      const auto sea_states = st.dominant_sea_states(x, 5), headings = st.by_heading(x), speeds = st.by_speed(x);
+      nlohmann::json j = {{"response", d.responses[k]}, {"unit", units.at(d.responses[k])}, {"probability", q}, {"design_value", x},
+                          {"dominant_sea_states", contributions_json(sea_states)}, {"headings", contributions_json(headings)},
+                          {"speeds", contributions_json(speeds)}};
+      if (l > 0) j["return_period_years"] = d.return_periods_years[l - 1];
+      results.push_back(j);
+      table.rows.push_back({d.responses[k], level, format_number(q, 3), Html{html_label(format_number(x, 4) + " " + units.at(d.responses[k]))},
+                            contributions_text(sea_states, 3), contributions_text(headings, 3), contributions_text(speeds, 3)});
+    }
+  }
+  write_file_atomically(ctx.report.file("design_long_term.csv"), [&](std::ostream& os) {
+    os << "response,unit,return_period_years,probability_per_cycle,design_value,dominant_sea_state,dominant_sea_state_share\n" << std::setprecision(10);
+    for (const auto& j : results)
+      os << j["response"].get<std::string>() << "," << j["unit"].get<std::string>() << ","
+         << (j.contains("return_period_years") ? j["return_period_years"].dump() : "") << "," << j["probability"] << ","
+         << j["design_value"] << ",\"" << (j["dominant_sea_states"].empty() ? "" : j["dominant_sea_states"][0]["what"].get<std::string>())
+         << "\"," << (j["dominant_sea_states"].empty() ? 0.0 : j["dominant_sea_states"][0]["fraction"].get<Real>()) << "\n";
+  });
+  ctx.page.heading("Design loads, long term");
+  ctx.page.paragraph(HtmlText("Over the scatter diagram, every sea state's RAOs solved in it (the drag linearized there), the "
+                              "headings and speeds weighted as the long-term statistics weigh them: the level exceeded with the "
+                              "probability per response cycle, and for each return period Q = 1 / (cycles in the period); the shares "
+                              "of the exceedances of the design value by sea state, heading and speed. Also ")
+                     << html_link("design_long_term.csv", "design_long_term.csv") << ".");
+  ctx.page.table(table);
+  return by_return_period;
+}
+
+// The contour-line method at each return period beside the long-term values.
+void contour_line_part(StudyContext& ctx, const std::map<std::string, std::string>& units,
+                       const std::map<std::pair<std::string, Real>, Real>& long_term) {
+  const DesignSettings& d = *ctx.study.design;
+  const EnvironmentSettings& env = *ctx.study.environment;
+  ShortTermDesignOptions o = short_term_options(ctx);
+  const LongTermSetup setup = long_term_setup(ctx);
+  prepare_sea_state_motions(ctx);
+  nlohmann::json& results = ctx.results["design"]["contour_line"];
+  results = nlohmann::json::array();
+  Table table{{{"response", ""}, {"return period", "years"}, {"contour-line value", ""}, {"Hs", "m"}, {"T", "s"}, {"heading", "deg"},
+               {"speed", "kn"}, {"long-term value", ""}, {"ratio", ""}},
+              {}};
+  for (Real years : d.return_periods_years) {
+    const EnvironmentalContour contour = environmental_contour(*ctx.joint_model, years, ctx.sea_state_hours, env.contour_method, 180);
+    const auto values = contour_line_values(contour.points, ctx.joint_model->period_kind, setup,
+                                            [&](const WaveSpectrum& sea) { return transfer_functions_in_sea_state(ctx, sea, d.responses); }, o);
+    for (const ContourLineValue& v : values) {
+      const auto it = long_term.find({v.response, years});
+      nlohmann::json j = {{"response", v.response}, {"unit", units.at(v.response)}, {"return_period_years", years}, {"value", v.value},
+                          {"hs_m", v.hs}, {"period_s", v.period}, {"heading_deg", v.heading_deg}, {"speed_kn", v.speed_kn}};
+      if (it != long_term.end()) j["ratio_to_long_term"] = v.value / it->second;
+      results.push_back(j);
+      table.rows.push_back({v.response, format_number(years), Html{html_label(format_number(v.value, 4) + " " + units.at(v.response))},
+                            format_number(v.hs, 3), format_number(v.period, 3), format_number(v.heading_deg, 4), format_number(v.speed_kn, 3),
+                            it == long_term.end() ? HtmlText("") : Html{html_label(format_number(it->second, 4) + " " + units.at(v.response))},
+                            it == long_term.end() ? "" : format_number(v.value / it->second, 3)});
+    }
+  }
+  ctx.page.heading("Design loads, contour-line method");
+  ctx.page.paragraph("The largest " + format_number(o.fractile, 3) + "-fractile short-term extreme in " + format_number(o.duration_hours) +
+                     " hours over the sea states of each return period's " + std::string(enum_name(env.contour_method)) +
+                     " contour (180 points), the study's headings and speeds, each sea state's RAOs solved in it; beside the "
+                     "long-term value of the same return period and their ratio. The contour-line value meets every sea state at "
+                     "its worst heading and speed, the long-term value weighs the headings and speeds by their probabilities "
+                     "(a ratio above 1), while the contour leaves out the other sea states' share of the exceedances (below 1).");
+  ctx.page.table(table);
 }
 
 }  // namespace
@@ -72,6 +179,9 @@ void run_design_stage(StudyContext& ctx) {
                               "probability " + p + "; values in the response's unit per sea state. Also ")
                      << html_link("design_short_term.csv", "design_short_term.csv") << ".");
   ctx.page.table(table);
+  std::map<std::pair<std::string, Real>, Real> long_term;
+  if (ctx.scatter) long_term = long_term_part(ctx, units);
+  if (!d.return_periods_years.empty() && ctx.joint_model) contour_line_part(ctx, units, long_term);
 }
 
 }  // namespace seaload::detail

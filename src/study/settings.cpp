@@ -195,7 +195,8 @@ nlohmann::json settings_json(const Study& st) {
     if (c.above) out["checks"].back()["above"] = *c.above;
   }
   if (st.design) {
-    out["design"] = {{"responses", st.design->responses}, {"duration_hours", st.design->duration_hours}, {"fractile", st.design->fractile}};
+    out["design"] = {{"responses", st.design->responses}, {"duration_hours", st.design->duration_hours}, {"fractile", st.design->fractile},
+                     {"probability", st.design->probability}, {"return_periods_years", st.design->return_periods_years}};
     for (const SpectrumRequest& r : st.design->sea_states) out["design"]["sea_states"].push_back(spectrum_json(r));
   }
   for (const SearchSettings& s : st.searches) {

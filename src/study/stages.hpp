@@ -82,6 +82,14 @@ void prepare_sea_state_motions(StudyContext& ctx);
 // prepare_sea_state_motions; safe to call from several threads at once.
 std::vector<TransferFunction> transfer_functions_in_sea_state(StudyContext& ctx, const std::vector<Real>& spectrum,
                                                               const std::vector<std::string>& names);
+// The same for a spectrum.
+std::vector<TransferFunction> transfer_functions_in_sea_state(StudyContext& ctx, const WaveSpectrum& sea, const std::vector<std::string>& names);
+// The spectrum family, spreading and, when [statistics] gives a file, the heading probabilities
+// (else empty: each RAO's own, uniform_headings) of the study.
+LongTermSetup long_term_setup(StudyContext& ctx);
+// The long-term cases of the study's responses over the scatter diagram, their RAOs solved in each
+// sea state (the drag linearized there), the speeds' probabilities from [statistics] or equal.
+std::vector<std::vector<LongTermCase>> long_term_cases_of_responses(StudyContext& ctx, const std::vector<std::string>& responses);
 // The response's own unit: its RAO's "per metre of wave amplitude" dropped ("" when unknown).
 std::string response_unit(StudyContext& ctx, const std::string& name);
 

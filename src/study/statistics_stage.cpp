@@ -15,23 +15,10 @@ namespace seaload::detail {
 
 namespace {
 
-// The spectrum family, spreading and, when a file gives them, the heading probabilities (else
-// empty: each RAO's own, uniform_headings) of [environment] and [statistics].
-LongTermSetup long_term_setup(StudyContext& ctx) {
-  const EnvironmentSettings& env = *ctx.study.environment;
-  const StatisticsSettings& s = *ctx.study.statistics;
-  LongTermSetup setup;
-  setup.spectrum = env.spectrum;
-  setup.jonswap_gamma = env.gamma;
-  if (env.spreading) setup.spreading = discretise(*env.spreading, env.spreading_directions);
-  if (!s.headings_file.empty()) setup.headings = read_weighted_values(s.headings_file, "heading_deg,probability");
-  return setup;
-}
-
 // The speed probabilities of [statistics] 'speeds', else the given speeds equally likely.
 std::vector<WeightedValue> speed_probabilities(const StudyContext& ctx, const std::vector<Real>& speeds_kn) {
-  const fs::path& file = ctx.study.statistics->speeds_file;
-  return file.empty() ? equally_likely(speeds_kn) : read_weighted_values(file, "speed_kn,probability");
+  const bool file = ctx.study.statistics && !ctx.study.statistics->speeds_file.empty();
+  return file ? read_weighted_values(ctx.study.statistics->speeds_file, "speed_kn,probability") : equally_likely(speeds_kn);
 }
 
 struct DesignRow {
@@ -86,16 +73,7 @@ void rao_tables_part(StudyContext& ctx) {
 
 void per_sea_state_part(StudyContext& ctx) {
   const StatisticsSettings& s = *ctx.study.statistics;
-  LongTermSetup setup = long_term_setup(ctx);
-  setup.speeds = speed_probabilities(ctx, ctx.study.speeds_kn);
-  const std::vector<Real>& omega = ctx.motions_by_speed.front().omega;
-  const auto in_sea_state = [&](const WaveSpectrum& sea) {
-    std::vector<Real> ordinates;
-    for (Real w : omega) ordinates.push_back(sea.density(w));
-    return transfer_functions_in_sea_state(ctx, ordinates, s.responses);
-  };
-  prepare_sea_state_motions(ctx);
-  std::vector<std::vector<LongTermCase>> cases = long_term_cases_per_sea_state(*ctx.scatter, setup, in_sea_state);
+  std::vector<std::vector<LongTermCase>> cases = long_term_cases_of_responses(ctx, s.responses);
   std::vector<DesignRow> rows;
   for (size_t k = 0; k < s.responses.size(); ++k)
     rows.push_back({s.responses[k], response_unit(ctx, s.responses[k]), design_value(std::move(cases[k]), ctx.sea_state_hours, s.level)});
@@ -110,6 +88,30 @@ void per_sea_state_part(StudyContext& ctx) {
 }
 
 }  // namespace
+
+LongTermSetup long_term_setup(StudyContext& ctx) {
+  const EnvironmentSettings& env = *ctx.study.environment;
+  LongTermSetup setup;
+  setup.spectrum = env.spectrum;
+  setup.jonswap_gamma = env.gamma;
+  if (env.spreading) setup.spreading = discretise(*env.spreading, env.spreading_directions);
+  if (ctx.study.statistics && !ctx.study.statistics->headings_file.empty())
+    setup.headings = read_weighted_values(ctx.study.statistics->headings_file, "heading_deg,probability");
+  return setup;
+}
+
+std::vector<std::vector<LongTermCase>> long_term_cases_of_responses(StudyContext& ctx, const std::vector<std::string>& responses) {
+  LongTermSetup setup = long_term_setup(ctx);
+  setup.speeds = speed_probabilities(ctx, ctx.study.speeds_kn);
+  prepare_sea_state_motions(ctx);
+  return long_term_cases_per_sea_state(*ctx.scatter, setup, [&](const WaveSpectrum& sea) { return transfer_functions_in_sea_state(ctx, sea, responses); });
+}
+
+std::vector<TransferFunction> transfer_functions_in_sea_state(StudyContext& ctx, const WaveSpectrum& sea, const std::vector<std::string>& names) {
+  std::vector<Real> ordinates;
+  for (Real w : ctx.motions_by_speed.front().omega) ordinates.push_back(sea.density(w));
+  return transfer_functions_in_sea_state(ctx, ordinates, names);
+}
 
 namespace {
 

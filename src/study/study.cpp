@@ -461,7 +461,7 @@ void read_response_options(Section& top, Study& st) {
   }
 }
 
-DesignSettings read_design(Section& s) {
+DesignSettings read_design(Section& s, const std::optional<EnvironmentSettings>& env) {
   DesignSettings d;
   d.responses = s.string_array("responses");
   if (d.responses.empty()) s.fail("responses", "must name the responses to tabulate (as in raos/, e.g. \"heave\")");
@@ -470,6 +470,10 @@ DesignSettings read_design(Section& s) {
   if (!(d.fractile < 1)) s.fail("fractile", "must be below 1");
   for (Section& sea : s.array_of_tables("sea_states")) d.sea_states.push_back(read_spectrum_request(sea));
   if (d.sea_states.empty()) throw InputError("[design] needs at least one [[design.sea_states]] (type, hs, tp/tz/t1, gamma)", s.where());
+  d.probability = s.number_or("probability", d.probability, {0.0, 1.0, true});
+  d.return_periods_years = s.number_array("return_periods_years", Range::positive());
+  if (!d.return_periods_years.empty() && (!env || (env->scatter.empty() && env->joint_model.empty())))
+    s.fail("return_periods_years", "needs [environment] scatter (long-term values) or joint_model (the contour-line method)");
   s.finish();
   return d;
 }
@@ -567,7 +571,7 @@ void read_vessel_sections(Section& top, Section& vessel, Study& st, const fs::pa
   check_modal_requests(st);
   if (auto d = top.optional_table("design")) {
     if (!st.responses) throw InputError("[design] tabulates the study's responses: it needs a [responses] section", d->where());
-    st.design = read_design(*d);
+    st.design = read_design(*d, st.environment);
   }
   for (Section& s : top.array_of_tables("search")) {
     if (!st.responses) throw InputError("[[search]] maximises one of the study's responses: it needs a [responses] section", s.where());

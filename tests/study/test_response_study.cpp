@@ -10,7 +10,10 @@
 #include <iomanip>
 
 #include "seaload/core/files.hpp"
+#include "seaload/environment/contour.hpp"
+#include "seaload/environment/scatter.hpp"
 #include "seaload/environment/spectrum.hpp"
+#include "seaload/stats/long_term.hpp"
 #include "seaload/bem/solver.hpp"
 #include "seaload/hydrodb/hydrodb.hpp"
 #include "seaload/mesh/generators.hpp"
@@ -490,4 +493,48 @@ tz = 5.0
   }
   test::write_text(dir / "nores.toml", std::string(box_study) + "[design]\nresponses = [\"nothing\"]\n[[design.sea_states]]\ntype = \"issc\"\nhs = 2.0\ntz = 5.0\n");
   test::expect_input_error([&] { run_study(load_study(dir / "nores.toml"), {dir / "nores", {}}); }, {"'nothing'"});
+}
+
+TEST(ResponseStudy, LongTermAndContourLineDesignTables) {
+  // Without drag the RAOs do not depend on the sea state: the design table's long-term values
+  // equal those of the written heave table over the same scatter diagram (the statistics' own
+  // path, long_term_cases), and its contour-line value the largest 0.9-fractile extreme of that
+  // table over the contour's points computed here from the spectral moments.
+  test::TempDir dir;
+  const std::string study = std::string(box_study) + "[environment]\nscatter = \"" + SEALOAD_TEST_DATA +
+                            "/iacs_rec34_north_atlantic.csv\"\njoint_model = \"dnv-north-atlantic\"\n"
+                            "[design]\nresponses = [\"heave\"]\nreturn_periods_years = [25]\n"
+                            "[[design.sea_states]]\ntype = \"issc\"\nhs = 2.0\ntz = 5.0\n";
+  test::write_text(dir / "d.toml", study);
+  run_study(load_study(dir / "d.toml"), {dir / "out", {}});
+  const auto design = nlohmann::json::parse(read_file(dir / "out" / "summary.json"))["results"]["design"];
+  const TransferFunction heave = read_transfer_function(dir / "out" / "raos" / "heave.csv");
+  const ScatterDiagram scatter = read_scatter_diagram(std::string(SEALOAD_TEST_DATA) + "/iacs_rec34_north_atlantic.csv");
+  LongTermSetup setup;
+  setup.headings = uniform_headings(heave);
+  setup.speeds = equally_likely(heave.speed_kn());
+  const LongTermStatistics st(long_term_cases(heave, scatter, setup), scatter.duration_hours);
+  ASSERT_EQ(design["long_term"].size(), 2u);  // 1e-8 per cycle and 25 years
+  EXPECT_NEAR(design["long_term"][0]["design_value"].get<Real>() / st.value_at_probability(1e-8), 1.0, 1e-6);
+  const Real x25 = st.value_for_return_period(25);
+  EXPECT_NEAR(design["long_term"][1]["design_value"].get<Real>() / x25, 1.0, 1e-6);
+  EXPECT_FALSE(design["long_term"][1]["dominant_sea_states"].empty());
+  const EnvironmentalContour contour =
+      environmental_contour(predefined_joint_model("dnv-north-atlantic"), 25, scatter.duration_hours, ContourMethod::iform, 180);
+  Real largest = 0;
+  for (const auto& [hs, tz] : contour.points) {
+    const SpectrumPtr sea = issc_spectrum(hs, tz, PeriodKind::zero_crossing);
+    for (Real heading : heave.heading_deg()) {
+      const ResponseMoments m = response_moments(heave, *sea, heading, 0);
+      const Real cycles = scatter.duration_hours * 3600 / (2 * pi * std::sqrt(m.m0 / m.m2));
+      largest = std::max(largest, std::sqrt(2 * m.m0 * std::log(cycles / -std::log(0.9))));
+    }
+  }
+  ASSERT_EQ(design["contour_line"].size(), 1u);
+  EXPECT_NEAR(design["contour_line"][0]["value"].get<Real>() / largest, 1.0, 1e-6);
+  EXPECT_NEAR(design["contour_line"][0]["ratio_to_long_term"].get<Real>(), largest / x25, 1e-5);
+  // Return periods need a climate.
+  test::write_text(dir / "bad.toml", std::string(box_study) + "[design]\nresponses = [\"heave\"]\nreturn_periods_years = [25]\n"
+                                                               "[[design.sea_states]]\ntype = \"issc\"\nhs = 2.0\ntz = 5.0\n");
+  test::expect_input_error([&] { load_study(dir / "bad.toml"); }, {"return_periods_years"});
 }

@@ -125,6 +125,11 @@ struct DesignSettings {
   std::vector<SpectrumRequest> sea_states; // [[design.sea_states]]
   Real duration_hours = 0;                 // 0: [environment] sea_state_hours, else 3 h
   Real fractile = 0.9;                     // p of the p-fractile extreme
+  // Long term (over [environment] scatter, RAOs per sea state): the design value at this
+  // probability per cycle and at each return period; the contour-line method at each return
+  // period ([environment] joint_model).
+  Real probability = 1e-8;
+  std::vector<Real> return_periods_years;
 };
 
 // [[search]]: the worst condition for one response, by NLopt over heading, speed and the sea
