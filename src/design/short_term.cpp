@@ -6,6 +6,17 @@
 
 namespace seaload {
 
+Real statistic_of(const ShortTermDesignRow& row, DesignStatistic statistic) {
+  const ShortTermStatistics& s = row.statistics;
+  switch (statistic) {
+    case DesignStatistic::rms: return s.rms;
+    case DesignStatistic::significant: return s.significant_amplitude;
+    case DesignStatistic::mpm: return s.most_probable_maximum;
+    case DesignStatistic::extreme: return row.fractile_extreme;
+  }
+  return 0;
+}
+
 std::vector<ShortTermDesignRow> short_term_design_rows(const std::vector<TransferFunction>& tfs, const WaveSpectrum& sea,
                                                        const std::string& name, const ShortTermDesignOptions& o) {
   if (!(o.duration_hours > 0)) throw InputError("the sea-state duration must be positive");

@@ -1,4 +1,5 @@
 #include "seaload/report/plot.hpp"
+#include "seaload/report/page.hpp"
 
 #include <plplot/plstream.h>
 #include <png.h>
@@ -322,6 +323,78 @@ void plot_amplitude_and_phase(const std::vector<TransferFunctionAxis>& columns, 
   pls->schr(0, 1.0);
   pls->col0(1);
   pls->ptex(0.5, 0.95, 1.0, 0.0, 0.5, plot_text(title).c_str());
+  pls.finish();
+}
+
+void plot_polar(const std::vector<Curve>& curves, const std::string& title, const std::string& radius_label, bool mirror,
+                const fs::path& file) {
+  if (curves.empty()) throw InputError("no curves to plot");
+  Real largest = 0;
+  for (const Curve& c : curves)
+    for (Real r : c.y) largest = std::max(largest, r);
+  if (!(largest > 0)) largest = 1;
+  const Real ring = tick_interval(largest, 4), outer = ring * std::ceil(largest / ring);
+  PlotSession pls(file, 2000, 1100);
+  pls->vpas(0.03, 0.50, 0.06, 0.90, 1.0);
+  pls->wind(-1.25 * outer, 1.25 * outer, -1.25 * outer, 1.25 * outer);
+  // Heading beta at the angle 180 - beta from the top, clockwise: head seas up, 90 deg (waves from
+  // starboard) to the right.
+  auto point = [](Real beta_deg, Real r) {
+    const Real a = (180 - beta_deg) * pi / 180;
+    return std::pair<PLFLT, PLFLT>{r * std::sin(a), r * std::cos(a)};
+  };
+  pls->scol0(12, 200, 200, 200);
+  pls->col0(12);
+  pls->width(1.0);
+  for (Real r = ring; r <= outer * (1 + 1e-9); r += ring) {
+    std::vector<PLFLT> x, y;
+    for (int k = 0; k <= 360; k += 2) {
+      const auto [px, py] = point(k, r);
+      x.push_back(px), y.push_back(py);
+    }
+    pls->line(static_cast<PLINT>(x.size()), x.data(), y.data());
+  }
+  pls->schr(0, 0.75);
+  for (int beta = 0; beta < 360; beta += 30) {
+    const auto [px, py] = point(beta, outer);
+    const PLFLT x[2] = {0, px}, y[2] = {0, py};
+    pls->col0(12);
+    pls->line(2, x, y);
+    pls->col0(1);
+    const auto [lx, ly] = point(beta, 1.1 * outer);
+    const std::string label = std::to_string(beta) + (beta == 180 ? "° head" : beta == 0 ? "° following" : "°");
+    pls->ptex(lx, ly, 1.0, 0.0, 0.5, plot_text(label).c_str());
+  }
+  for (Real r = ring; r <= outer * (1 + 1e-9); r += ring) {
+    const auto [px, py] = point(172, r);
+    pls->ptex(px, py, 1.0, 0.0, 0.0, plot_text(format_number(r, 3)).c_str());
+  }
+  std::vector<PlotSession::Entry> entries;
+  for (size_t i = 0; i < curves.size(); ++i) {
+    const Curve& c = curves[i];
+    Curve drawn = c;
+    drawn.x.clear(), drawn.y.clear();
+    for (size_t k = 0; k < c.x.size(); ++k) {
+      const auto [px, py] = point(c.x[k], c.y[k]);
+      drawn.x.push_back(px), drawn.y.push_back(py);
+    }
+    const int colour = PlotSession::curve_colour(c, i);
+    pls.draw(drawn, colour);
+    if (mirror) {
+      for (size_t k = 0; k < drawn.x.size(); ++k) drawn.x[k] = -drawn.x[k];
+      pls.draw(drawn, colour);
+    }
+    entries.push_back({colour, c.label, c.line_style, c.marker, c.marker_size});
+  }
+  pls->schr(0, 0.75);
+  pls.legend(entries, 0.53, 0.80);
+  pls->vpor(0.0, 1.0, 0.0, 1.0);
+  pls->wind(0.0, 1.0, 0.0, 1.0);
+  pls->col0(1);
+  pls->schr(0, 0.9);
+  pls->ptex(0.5, 0.95, 1.0, 0.0, 0.5, plot_text(title).c_str());
+  pls->schr(0, 0.75);
+  pls->ptex(0.53, 0.86, 1.0, 0.0, 0.0, plot_text("radius: " + radius_label).c_str());
   pls.finish();
 }
 

@@ -7,6 +7,7 @@
 #include "seaload/design/contour_line.hpp"
 #include "seaload/design/short_term.hpp"
 #include "seaload/environment/contour.hpp"
+#include "seaload/mesh/operations.hpp"
 #include "study/stages.hpp"
 
 namespace seaload::detail {
@@ -140,6 +141,67 @@ void contour_line_part(StudyContext& ctx, const std::map<std::string, std::strin
   ctx.page.table(table);
 }
 
+// Response polar plots: each response's statistic against heading from 0 to 180 deg (the
+// encounter-frequency grid's transfer functions), a curve per sea state and speed, mirrored to
+// the other side for a hull symmetric about its centreplane.
+void polars_part(StudyContext& ctx, const std::map<std::string, std::string>& units) {
+  const DesignSettings& d = *ctx.study.design;
+  const HydroDatabase& db = *ctx.database;
+  const ShortTermDesignOptions o = short_term_options(ctx);
+  std::vector<Real> heading_deg, heading_rad;
+  for (Real h = 0; h <= 180 + 1e-9; h += d.polar_heading_step_deg) heading_deg.push_back(std::min(h, 180.0)), heading_rad.push_back(std::min(h, 180.0) * pi / 180);
+  if (heading_deg.back() < 180) heading_deg.push_back(180), heading_rad.push_back(pi);
+  std::map<std::string, std::vector<Curve>> curves;
+  std::map<std::string, std::string> plot_units;
+  nlohmann::json& results = ctx.results["design"]["polars"];
+  results = nlohmann::json::array();
+  for (size_t v = 0; v < ctx.study.speeds_kn.size(); ++v) {
+    const Real speed_kn = ctx.study.speeds_kn[v];
+    SeaStateMotions in_sea(ctx.grid->motions(db.omega, heading_rad, speed_kn * metres_per_second_per_knot), *ctx.model);
+    for (size_t k = 0; k < d.sea_states.size(); ++k) {
+      const SpectrumPtr sea = make_spectrum(d.sea_states[k]);
+      std::vector<Real> spectrum;
+      for (Real w : db.omega) spectrum.push_back(sea->density(w));
+      const MotionRaos& m = in_sea.in_sea_state(spectrum);
+      const std::vector<NamedResponse> all = ctx.responses->evaluate(m, d.polars);
+      ctx.responses->forget(m);
+      for (const std::string& name : d.polars) {
+        const auto it = std::find_if(all.begin(), all.end(), [&](const NamedResponse& n) { return n.name == name; });
+        if (it == all.end()) throw InputError("[design] polars: the study has no response '" + name + "' (its RAO tables are named as in raos/)");
+        TransferFunction::Grid amplitude(1, std::vector<std::vector<Real>>(heading_deg.size()));
+        for (const Eigen::VectorXcd& x : it->value)
+          for (size_t h = 0; h < heading_deg.size(); ++h) amplitude[0][h].push_back(std::abs(x[static_cast<long>(h)]));
+        const TransferFunction tf(name, db.omega, heading_deg, {speed_kn}, amplitude);
+        Curve c{sea->description() + ", " + format_number(speed_kn, 3) + " kn", heading_deg, std::vector<Real>(heading_deg.size(), 0.0),
+                static_cast<int>(k), speed_line_style(v)};
+        for (const ShortTermDesignRow& row : short_term_design_rows({tf}, *sea, sea->description(), o)) {
+          const size_t h = static_cast<size_t>(std::find(heading_deg.begin(), heading_deg.end(), row.heading_deg) - heading_deg.begin());
+          c.y[h] = statistic_of(row, d.polar_statistic);
+        }
+        results.push_back({{"response", name}, {"unit", units.count(name) ? units.at(name) : response_unit(ctx, name)},
+                           {"sea_state", sea->description()}, {"speed_kn", speed_kn}, {"heading_deg", heading_deg}, {"value", c.y}});
+        // Plotted in the response's plot unit (MN m rather than N m).
+        for (Real& y : c.y) y *= it->plot_scale;
+        const std::string& u = it->plot_unit;
+        plot_units[name] = u.size() > 2 && u.compare(u.size() - 2, 2, "/m") == 0 ? u.substr(0, u.size() - 2) : u;
+        curves[name].push_back(c);
+      }
+    }
+  }
+  const bool mirror = (ctx.mesh->symmetry.about_y0 || detect_symmetry(*ctx.mesh).about_y0) && std::abs(ctx.mass->centre_of_gravity.y()) < 1e-6 * (1 + ctx.mass->centre_of_gravity.norm());
+  const std::string statistic = enum_name(d.polar_statistic);
+  ctx.page.heading("Response polar plots");
+  ctx.page.paragraph("The " + statistic + " of each response against heading (0 following seas, 180 head seas at the top, every " +
+                     format_number(d.polar_heading_step_deg) + " deg; transfer functions from the encounter-frequency grid, the drag "
+                     "linearized in each sea state), a curve per sea state and speed" +
+                     (mirror ? ", mirrored to the port side (the hull and its mass are symmetric about the centreplane)." : "."));
+  for (const std::string& name : d.polars) {
+    const std::string file = "design_polar_" + name + ".png";
+    plot_polar(curves[name], statistic + " of " + name, statistic + " (" + plot_units[name] + ")", mirror, ctx.report.file(file));
+    ctx.page.figure(file, "polar plot of " + name);
+  }
+}
+
 }  // namespace
 
 void run_design_stage(StudyContext& ctx) {
@@ -182,6 +244,7 @@ void run_design_stage(StudyContext& ctx) {
   std::map<std::pair<std::string, Real>, Real> long_term;
   if (ctx.scatter) long_term = long_term_part(ctx, units);
   if (!d.return_periods_years.empty() && ctx.joint_model) contour_line_part(ctx, units, long_term);
+  if (!d.polars.empty()) polars_part(ctx, units);
 }
 
 }  // namespace seaload::detail

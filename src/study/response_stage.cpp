@@ -75,11 +75,12 @@ void model_results(const StudyContext& ctx, nlohmann::json& r) {
   if (ctx.study.responses->roll_damping_fraction > 0) r["added_roll_damping"] = ctx.model->damping(3, 3);
 }
 
-// The headings (rad) and speeds (m/s) the encounter-frequency grid covers: the study's, and the
-// ends of every search's ranges (with beam seas when inside them: the encounter frequencies met
+// The headings (rad) and speeds (m/s) the encounter-frequency grid covers: the study's (0 to 180
+// deg with polars), and the ends of every search's ranges (with beam seas when inside them: the encounter frequencies met
 // between the ends lie between theirs and the wave frequencies').
 std::pair<std::vector<Real>, std::vector<Real>> grid_waves(const Study& st, const HydroDatabase& db) {
   std::vector<Real> headings = db.wave_direction, speeds = moving_speeds(st);
+  if (st.design && !st.design->polars.empty()) headings.insert(headings.end(), {0.0, pi / 2, pi});  // the polars' 0 to 180 deg
   for (const SearchSettings& s : st.searches) {
     for (Real deg : {s.heading_from_deg, s.heading_to_deg}) headings.push_back(deg * pi / 180);
     if (s.heading_from_deg < 90 && s.heading_to_deg > 90) headings.push_back(pi / 2);
@@ -111,7 +112,7 @@ void solve_motions_over_speeds(StudyContext& ctx, nlohmann::json& r) {
     ctx.grid_seed.clear();
     EncounterGridReport grid = ctx.grid->report();
     for (Real U : moving) at_speed.push_back(ctx.grid->motions(db.omega, db.wave_direction, U, &grid));
-    if (ctx.study.searches.empty()) {
+    if (!keeps_encounter_grid(ctx.study)) {
       ctx.grid.reset();
       ctx.solver.reset();  // its matrices are not needed after the grid
     }
@@ -204,7 +205,6 @@ std::vector<size_t> plotted_speeds(size_t count) {
   for (size_t k = 0; k < std::min<size_t>(count, 4); ++k) out.push_back(count <= 4 ? k : k * (count - 1) / 3);
   return out;
 }
-constexpr int speed_line_styles[4] = {1, 3, 2, 5};  // solid, long dashes, short dashes, dash-dot
 
 // One response's RAO table, its plots (amplitude and phase against omega and lambda/L, a colour
 // per heading and a line style per speed) and its largest peak at each speed; returns its row of
@@ -244,11 +244,11 @@ std::vector<HtmlText> write_response(StudyContext& ctx, const ResponseOverSpeeds
   for (size_t c = 0; c < headings_shown.size(); ++c)
     legend.push_back({"heading " + format_number(heading_deg[headings_shown[c]], 4) + " deg", {}, {}, static_cast<int>(c), 1});
   for (size_t k = 0; k < speeds_shown.size(); ++k)
-    legend.push_back({format_number(over.speeds_kn[speeds_shown[k]], 4) + " kn", {}, {}, -1, speed_line_styles[k]});
+    legend.push_back({format_number(over.speeds_kn[speeds_shown[k]], 4) + " kn", {}, {}, -1, speed_line_style(k)});
   for (size_t k = 0; k < speeds_shown.size(); ++k)
     for (size_t c = 0; c < headings_shown.size(); ++c) {
       const size_t s = speeds_shown[k], h = headings_shown[c];
-      Curve amplitude_omega{"", omega, {}, static_cast<int>(c), speed_line_styles[k]};
+      Curve amplitude_omega{"", omega, {}, static_cast<int>(c), speed_line_style(k)};
       Curve phase_w = amplitude_omega, amplitude_lambda = amplitude_omega, phase_l = amplitude_omega;
       amplitude_lambda.x.clear();
       phase_l.x.clear();
@@ -322,6 +322,11 @@ void write_responses(StudyContext& ctx, nlohmann::json& r) {
 }
 
 }  // namespace
+
+int speed_line_style(size_t k) {
+  constexpr int styles[4] = {1, 3, 2, 5};  // solid, long dashes, short dashes, dash-dot
+  return styles[k % 4];
+}
 
 void run_response_stage(StudyContext& ctx) {
   const Study& st = ctx.study;

@@ -113,11 +113,7 @@ class Search {
   }
 
   Real statistic(const Condition& c) const {
-    const ShortTermStatistics& st = c.row.statistics;
-    const Real v = s_.statistic == SearchStatistic::rms           ? st.rms
-                   : s_.statistic == SearchStatistic::significant ? st.significant_amplitude
-                   : s_.statistic == SearchStatistic::mpm         ? st.most_probable_maximum
-                                                                  : c.row.fractile_extreme;
+    const Real v = statistic_of(c.row, s_.statistic);
     return s_.allowable ? v / *s_.allowable : v;
   }
 
@@ -130,9 +126,9 @@ class Search {
 };
 
 std::string statistic_label(const SearchSettings& s) {
-  const std::string name = s.statistic == SearchStatistic::rms           ? "RMS"
-                           : s.statistic == SearchStatistic::significant ? "significant amplitude"
-                           : s.statistic == SearchStatistic::mpm         ? "most probable maximum"
+  const std::string name = s.statistic == DesignStatistic::rms           ? "RMS"
+                           : s.statistic == DesignStatistic::significant ? "significant amplitude"
+                           : s.statistic == DesignStatistic::mpm         ? "most probable maximum"
                                                                          : format_number(s.fractile, 3) + "-fractile extreme";
   return s.allowable ? name + " / allowable " + format_number(*s.allowable, 6) : name;
 }

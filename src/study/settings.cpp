@@ -196,7 +196,9 @@ nlohmann::json settings_json(const Study& st) {
   }
   if (st.design) {
     out["design"] = {{"responses", st.design->responses}, {"duration_hours", st.design->duration_hours}, {"fractile", st.design->fractile},
-                     {"probability", st.design->probability}, {"return_periods_years", st.design->return_periods_years}};
+                     {"probability", st.design->probability}, {"return_periods_years", st.design->return_periods_years},
+                     {"polars", st.design->polars}, {"polar_statistic", enum_name(st.design->polar_statistic)},
+                     {"polar_heading_step_deg", st.design->polar_heading_step_deg}};
     for (const SpectrumRequest& r : st.design->sea_states) out["design"]["sea_states"].push_back(spectrum_json(r));
   }
   for (const SearchSettings& s : st.searches) {

@@ -53,8 +53,8 @@ struct StudyContext {
   // From the hydrodynamics stage to the response stage's encounter-frequency grid (released there):
   std::unique_ptr<BemSolver> solver;       // the database's, when this run solved it
   std::vector<FrequencyResult> grid_seed;  // its solves, with the grid's functionals' adjoints (at speed)
-  // From the response stage to the search stage (when the study has [[search]]): the grid and the
-  // solver it refers to.
+  // From the response stage to the design and search stages (keeps_encounter_grid): the grid and
+  // the solver it refers to.
   std::unique_ptr<EncounterGrid> grid;
   // responses
   std::optional<MotionModel> model;
@@ -90,6 +90,8 @@ LongTermSetup long_term_setup(StudyContext& ctx);
 // The long-term cases of the study's responses over the scatter diagram, their RAOs solved in each
 // sea state (the drag linearized there), the speeds' probabilities from [statistics] or equal.
 std::vector<std::vector<LongTermCase>> long_term_cases_of_responses(StudyContext& ctx, const std::vector<std::string>& responses);
+// The line style of the k-th speed in the report's plots (PLplot's: solid, long dashes, ...).
+int speed_line_style(size_t k);
 // The response's own unit: its RAO's "per metre of wave amplitude" dropped ("" when unknown).
 std::string response_unit(StudyContext& ctx, const std::string& name);
 
@@ -97,8 +99,10 @@ std::string response_unit(StudyContext& ctx, const std::string& name);
 BemOptions bem_options(const Study& study);
 // The study's non-zero speeds (m/s).
 std::vector<Real> moving_speeds(const Study& study);
-// Whether the study needs the encounter-frequency grid (a speed above 0, or a [[search]]).
+// Whether the study needs the encounter-frequency grid (a speed above 0, a [[search]] or polars),
+// and whether the grid outlives the response stage (searches and polars use it).
 bool uses_encounter_grid(const Study& study);
+bool keeps_encounter_grid(const Study& study);
 // The encounter-frequency grid's functionals for the study (the solver's dofs and the study's
 // cuts: encounter_grid_functionals), what the database's solves give the grid as its seed.
 Eigen::MatrixXd grid_functionals(const Study& study, const BemSolver& solver);

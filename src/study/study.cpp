@@ -470,6 +470,9 @@ DesignSettings read_design(Section& s, const std::optional<EnvironmentSettings>&
   if (!(d.fractile < 1)) s.fail("fractile", "must be below 1");
   for (Section& sea : s.array_of_tables("sea_states")) d.sea_states.push_back(read_spectrum_request(sea));
   if (d.sea_states.empty()) throw InputError("[design] needs at least one [[design.sea_states]] (type, hs, tp/tz/t1, gamma)", s.where());
+  d.polars = s.string_array("polars");
+  d.polar_statistic = s.enum_or("polar_statistic", d.polar_statistic);
+  d.polar_heading_step_deg = s.number_or("polar_heading_step_deg", d.polar_heading_step_deg, {0.0, 90.0, true});
   d.probability = s.number_or("probability", d.probability, {0.0, 1.0, true});
   d.return_periods_years = s.number_array("return_periods_years", Range::positive());
   if (!d.return_periods_years.empty() && (!env || (env->scatter.empty() && env->joint_model.empty())))

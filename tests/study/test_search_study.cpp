@@ -146,3 +146,27 @@ TEST(SearchStudy, BadSearchesAreRefusedWithTheirKey) {
   refused("statistic = \"mpm\"", "statistic = \"largest\"", "statistic");
   refused("evaluations = 150", "algorithm = \"simplex\"", "algorithm");
 }
+
+TEST(SearchStudy, PolarsFromTheGridMatchTheDesignTableAtTheStudysHeadingsAndSpeeds) {
+  // Every 4 deg the polars' headings are the study's: at rest the table's RAOs come from the
+  // database's own diffraction potentials, at speed from its grid at the study's headings; the
+  // polars from the grid at their own headings (by the adjoint functionals).
+  test::TempDir dir;
+  std::string study = box_study("");
+  study.replace(study.find("[[design.sea_states]]"), 0, "polars = [\"midship_My\"]\npolar_statistic = \"significant\"\npolar_heading_step_deg = 4\n");
+  test::write_text(dir / "p.toml", study);
+  run_study(load_study(dir / "p.toml"), {dir / "out", {}});
+  const auto design = nlohmann::json::parse(read_file(dir / "out" / "summary.json"))["results"]["design"];
+  ASSERT_EQ(design["polars"].size(), 9u);  // one sea state x 9 speeds
+  int compared = 0;
+  for (const auto& polar : design["polars"])
+    for (size_t h = 0; h < polar["heading_deg"].size(); ++h)
+      for (const auto& row : design["short_term"])
+        if (row["speed_kn"] == polar["speed_kn"] && std::abs(row["heading_deg"].get<Real>() - polar["heading_deg"][h].get<Real>()) < 1e-9) {
+          const Real a = row["significant_amplitude"], b = polar["value"][h];
+          EXPECT_NEAR(b, a, 1e-6 * a) << polar["speed_kn"] << " kn, " << row["heading_deg"] << " deg";
+          ++compared;
+        }
+  EXPECT_GT(compared, 9 * 40);
+  EXPECT_TRUE(std::filesystem::is_regular_file(dir / "out" / "design_polar_midship_My.png"));
+}

@@ -6,9 +6,21 @@
 #include <string>
 #include <vector>
 
+#include "seaload/core/names.hpp"
 #include "seaload/stats/short_term.hpp"
 
 namespace seaload {
+
+// The short-term statistic a search maximises or a polar plot shows (extreme: the p-fractile one).
+enum class DesignStatistic { rms, significant, mpm, extreme };
+template <>
+struct EnumNames<DesignStatistic> {
+  static const std::vector<std::pair<DesignStatistic, const char*>>& list() {
+    static const std::vector<std::pair<DesignStatistic, const char*>> v = {
+        {DesignStatistic::rms, "rms"}, {DesignStatistic::significant, "significant"}, {DesignStatistic::mpm, "mpm"}, {DesignStatistic::extreme, "extreme"}};
+    return v;
+  }
+};
 
 struct ShortTermDesignOptions {
   Real duration_hours = 3;  // of each sea state
@@ -24,10 +36,14 @@ struct ShortTermDesignRow {
   Real fractile_extreme = 0;
 };
 
+// That statistic of a row.
+Real statistic_of(const ShortTermDesignRow& row, DesignStatistic statistic);
+
 // The rows of one sea state for the transfer functions in it (per heading and speed of each);
 // a combination without response (m0 zero or round-off, below 1e-18 of the response's largest:
 // roll in head seas) is left out. InputError for a
 // duration or fractile out of range.
+
 std::vector<ShortTermDesignRow> short_term_design_rows(const std::vector<TransferFunction>& transfer_functions, const WaveSpectrum& sea_state,
                                                        const std::string& sea_state_name, const ShortTermDesignOptions& options);
 

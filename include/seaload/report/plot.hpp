@@ -44,6 +44,12 @@ struct TransferFunctionAxis {
 void plot_amplitude_and_phase(const std::vector<TransferFunctionAxis>& columns, const std::string& title, const std::string& y_label,
                               const std::filesystem::path& file, const std::vector<Curve>& legend = {});
 
+// A polar plot over heading: each curve's x the heading (deg, 0 following seas, 180 head seas at
+// the top, 90 from starboard on the right), y the radius, mirrored to the other side when
+// `mirror` (a hull symmetric about its centreplane); rings labelled in `radius_label`.
+void plot_polar(const std::vector<Curve>& curves, const std::string& title, const std::string& radius_label, bool mirror,
+                const std::filesystem::path& file);
+
 // A wave scatter diagram: cells shaded by occurrence with their counts printed, and curves (such
 // as environmental contours) drawn over it. counts[i][j]: Hs class i, period class j.
 struct ScatterPlot {

@@ -10,6 +10,7 @@
 
 #include "seaload/bem/solver.hpp"
 #include "seaload/design/search.hpp"
+#include "seaload/design/short_term.hpp"
 #include "seaload/environment/contour.hpp"
 #include "seaload/environment/spectrum.hpp"
 #include "seaload/environment/spreading.hpp"
@@ -130,6 +131,11 @@ struct DesignSettings {
   // period ([environment] joint_model).
   Real probability = 1e-8;
   std::vector<Real> return_periods_years;
+  // Response polar plots: the statistic of each response against heading (every step from 0 to
+  // 180 deg, from the encounter-frequency grid), a curve per sea state and speed.
+  std::vector<std::string> polars;
+  DesignStatistic polar_statistic = DesignStatistic::rms;
+  Real polar_heading_step_deg = 5;
 };
 
 // [[search]]: the worst condition for one response, by NLopt over heading, speed and the sea
@@ -137,15 +143,6 @@ struct DesignSettings {
 // by the angle and the fraction of the way from the median sea state out to the contour; or one
 // fixed sea state). The transfer functions at any heading and speed come from the study's
 // encounter-frequency grid (interpolated, no panel solve), the drag linearized in each sea state.
-enum class SearchStatistic { rms, significant, mpm, extreme };
-template <>
-struct EnumNames<SearchStatistic> {
-  static const std::vector<std::pair<SearchStatistic, const char*>>& list() {
-    static const std::vector<std::pair<SearchStatistic, const char*>> v = {
-        {SearchStatistic::rms, "rms"}, {SearchStatistic::significant, "significant"}, {SearchStatistic::mpm, "mpm"}, {SearchStatistic::extreme, "extreme"}};
-    return v;
-  }
-};
 enum class SearchSeaState { contour, inside_contour, fixed };
 template <>
 struct EnumNames<SearchSeaState> {
@@ -157,7 +154,7 @@ struct EnumNames<SearchSeaState> {
 };
 struct SearchSettings {
   std::string name, response;
-  SearchStatistic statistic = SearchStatistic::mpm;  // extreme: the p-fractile extreme in the sea state's duration
+  DesignStatistic statistic = DesignStatistic::mpm;  // extreme: the p-fractile extreme in the sea state's duration
   std::optional<Real> allowable;                     // given: the utilisation statistic / allowable is maximised
   SearchSeaState sea_state = SearchSeaState::contour;
   Real return_period_years = 0;                      // of the contour ([environment] joint_model, contour_method)
