@@ -19,33 +19,15 @@
 #include "seaload/mesh/generators.hpp"
 #include "seaload/stats/transfer_function.hpp"
 #include "seaload/study/runner.hpp"
+#include "study/box_study.hpp"
 #include "test_util.hpp"
 
 using namespace seaload;
 
 namespace {
 
-// A 6 x 2 x 1 m box with its mass as four items, a point and two opposite cuts at x = 0.
-const char* box_study = R"(seaload_study = 1
-name = "box"
-[vessel]
-[vessel.generator]
-shape = "box"
-length = 6.0
-beam = 2.0
-draft = 1.0
-panels = 300
-[[vessel.mass.items]]
-name = "aft"
-mass = 6150.0
-position = [-1.5, 0.0, -0.3]
-radii_of_gyration = [0.6, 1.0, 1.0]
-[[vessel.mass.items]]
-name = "fore"
-mass = 6150.0
-position = [1.5, 0.0, -0.3]
-radii_of_gyration = [0.6, 1.0, 1.0]
-[hydrodynamics]
+// The box (box_study.hpp) with a point and two opposite cuts at x = 0.
+const std::string box_study = std::string(test::box_vessel) + R"([hydrodynamics]
 omega = [0.5, 1.5, 2.5, 3.5]
 headings_deg = [180, 135]
 [responses]

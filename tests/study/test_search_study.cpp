@@ -11,38 +11,20 @@
 #include "seaload/core/errors.hpp"
 #include "seaload/core/files.hpp"
 #include "seaload/study/runner.hpp"
+#include "study/box_study.hpp"
 #include "test_util.hpp"
 
 using namespace seaload;
 
 namespace {
 
-// A 6 x 2 x 1 m box with two mass items and a midship cut, headings every 4 deg and speeds every
+// The box with a midship cut, headings every 4 deg and speeds every
 // 0.5 kn (the brute force), ISSC Hs 2 m, Tz 5 s.
 std::string box_study(const std::string& search) {
   std::ostringstream headings, speeds;
   for (int h = 0; h <= 180; h += 4) headings << (h ? ", " : "") << h;
   for (int v = 0; v <= 8; ++v) speeds << (v ? ", " : "") << 0.5 * v;
-  return R"(seaload_study = 1
-name = "box"
-[vessel]
-[vessel.generator]
-shape = "box"
-length = 6.0
-beam = 2.0
-draft = 1.0
-panels = 300
-[[vessel.mass.items]]
-name = "aft"
-mass = 6150.0
-position = [-1.5, 0.0, -0.3]
-radii_of_gyration = [0.6, 1.0, 1.0]
-[[vessel.mass.items]]
-name = "fore"
-mass = 6150.0
-position = [1.5, 0.0, -0.3]
-radii_of_gyration = [0.6, 1.0, 1.0]
-[hydrodynamics]
+  return std::string(test::box_vessel) + R"([hydrodynamics]
 omega_range = [0.5, 2.5, 21]
 headings_deg = [)" + headings.str() + R"(]
 [responses]
