@@ -1,6 +1,7 @@
 #include "seaload/design/short_term.hpp"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "seaload/core/errors.hpp"
 
@@ -15,6 +16,20 @@ Real statistic_of(const ShortTermDesignRow& row, DesignStatistic statistic) {
     case DesignStatistic::extreme: return row.fractile_extreme;
   }
   return 0;
+}
+
+std::string statistic_name(DesignStatistic statistic, Real fractile) {
+  switch (statistic) {
+    case DesignStatistic::rms: return "RMS";
+    case DesignStatistic::significant: return "significant amplitude";
+    case DesignStatistic::mpm: return "most probable maximum";
+    case DesignStatistic::extreme: {
+      char p[32];
+      std::snprintf(p, sizeof p, "%.3g", fractile);
+      return std::string(p) + "-fractile extreme";
+    }
+  }
+  return "";
 }
 
 std::vector<ShortTermDesignRow> short_term_design_rows(const std::vector<TransferFunction>& tfs, const WaveSpectrum& sea,

@@ -398,6 +398,87 @@ void plot_polar(const std::vector<Curve>& curves, const std::string& title, cons
   pls.finish();
 }
 
+void plot_map(const MapPlot& m, const fs::path& file) {
+  const size_t nx = m.period.size(), ny = m.hs.size();
+  if (nx < 2 || ny < 2 || m.value.size() != ny) throw InputError("map plot: the values need a grid of at least 2 x 2");
+  Real top = 0;
+  for (const auto& row : m.value)
+    for (Real v : row) top = std::max(top, v);
+  if (!(top > 0)) top = 1;
+  PlotSession pls(file, 1900, 1050);
+  pls->vpor(0.07, 0.66, 0.11, 0.90);
+  pls->wind(m.period.front(), m.period.back(), m.hs.front(), m.hs.back());
+  // Cells shaded on a white-to-blue-to-red scale (colour map 1), each around its grid point.
+  const PLFLT position[3] = {0.0, 0.5, 1.0}, red[3] = {1.0, 0.25, 0.85}, green[3] = {1.0, 0.55, 0.15}, blue[3] = {1.0, 0.85, 0.1};
+  pls->scmap1l(true, 3, position, red, green, blue, nullptr);
+  auto edge = [](const std::vector<Real>& g, size_t k) {
+    return k == 0 ? g.front() : k == g.size() ? g.back() : 0.5 * (g[k - 1] + g[k]);
+  };
+  for (size_t i = 0; i < ny; ++i)
+    for (size_t j = 0; j < nx; ++j) {
+      const PLFLT x0 = edge(m.period, j), x1 = edge(m.period, j + 1), y0 = edge(m.hs, i), y1 = edge(m.hs, i + 1);
+      const PLFLT bx[4] = {x0, x1, x1, x0}, by[4] = {y0, y0, y1, y1};
+      pls->col1(std::clamp(m.value[i][j] / top, 0.0, 1.0));
+      pls->fill(4, bx, by);
+    }
+  // Contour lines at round levels, labelled.
+  const Real step = tick_interval(top, 8);
+  std::vector<PLFLT> levels;
+  for (Real l = step; l < top; l += step) levels.push_back(l);
+  std::vector<std::vector<PLFLT>> by_column(nx, std::vector<PLFLT>(ny));
+  std::vector<PLFLT*> rows(nx);
+  for (size_t j = 0; j < nx; ++j) {
+    for (size_t i = 0; i < ny; ++i) by_column[j][i] = m.value[i][j];
+    rows[j] = by_column[j].data();
+  }
+  std::vector<PLFLT> xg(m.period.begin(), m.period.end()), yg(m.hs.begin(), m.hs.end());
+  PLcGrid grid{xg.data(), yg.data(), nullptr, static_cast<PLINT>(nx), static_cast<PLINT>(ny), 0};
+  pls->col0(1);
+  pls->width(1.5);
+  pls->schr(0, 0.55);
+  pls->setcontlabelformat(4, 3);
+  pls->setcontlabelparam(0.006, 0.45, 0.25, 1);
+  if (!levels.empty())
+    pls->cont(rows.data(), static_cast<PLINT>(nx), static_cast<PLINT>(ny), 1, static_cast<PLINT>(nx), 1, static_cast<PLINT>(ny),
+              levels.data(), static_cast<PLINT>(levels.size()), plcallback::tr1, &grid);
+  pls->setcontlabelparam(0.006, 0.45, 0.25, 0);
+  pls->width(1.0);
+  // The scatter diagram's counts in their cells.
+  pls->schr(0, 0.5);
+  pls->col0(1);
+  for (size_t i = 0; i + 1 < m.scatter_hs_edges.size() && i < m.scatter_counts.size(); ++i)
+    for (size_t j = 0; j + 1 < m.scatter_period_edges.size() && j < m.scatter_counts[i].size(); ++j) {
+      const Real c = m.scatter_counts[i][j];
+      const Real x = 0.5 * (m.scatter_period_edges[j] + m.scatter_period_edges[j + 1]), y = 0.5 * (m.scatter_hs_edges[i] + m.scatter_hs_edges[i + 1]);
+      if (c > 0 && x > m.period.front() && x < m.period.back() && y > m.hs.front() && y < m.hs.back())
+        pls->ptex(x, y, 1.0, 0.0, 0.5, format_number(c, 4).c_str());
+    }
+  std::vector<PlotSession::Entry> entries;
+  for (size_t i = 0; i < m.overlays.size(); ++i) {
+    const int colour = PlotSession::curve_colour(m.overlays[i], i + 1);
+    pls.draw(m.overlays[i], colour);
+    entries.push_back({colour, m.overlays[i].label, m.overlays[i].line_style, m.overlays[i].marker, m.overlays[i].marker_size});
+  }
+  pls->schr(0, 0.9);
+  pls->col0(1);
+  pls->box("bcnst", 0, 0, "bcnstv", 0, 0);
+  pls->lab(plot_text(m.labels.x_label).c_str(), plot_text(m.labels.y_label).c_str(), plot_text(m.labels.title).c_str());
+  // The colour scale beside the map.
+  pls->vpor(0.69, 0.71, 0.11, 0.90);
+  pls->wind(0, 1, 0, top);
+  for (int k = 0; k < 100; ++k) {
+    const PLFLT y0 = top * k / 100, y1 = top * (k + 1) / 100, bx[4] = {0, 1, 1, 0}, by[4] = {y0, y0, y1, y1};
+    pls->col1((k + 0.5) / 100);
+    pls->fill(4, bx, by);
+  }
+  pls->col0(1);
+  pls->schr(0, 0.7);
+  pls->box("bc", 0, 0, "bcmstv", 0, 0);
+  pls->mtex("r", 5.0, 0.5, 0.5, plot_text(m.value_label).c_str());
+  if (!entries.empty()) pls.legend(entries, 0.79, 0.87);
+  pls.finish();
+}
+
 void plot_scatter_diagram(const ScatterPlot& sp, const fs::path& file) {
   const auto& he = sp.hs_edges;
   const auto& te = sp.period_edges;

@@ -181,15 +181,15 @@ void polars_part(StudyContext& ctx, const std::map<std::string, std::string>& un
         results.push_back({{"response", name}, {"unit", units.count(name) ? units.at(name) : response_unit(ctx, name)},
                            {"sea_state", sea->description()}, {"speed_kn", speed_kn}, {"heading_deg", heading_deg}, {"value", c.y}});
         // Plotted in the response's plot unit (MN m rather than N m).
-        for (Real& y : c.y) y *= it->plot_scale;
-        const std::string& u = it->plot_unit;
-        plot_units[name] = u.size() > 2 && u.compare(u.size() - 2, 2, "/m") == 0 ? u.substr(0, u.size() - 2) : u;
+        const auto [plot_unit, scale] = response_plot_unit(ctx, name);
+        for (Real& y : c.y) y *= scale;
+        plot_units[name] = plot_unit;
         curves[name].push_back(c);
       }
     }
   }
   const bool mirror = (ctx.mesh->symmetry.about_y0 || detect_symmetry(*ctx.mesh).about_y0) && std::abs(ctx.mass->centre_of_gravity.y()) < 1e-6 * (1 + ctx.mass->centre_of_gravity.norm());
-  const std::string statistic = enum_name(d.polar_statistic);
+  const std::string statistic = statistic_name(d.polar_statistic, o.fractile);
   ctx.page.heading("Response polar plots");
   ctx.page.paragraph("The " + statistic + " of each response against heading (0 following seas, 180 head seas at the top, every " +
                      format_number(d.polar_heading_step_deg) + " deg; transfer functions from the encounter-frequency grid, the drag "
@@ -199,6 +199,88 @@ void polars_part(StudyContext& ctx, const std::map<std::string, std::string>& un
     const std::string file = "design_polar_" + name + ".png";
     plot_polar(curves[name], statistic + " of " + name, statistic + " (" + plot_units[name] + ")", mirror, ctx.report.file(file));
     ctx.page.figure(file, "polar plot of " + name);
+  }
+}
+
+// A map's statistic at (Hs, T): the response's transfer functions in that sea state at the map's
+// heading and speed (0 where it vanishes).
+Real map_value(StudyContext& ctx, const DesignSettings::Map& map, const LongTermSetup& setup, const ShortTermDesignOptions& o, Real hs,
+               Real period) {
+  const SpectrumPtr sea = sea_state_spectrum(setup, hs, period, ctx.scatter->period_kind);
+  for (const ShortTermDesignRow& row : short_term_design_rows(transfer_functions_in_sea_state(ctx, *sea, {map.response}), *sea, "", o))
+    if (std::abs(row.heading_deg - map.heading_deg) < 1e-6 && std::abs(row.speed_kn - map.speed_kn) < 1e-6) return statistic_of(row, map.statistic);
+  return 0;
+}
+
+// Hs-T maps: each map's statistic on a 24 x 24 grid over the scatter diagram's range, its counts
+// and the environmental contours drawn over it, and the largest value over the populated cells.
+void maps_part(StudyContext& ctx) {
+  const DesignSettings& d = *ctx.study.design;
+  const ScatterDiagram& sd = *ctx.scatter;
+  const ShortTermDesignOptions o = short_term_options(ctx);
+  const LongTermSetup setup = long_term_setup(ctx);
+  prepare_sea_state_motions(ctx);
+  const std::vector<Real> hs_edges = sd.hs_edges(), period_edges = sd.period_edges();
+  nlohmann::json& results = ctx.results["design"]["maps"];
+  results = nlohmann::json::array();
+  ctx.page.heading("Hs–" + std::string(period_name(sd.period_kind)) + " maps");
+  for (size_t k = 0; k < d.maps.size(); ++k) {
+    const DesignSettings::Map& map = d.maps[k];
+    if (std::find(ctx.study.speeds_kn.begin(), ctx.study.speeds_kn.end(), map.speed_kn) == ctx.study.speeds_kn.end())
+      throw InputError("[[design.maps]] " + map.response + ": speed_kn " + format_number(map.speed_kn) + " is not one of the study's speeds");
+    const auto& headings = ctx.database->wave_direction;
+    if (std::none_of(headings.begin(), headings.end(), [&](Real h) { return std::abs(h * 180 / pi - map.heading_deg) < 1e-6; }))
+      throw InputError("[[design.maps]] " + map.response + ": heading_deg " + format_number(map.heading_deg) + " is not one of the study's headings");
+    MapPlot plot;
+    const int n = 24;
+    for (int j = 0; j < n; ++j) plot.period.push_back(period_edges.front() + (period_edges.back() - period_edges.front()) * j / (n - 1));
+    for (int i = 0; i < n; ++i) plot.hs.push_back(std::max(0.25, hs_edges.front()) + (hs_edges.back() - std::max(0.25, hs_edges.front())) * i / (n - 1));
+    plot.value.assign(n, std::vector<Real>(n, 0.0));
+    std::exception_ptr failure;
+#pragma omp parallel for schedule(dynamic) collapse(2)
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        try {
+          plot.value[i][j] = map_value(ctx, map, setup, o, plot.hs[i], plot.period[j]);
+        } catch (...) {
+#pragma omp critical
+          failure = std::current_exception();
+        }
+      }
+    if (failure) std::rethrow_exception(failure);
+    // The largest over the populated cells, at their mid-points.
+    Real largest = 0, hs_at = 0, t_at = 0;
+    for (int i = 0; i < sd.counts.rows(); ++i)
+      for (int j = 0; j < sd.counts.cols(); ++j)
+        if (sd.counts(i, j) > 0) {
+          const Real v = map_value(ctx, map, setup, o, sd.hs[i], sd.period[j]);
+          if (v > largest) largest = v, hs_at = sd.hs[i], t_at = sd.period[j];
+        }
+    const std::string unit = response_unit(ctx, map.response), statistic = statistic_name(map.statistic, o.fractile);
+    const auto [plot_unit, scale] = response_plot_unit(ctx, map.response);
+    for (auto& row : plot.value)
+      for (Real& v : row) v *= scale;
+    plot.value_label = statistic + " of " + map.response + " (" + plot_unit + ")";
+    plot.scatter_hs_edges = hs_edges;
+    plot.scatter_period_edges = period_edges;
+    for (int i = 0; i < sd.counts.rows(); ++i) {
+      plot.scatter_counts.emplace_back();
+      for (int j = 0; j < sd.counts.cols(); ++j) plot.scatter_counts.back().push_back(sd.counts(i, j));
+    }
+    plot.overlays = ctx.contours;
+    const std::string where = format_number(map.heading_deg, 4) + " deg, " + format_number(map.speed_kn, 3) + " kn";
+    plot.labels = {statistic + " of " + map.response + " at " + where + " (counts: the scatter diagram)",
+                   std::string(period_name(sd.period_kind)) + " (s)", "Hs (m)"};
+    const std::string file = "design_map_" + std::to_string(k + 1) + "_" + map.response + ".png";
+    plot_map(plot, ctx.report.file(file));
+    results.push_back({{"response", map.response}, {"unit", unit}, {"statistic", statistic}, {"heading_deg", map.heading_deg},
+                       {"speed_kn", map.speed_kn}, {"largest_over_populated_cells", largest}, {"hs_m", hs_at}, {"period_s", t_at},
+                       {"plot", file}});
+    ctx.page.paragraph("The " + statistic + " of " + map.response + " at " + where + " over the scatter diagram's range (" +
+                       format_number(n * n) + " sea states, each one's RAOs solved in it), its counts and the environmental contours "
+                       "over it; the largest over the populated cells " + format_number(largest, 4) + " " + unit + " at Hs " +
+                       format_number(hs_at, 3) + " m, " + period_name(sd.period_kind) + " " + format_number(t_at, 3) + " s.");
+    ctx.page.figure(file, "map of " + map.response);
   }
 }
 
@@ -245,6 +327,7 @@ void run_design_stage(StudyContext& ctx) {
   if (ctx.scatter) long_term = long_term_part(ctx, units);
   if (!d.return_periods_years.empty() && ctx.joint_model) contour_line_part(ctx, units, long_term);
   if (!d.polars.empty()) polars_part(ctx, units);
+  if (!d.maps.empty()) maps_part(ctx);
 }
 
 }  // namespace seaload::detail

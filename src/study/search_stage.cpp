@@ -126,10 +126,7 @@ class Search {
 };
 
 std::string statistic_label(const SearchSettings& s) {
-  const std::string name = s.statistic == DesignStatistic::rms           ? "RMS"
-                           : s.statistic == DesignStatistic::significant ? "significant amplitude"
-                           : s.statistic == DesignStatistic::mpm         ? "most probable maximum"
-                                                                         : format_number(s.fractile, 3) + "-fractile extreme";
+  const std::string name = statistic_name(s.statistic, s.fractile);
   return s.allowable ? name + " / allowable " + format_number(*s.allowable, 6) : name;
 }
 

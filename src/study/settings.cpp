@@ -199,6 +199,9 @@ nlohmann::json settings_json(const Study& st) {
                      {"probability", st.design->probability}, {"return_periods_years", st.design->return_periods_years},
                      {"polars", st.design->polars}, {"polar_statistic", enum_name(st.design->polar_statistic)},
                      {"polar_heading_step_deg", st.design->polar_heading_step_deg}};
+    for (const DesignSettings::Map& m : st.design->maps)
+      out["design"]["maps"].push_back({{"response", m.response}, {"heading_deg", m.heading_deg}, {"speed_kn", m.speed_kn},
+                                       {"statistic", enum_name(m.statistic)}});
     for (const SpectrumRequest& r : st.design->sea_states) out["design"]["sea_states"].push_back(spectrum_json(r));
   }
   for (const SearchSettings& s : st.searches) {

@@ -94,6 +94,8 @@ std::vector<std::vector<LongTermCase>> long_term_cases_of_responses(StudyContext
 int speed_line_style(size_t k);
 // The response's own unit: its RAO's "per metre of wave amplitude" dropped ("" when unknown).
 std::string response_unit(StudyContext& ctx, const std::string& name);
+// The unit its plots show (MN m for N m ...) and the factor from its own unit to it.
+std::pair<std::string, Real> response_plot_unit(StudyContext& ctx, const std::string& name);
 
 // The panel solver's options of the study's [hydrodynamics] and [hydrostatics].
 BemOptions bem_options(const Study& study);

@@ -146,12 +146,30 @@ std::vector<TransferFunction> transfer_function_grid(const std::vector<std::vect
 
 }  // namespace
 
-std::string response_unit(StudyContext& ctx, const std::string& name) {
+namespace {
+
+// A per-metre-of-wave-amplitude unit without its "/m".
+std::string per_wave_amplitude_dropped(const std::string& u) {
+  return u.size() > 2 && u.compare(u.size() - 2, 2, "/m") == 0 ? u.substr(0, u.size() - 2) : u;
+}
+
+std::optional<NamedResponse> response_named(StudyContext& ctx, const std::string& name) {
   const std::vector<NamedResponse> all = ctx.responses->evaluate(ctx.motions_by_speed.front(), {name});
   auto it = std::find_if(all.begin(), all.end(), [&](const NamedResponse& n) { return n.name == name; });
-  if (it == all.end()) return "";
-  const std::string& u = it->unit;
-  return u.size() > 2 && u.compare(u.size() - 2, 2, "/m") == 0 ? u.substr(0, u.size() - 2) : u;
+  if (it == all.end()) return std::nullopt;
+  return *it;
+}
+
+}  // namespace
+
+std::string response_unit(StudyContext& ctx, const std::string& name) {
+  const auto r = response_named(ctx, name);
+  return r ? per_wave_amplitude_dropped(r->unit) : "";
+}
+
+std::pair<std::string, Real> response_plot_unit(StudyContext& ctx, const std::string& name) {
+  const auto r = response_named(ctx, name);
+  return r ? std::pair{per_wave_amplitude_dropped(r->plot_unit), r->plot_scale} : std::pair{std::string(), 1.0};
 }
 
 void prepare_sea_state_motions(StudyContext& ctx) {

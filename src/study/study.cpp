@@ -473,6 +473,17 @@ DesignSettings read_design(Section& s, const std::optional<EnvironmentSettings>&
   d.polars = s.string_array("polars");
   d.polar_statistic = s.enum_or("polar_statistic", d.polar_statistic);
   d.polar_heading_step_deg = s.number_or("polar_heading_step_deg", d.polar_heading_step_deg, {0.0, 90.0, true});
+  for (Section& m : s.array_of_tables("maps")) {
+    DesignSettings::Map map;
+    map.response = m.string_or("response", "");
+    if (map.response.empty()) m.fail("response", "must name the response to map (as in raos/)");
+    map.heading_deg = m.number("heading_deg");
+    map.speed_kn = m.number_or("speed_kn", 0.0, Range::non_negative());
+    map.statistic = m.enum_or("statistic", map.statistic);
+    if (!env || env->scatter.empty()) m.fail("response", "a map over the Hs-T plane needs [environment] scatter (its range and period)");
+    m.finish();
+    d.maps.push_back(map);
+  }
   d.probability = s.number_or("probability", d.probability, {0.0, 1.0, true});
   d.return_periods_years = s.number_array("return_periods_years", Range::positive());
   if (!d.return_periods_years.empty() && (!env || (env->scatter.empty() && env->joint_model.empty())))

@@ -520,3 +520,30 @@ TEST(ResponseStudy, LongTermAndContourLineDesignTables) {
                                                                "[[design.sea_states]]\ntype = \"issc\"\nhs = 2.0\ntz = 5.0\n");
   test::expect_input_error([&] { load_study(dir / "bad.toml"); }, {"return_periods_years"});
 }
+
+TEST(ResponseStudy, HsTzMapOfAResponse) {
+  // Without drag the map's largest significant heave over the populated cells is that of the
+  // written heave table in each cell's ISSC spectrum, found here over the cells directly.
+  test::TempDir dir;
+  const std::string scatter = std::string(SEALOAD_TEST_DATA) + "/iacs_rec34_north_atlantic.csv";
+  test::write_text(dir / "m.toml", std::string(box_study) + "[environment]\nscatter = \"" + scatter +
+                                       "\"\n[design]\nresponses = [\"heave\"]\n[[design.sea_states]]\ntype = \"issc\"\nhs = 2.0\ntz = 5.0\n"
+                                       "[[design.maps]]\nresponse = \"heave\"\nheading_deg = 135\n");
+  run_study(load_study(dir / "m.toml"), {dir / "out", {}});
+  const auto maps = nlohmann::json::parse(read_file(dir / "out" / "summary.json"))["results"]["design"]["maps"];
+  ASSERT_EQ(maps.size(), 1u);
+  const TransferFunction heave = read_transfer_function(dir / "out" / "raos" / "heave.csv");
+  const ScatterDiagram sd = read_scatter_diagram(scatter);
+  Real largest = 0;
+  for (int i = 0; i < sd.counts.rows(); ++i)
+    for (int j = 0; j < sd.counts.cols(); ++j)
+      if (sd.counts(i, j) > 0)
+        largest = std::max(largest, 2 * std::sqrt(response_moments(heave, *issc_spectrum(sd.hs[i], sd.period[j], sd.period_kind), 135, 0).m0));
+  EXPECT_NEAR(maps[0]["largest_over_populated_cells"].get<Real>() / largest, 1.0, 1e-6);
+  EXPECT_TRUE(std::filesystem::is_regular_file(dir / "out" / maps[0]["plot"].get<std::string>()));
+  // A heading the study does not solve is refused.
+  test::write_text(dir / "bad.toml", std::string(box_study) + "[environment]\nscatter = \"" + scatter +
+                                         "\"\n[design]\nresponses = [\"heave\"]\n[[design.sea_states]]\ntype = \"issc\"\nhs = 2.0\ntz = 5.0\n"
+                                         "[[design.maps]]\nresponse = \"heave\"\nheading_deg = 100\n");
+  test::expect_input_error([&] { run_study(load_study(dir / "bad.toml"), {dir / "bad", {}}); }, {"heading_deg"});
+}

@@ -36,8 +36,9 @@ struct ShortTermDesignRow {
   Real fractile_extreme = 0;
 };
 
-// That statistic of a row.
+// That statistic of a row, and its name in words ("most probable maximum", "0.9-fractile extreme").
 Real statistic_of(const ShortTermDesignRow& row, DesignStatistic statistic);
+std::string statistic_name(DesignStatistic statistic, Real fractile);
 
 // The rows of one sea state for the transfer functions in it (per heading and speed of each);
 // a combination without response (m0 zero or round-off, below 1e-18 of the response's largest:

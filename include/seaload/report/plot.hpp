@@ -50,6 +50,21 @@ void plot_amplitude_and_phase(const std::vector<TransferFunctionAxis>& columns, 
 void plot_polar(const std::vector<Curve>& curves, const std::string& title, const std::string& radius_label, bool mirror,
                 const std::filesystem::path& file);
 
+// A map of a quantity over the period-Hs plane (a response over the sea states): value[i][j] at
+// (period[j], hs[i]) on a regular grid, shaded cell by cell with labelled contour lines and a
+// colour scale, the scatter diagram's counts (classes by their edges, empty when none) printed in
+// their cells and curves (environmental contours) drawn over it.
+struct MapPlot {
+  std::vector<Real> period, hs;
+  std::vector<std::vector<Real>> value;
+  std::string value_label;  // the colour scale's, with its unit
+  std::vector<Real> scatter_hs_edges, scatter_period_edges;
+  std::vector<std::vector<Real>> scatter_counts;
+  std::vector<Curve> overlays;
+  PlotLabels labels;
+};
+void plot_map(const MapPlot& plot, const std::filesystem::path& file);
+
 // A wave scatter diagram: cells shaded by occurrence with their counts printed, and curves (such
 // as environmental contours) drawn over it. counts[i][j]: Hs class i, period class j.
 struct ScatterPlot {

@@ -136,6 +136,14 @@ struct DesignSettings {
   std::vector<std::string> polars;
   DesignStatistic polar_statistic = DesignStatistic::rms;
   Real polar_heading_step_deg = 5;
+  // [[design.maps]]: a response's statistic over the Hs-T plane ([environment] scatter's range
+  // and period) at one of the study's headings and speeds.
+  struct Map {
+    std::string response;
+    Real heading_deg = 0, speed_kn = 0;
+    DesignStatistic statistic = DesignStatistic::significant;
+  };
+  std::vector<Map> maps;
 };
 
 // [[search]]: the worst condition for one response, by NLopt over heading, speed and the sea
