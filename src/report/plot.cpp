@@ -405,8 +405,8 @@ void plot_map(const MapPlot& m, const fs::path& file) {
   for (const auto& row : m.value)
     for (Real v : row) top = std::max(top, v);
   if (!(top > 0)) top = 1;
-  PlotSession pls(file, 1900, 1050);
-  pls->vpor(0.07, 0.66, 0.11, 0.90);
+  PlotSession pls(file, 2000, 1050);
+  pls->vpor(0.08, 0.63, 0.11, 0.88);
   pls->wind(m.period.front(), m.period.back(), m.hs.front(), m.hs.back());
   // Cells shaded on a white-to-blue-to-red scale (colour map 1), each around its grid point.
   const PLFLT position[3] = {0.0, 0.5, 1.0}, red[3] = {1.0, 0.25, 0.85}, green[3] = {1.0, 0.55, 0.15}, blue[3] = {1.0, 0.85, 0.1};
@@ -462,9 +462,9 @@ void plot_map(const MapPlot& m, const fs::path& file) {
   pls->schr(0, 0.9);
   pls->col0(1);
   pls->box("bcnst", 0, 0, "bcnstv", 0, 0);
-  pls->lab(plot_text(m.labels.x_label).c_str(), plot_text(m.labels.y_label).c_str(), plot_text(m.labels.title).c_str());
+  pls->lab(plot_text(m.labels.x_label).c_str(), plot_text(m.labels.y_label).c_str(), "");
   // The colour scale beside the map.
-  pls->vpor(0.69, 0.71, 0.11, 0.90);
+  pls->vpor(0.66, 0.68, 0.11, 0.88);
   pls->wind(0, 1, 0, top);
   for (int k = 0; k < 100; ++k) {
     const PLFLT y0 = top * k / 100, y1 = top * (k + 1) / 100, bx[4] = {0, 1, 1, 0}, by[4] = {y0, y0, y1, y1};
@@ -475,7 +475,12 @@ void plot_map(const MapPlot& m, const fs::path& file) {
   pls->schr(0, 0.7);
   pls->box("bc", 0, 0, "bcmstv", 0, 0);
   pls->mtex("r", 5.0, 0.5, 0.5, plot_text(m.value_label).c_str());
-  if (!entries.empty()) pls.legend(entries, 0.79, 0.87);
+  if (!entries.empty()) pls.legend(entries, 0.75, 0.86);
+  pls->vpor(0.0, 1.0, 0.0, 1.0);
+  pls->wind(0.0, 1.0, 0.0, 1.0);
+  pls->col0(1);
+  pls->schr(0, 0.9);
+  pls->ptex(0.5, 0.95, 1.0, 0.0, 0.5, plot_text(m.labels.title).c_str());
   pls.finish();
 }
 
