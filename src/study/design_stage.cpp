@@ -160,18 +160,8 @@ void polars_part(StudyContext& ctx, const std::map<std::string, std::string>& un
     SeaStateMotions in_sea(ctx.grid->motions(db.omega, heading_rad, speed_kn * metres_per_second_per_knot), *ctx.model);
     for (size_t k = 0; k < d.sea_states.size(); ++k) {
       const SpectrumPtr sea = make_spectrum(d.sea_states[k]);
-      std::vector<Real> spectrum;
-      for (Real w : db.omega) spectrum.push_back(sea->density(w));
-      const MotionRaos& m = in_sea.in_sea_state(spectrum);
-      const std::vector<NamedResponse> all = ctx.responses->evaluate(m, d.polars);
-      ctx.responses->forget(m);
-      for (const std::string& name : d.polars) {
-        const auto it = std::find_if(all.begin(), all.end(), [&](const NamedResponse& n) { return n.name == name; });
-        if (it == all.end()) throw InputError("[design] polars: the study has no response '" + name + "' (its RAO tables are named as in raos/)");
-        TransferFunction::Grid amplitude(1, std::vector<std::vector<Real>>(heading_deg.size()));
-        for (const Eigen::VectorXcd& x : it->value)
-          for (size_t h = 0; h < heading_deg.size(); ++h) amplitude[0][h].push_back(std::abs(x[static_cast<long>(h)]));
-        const TransferFunction tf(name, db.omega, heading_deg, {speed_kn}, amplitude);
+      for (const TransferFunction& tf : transfer_functions_at_speed(ctx, in_sea, *sea, d.polars, heading_deg, speed_kn, "[design] polars")) {
+        const std::string& name = tf.name();
         Curve c{sea->description() + ", " + format_number(speed_kn, 3) + " kn", heading_deg, std::vector<Real>(heading_deg.size(), 0.0),
                 static_cast<int>(k), speed_line_style(v)};
         for (const ShortTermDesignRow& row : short_term_design_rows({tf}, *sea, sea->description(), o)) {

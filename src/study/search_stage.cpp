@@ -60,6 +60,7 @@ struct Condition {
 class Search {
  public:
   Search(StudyContext& ctx, const SearchSettings& s) : ctx_(ctx), s_(s), region_(sea_state_region(ctx, s)) {
+    if (s.sea_state != SearchSeaState::fixed) setup_ = long_term_setup(ctx);  // the contour's sea states' spectrum family
     options_.duration_hours = s.duration_hours > 0 ? s.duration_hours : ctx.sea_state_hours;
     options_.fractile = s.fractile;
     options_.gravity = ctx.database->water.gravity;
@@ -80,11 +81,7 @@ class Search {
       c.period = s_.fixed_sea_state.period;
     } else {
       std::tie(c.hs, c.period) = sea_state_at(region_, x[2], s_.sea_state == SearchSeaState::inside_contour ? x[3] : 1.0);
-      const EnvironmentSettings& env = *ctx_.study.environment;
-      LongTermSetup setup;
-      setup.spectrum = env.spectrum;
-      setup.jonswap_gamma = env.gamma;
-      c.sea = sea_state_spectrum(setup, c.hs, c.period, region_.period_kind);
+      c.sea = sea_state_spectrum(setup_, c.hs, c.period, region_.period_kind);
     }
     const HydroDatabase& db = *ctx_.database;
     const Real heading = c.heading_deg * pi / 180, speed = c.speed_kn * metres_per_second_per_knot;
@@ -96,17 +93,9 @@ class Search {
     } else {
       motions = ctx_.grid->motions(db.omega, {heading}, speed);
     }
-    std::vector<Real> spectrum;
-    for (Real w : db.omega) spectrum.push_back(c.sea->density(w));
     SeaStateMotions in_sea(std::move(motions), *ctx_.model);
-    const MotionRaos& m = in_sea.in_sea_state(spectrum);
-    const std::vector<NamedResponse> all = ctx_.responses->evaluate(m, {s_.response});
-    ctx_.responses->forget(m);
-    const auto it = std::find_if(all.begin(), all.end(), [&](const NamedResponse& n) { return n.name == s_.response; });
-    if (it == all.end()) throw InputError("[[search]] '" + s_.name + "': the study has no response '" + s_.response + "' (its RAO tables are named as in raos/)", s_.where);
-    TransferFunction::Grid amplitude(1, std::vector<std::vector<Real>>(1));
-    for (const Eigen::VectorXcd& v : it->value) amplitude[0][0].push_back(std::abs(v[0]));
-    const TransferFunction tf(s_.response, db.omega, {c.heading_deg}, {c.speed_kn}, amplitude);
+    const TransferFunction tf = transfer_functions_at_speed(ctx_, in_sea, *c.sea, {s_.response}, {c.heading_deg}, c.speed_kn,
+                                                            "[[search]] '" + s_.name + "'", s_.where).front();
     const std::vector<ShortTermDesignRow> rows = short_term_design_rows({tf}, *c.sea, c.sea->description(), options_);
     if (!rows.empty()) c.row = rows.front();
     return c;
@@ -121,6 +110,7 @@ class Search {
   StudyContext& ctx_;
   const SearchSettings& s_;
   SeaStateRegion region_;
+  LongTermSetup setup_;
   ShortTermDesignOptions options_;
   std::vector<SearchVariable> variables_;
 };

@@ -84,6 +84,13 @@ std::vector<TransferFunction> transfer_functions_in_sea_state(StudyContext& ctx,
                                                               const std::vector<std::string>& names);
 // The same for a spectrum.
 std::vector<TransferFunction> transfer_functions_in_sea_state(StudyContext& ctx, const WaveSpectrum& sea, const std::vector<std::string>& names);
+// The named responses' transfer functions from motions at one speed (`speed_kn`, the headings
+// the motions were solved at, given in degrees as they were asked for) with the drag linearized
+// in the sea state; InputError naming `what` (the section asking) for a response the study lacks.
+std::vector<TransferFunction> transfer_functions_at_speed(StudyContext& ctx, SeaStateMotions& motions, const WaveSpectrum& sea,
+                                                          const std::vector<std::string>& names, const std::vector<Real>& heading_deg,
+                                                          Real speed_kn, const std::string& what,
+                                                          const SourceLocation& where = {});
 // The spectrum family, spreading and, when [statistics] gives a file, the heading probabilities
 // (else empty: each RAO's own, uniform_headings) of the study.
 LongTermSetup long_term_setup(StudyContext& ctx);

@@ -113,6 +113,28 @@ std::vector<TransferFunction> transfer_functions_in_sea_state(StudyContext& ctx,
   return transfer_functions_in_sea_state(ctx, ordinates, names);
 }
 
+std::vector<TransferFunction> transfer_functions_at_speed(StudyContext& ctx, SeaStateMotions& motions, const WaveSpectrum& sea,
+                                                          const std::vector<std::string>& names, const std::vector<Real>& heading_deg,
+                                                          Real speed_kn, const std::string& what,
+                                                          const SourceLocation& where) {
+  const std::vector<Real>& omega = ctx.database->omega;
+  std::vector<Real> spectrum;
+  for (Real w : omega) spectrum.push_back(sea.density(w));
+  const MotionRaos& m = motions.in_sea_state(spectrum);
+  const std::vector<NamedResponse> all = ctx.responses->evaluate(m, names);
+  ctx.responses->forget(m);
+  std::vector<TransferFunction> out;
+  for (const std::string& name : names) {
+    const auto it = std::find_if(all.begin(), all.end(), [&](const NamedResponse& n) { return n.name == name; });
+    if (it == all.end()) throw InputError(what + ": the study has no response '" + name + "' (its RAO tables are named as in raos/)", where);
+    TransferFunction::Grid amplitude(1, std::vector<std::vector<Real>>(heading_deg.size()));
+    for (const Eigen::VectorXcd& x : it->value)
+      for (size_t h = 0; h < heading_deg.size(); ++h) amplitude[0][h].push_back(std::abs(x[static_cast<long>(h)]));
+    out.emplace_back(name, omega, heading_deg, std::vector<Real>{speed_kn}, amplitude);
+  }
+  return out;
+}
+
 namespace {
 
 // The named responses in a grid of transfer functions (headings increasing, as they take them).
