@@ -398,6 +398,101 @@ void plot_polar(const std::vector<Curve>& curves, const std::string& title, cons
   pls.finish();
 }
 
+void plot_polar_chart(const PolarChart& c, const fs::path& file) {
+  const size_t nh = c.heading_deg.size(), nv = c.speed_kn.size();
+  if (nh < 2 || nv < 1 || c.value.size() != nv) throw InputError("polar chart: the values need a speed x heading grid, two headings at least");
+  // Headings: cells between the midpoints of the grid's headings. Speeds: one ring each, of equal
+  // width in order outwards round a small hole (a ring for the lowest speed too, so each
+  // (speed, heading) cell is as large as any other; the rings are labelled with their speeds).
+  std::vector<Real> heading_edges{std::max(0.0, c.heading_deg.front() - 0.5 * (c.heading_deg[1] - c.heading_deg[0]))};
+  for (size_t k = 0; k + 1 < nh; ++k) heading_edges.push_back(0.5 * (c.heading_deg[k] + c.heading_deg[k + 1]));
+  heading_edges.push_back(std::min(c.heading_deg.back() + 0.5 * (c.heading_deg.back() - c.heading_deg[nh - 2]), c.mirror ? 180.0 : 360.0));
+  const Real hole = 0.4;
+  std::vector<Real> ve;
+  for (size_t s = 0; s <= nv; ++s) ve.push_back(hole + static_cast<Real>(s));
+  const Real outer = ve.back();
+  PlotSession pls(file, 2000, 1150);
+  pls->vpas(0.03, 0.52, 0.05, 0.90, 1.0);
+  pls->wind(-1.22 * outer, 1.22 * outer, -1.22 * outer, 1.22 * outer);
+  auto point = [](Real beta_deg, Real r) {
+    const Real a = (180 - beta_deg) * pi / 180;
+    return std::pair<PLFLT, PLFLT>{r * std::sin(a), r * std::cos(a)};
+  };
+  // Red-amber-green (colour map 1), reversed when low values are good.
+  const PLFLT position[3] = {0.0, 0.5, 1.0}, red[3] = {0.84, 0.98, 0.18}, green[3] = {0.19, 0.82, 0.63}, blue[3] = {0.15, 0.35, 0.32};
+  pls->scmap1l(true, 3, position, red, green, blue, nullptr);
+  const Real span = c.value_max > c.value_min ? c.value_max - c.value_min : 1;
+  auto level = [&](Real v) {
+    const Real t = std::clamp((v - c.value_min) / span, 0.0, 1.0);
+    return c.high_is_good ? t : 1 - t;
+  };
+  for (int side = 0; side < (c.mirror ? 2 : 1); ++side)
+    for (size_t s = 0; s < nv; ++s)
+      for (size_t h = 0; h < nh; ++h) {
+        std::vector<PLFLT> x, y;
+        const Real b0 = heading_edges[h], b1 = heading_edges[h + 1];
+        const int steps = std::max(2, static_cast<int>(std::ceil((b1 - b0) / 2)));
+        for (int k = 0; k <= steps; ++k) {
+          const auto [px, py] = point(b0 + (b1 - b0) * k / steps, ve[s + 1]);
+          x.push_back(side ? -px : px), y.push_back(py);
+        }
+        for (int k = steps; k >= 0; --k) {
+          const auto [px, py] = point(b0 + (b1 - b0) * k / steps, ve[s]);
+          x.push_back(side ? -px : px), y.push_back(py);
+        }
+        pls->col1(level(c.value[s][h]));
+        pls->fill(static_cast<PLINT>(x.size()), x.data(), y.data());
+        pls->col0(1);
+        pls->width(0.5);
+        x.push_back(x.front()), y.push_back(y.front());
+        pls->line(static_cast<PLINT>(x.size()), x.data(), y.data());
+        pls->width(1.0);
+        const int mark = s < c.cell_mark.size() && h < c.cell_mark[s].size() ? c.cell_mark[s][h] : 0;
+        if (mark > 0) {
+          const auto [px, py] = point(c.heading_deg[h], 0.5 * (ve[s] + ve[s + 1]));
+          pls->schr(0, 0.55);
+          pls->ptex(side ? -px : px, py - 0.012 * outer, 1.0, 0.0, 0.5, std::to_string(mark).c_str());
+        }
+      }
+  // Heading labels round the outside, speed labels along the 150-deg ray.
+  pls->col0(1);
+  pls->schr(0, 0.75);
+  for (int beta = 0; beta < 360; beta += 30) {
+    const auto [lx, ly] = point(beta, 1.1 * outer);
+    const std::string label = std::to_string(beta) + (beta == 180 ? "° head" : beta == 0 ? "° following" : "°");
+    pls->ptex(lx, ly, 1.0, 0.0, 0.5, plot_text(label).c_str());
+  }
+  // The colour scale, the marks' notes and the title.
+  pls->vpor(0.56, 0.58, 0.12, 0.82);
+  pls->wind(0, 1, c.value_min, c.value_min + span);
+  for (int k = 0; k < 100; ++k) {
+    const PLFLT y0 = c.value_min + span * k / 100, y1 = c.value_min + span * (k + 1) / 100, bx[4] = {0, 1, 1, 0}, by[4] = {y0, y0, y1, y1};
+    pls->col1(level(0.5 * (y0 + y1)));
+    pls->fill(4, bx, by);
+  }
+  pls->col0(1);
+  pls->schr(0, 0.7);
+  pls->box("bc", 0, 0, "bcmstv", 0, 0);
+  pls->mtex("r", 5.0, 0.5, 0.5, plot_text(c.value_label).c_str());
+  pls->vpor(0.0, 1.0, 0.0, 1.0);
+  pls->wind(0.0, 1.0, 0.0, 1.0);
+  // The rings' speeds and the marks' notes, the font reduced for long notes so they fit the page
+  // (about 0.0068 of its width per character at size 0.6).
+  std::string rings = "rings outwards: ";
+  for (size_t s = 0; s < nv; ++s) rings += (s ? ", " : "") + format_number(c.speed_kn[s], 3) + " kn";
+  std::vector<std::string> notes{rings, ""};
+  for (size_t k = 0; k < c.mark_notes.size(); ++k) notes.push_back(std::to_string(k + 1) + ": " + c.mark_notes[k]);
+  size_t longest = 0;
+  for (const std::string& n : notes) longest = std::max(longest, n.size());
+  const Real size = std::min(0.6, 0.6 * 0.34 / (0.0068 * static_cast<Real>(std::max<size_t>(longest, 1))));
+  pls->schr(0, size);
+  for (size_t k = 0; k < notes.size(); ++k)
+    pls->ptex(0.645, 0.82 - 0.035 * static_cast<Real>(k), 1.0, 0.0, 0.0, plot_text(notes[k]).c_str());
+  pls->schr(0, 0.9);
+  pls->ptex(0.5, 0.95, 1.0, 0.0, 0.5, plot_text(c.title).c_str());
+  pls.finish();
+}
+
 void plot_map(const MapPlot& m, const fs::path& file) {
   const size_t nx = m.period.size(), ny = m.hs.size();
   if (nx < 2 || ny < 2 || m.value.size() != ny) throw InputError("map plot: the values need a grid of at least 2 x 2");

@@ -48,7 +48,9 @@ std::vector<Cut> study_cuts(const Study& st) {
   return out;
 }
 
-bool keeps_encounter_grid(const Study& st) { return !st.searches.empty() || (st.design && !st.design->polars.empty()); }
+bool keeps_encounter_grid(const Study& st) {
+  return !st.searches.empty() || st.operability || (st.design && !st.design->polars.empty());
+}
 bool uses_encounter_grid(const Study& st) { return !moving_speeds(st).empty() || keeps_encounter_grid(st); }
 
 Eigen::MatrixXd grid_functionals(const Study& st, const BemSolver& solver) { return encounter_grid_functionals(solver, study_cuts(st)); }

@@ -80,12 +80,14 @@ void model_results(const StudyContext& ctx, nlohmann::json& r) {
 // between the ends lie between theirs and the wave frequencies').
 std::pair<std::vector<Real>, std::vector<Real>> grid_waves(const Study& st, const HydroDatabase& db) {
   std::vector<Real> headings = db.wave_direction, speeds = moving_speeds(st);
-  if (st.design && !st.design->polars.empty()) headings.insert(headings.end(), {0.0, pi / 2, pi});  // the polars' 0 to 180 deg
+  // The polars' and the operability's 0 to 180 deg (their speeds lie within the study's).
+  if ((st.design && !st.design->polars.empty()) || st.operability) headings.insert(headings.end(), {0.0, pi / 2, pi});
   for (const SearchSettings& s : st.searches) {
     for (Real deg : {s.heading_from_deg, s.heading_to_deg}) headings.push_back(deg * pi / 180);
     if (s.heading_from_deg < 90 && s.heading_to_deg > 90) headings.push_back(pi / 2);
     for (Real kn : {s.speed_from_kn, s.speed_to_kn}) speeds.push_back(kn * metres_per_second_per_knot);
   }
+  if (speeds.empty()) speeds.push_back(0.0);  // a study at rest: the grid's waves met at their own frequencies
   for (std::vector<Real>* v : {&headings, &speeds}) {
     std::sort(v->begin(), v->end());
     v->erase(std::unique(v->begin(), v->end()), v->end());

@@ -66,6 +66,7 @@ std::vector<Stage> stages_of(const Study& st) {
   if (st.vessel && st.hydrodynamics && st.responses) stages.push_back({"responses", detail::run_response_stage});
   if (st.statistics) stages.push_back({"statistics", detail::run_statistics_stage});
   if (st.design) stages.push_back({"design", detail::run_design_stage});
+  if (st.operability) stages.push_back({"operability", detail::run_operability_stage});
   if (!st.searches.empty()) stages.push_back({"search", detail::run_search_stage});
   return stages;
 }

@@ -204,6 +204,20 @@ nlohmann::json settings_json(const Study& st) {
                                        {"statistic", enum_name(m.statistic)}});
     for (const SpectrumRequest& r : st.design->sea_states) out["design"]["sea_states"].push_back(spectrum_json(r));
   }
+  if (st.operability) {
+    const OperabilitySettings& o = *st.operability;
+    nlohmann::json& j = out["operability"];
+    j = {{"speeds_kn", o.speeds_kn}, {"speed_probabilities", o.speed_probabilities}, {"heading_step_deg", o.heading_step_deg}};
+    if (!o.criteria_table.empty()) j["criteria_table"] = rel(o.criteria_table), j["category"] = o.category;
+    if (o.vessel_length) j["vessel_length"] = *o.vessel_length;
+    for (const OperabilitySettings::Criterion& c : o.criteria) {
+      nlohmann::json k = {{"name", c.criterion.name}, {"response", c.criterion.response}, {"statistic", enum_name(c.criterion.statistic)}};
+      if (c.table_limit.empty()) k["limit"] = c.criterion.limit; else k["table_limit"] = c.table_limit;
+      if (c.threshold) k["threshold"] = *c.threshold;
+      if (c.threshold_velocity) k["threshold_velocity"] = *c.threshold_velocity;
+      j["criteria"].push_back(k);
+    }
+  }
   for (const SearchSettings& s : st.searches) {
     nlohmann::json j = {{"name", s.name}, {"response", s.response}, {"statistic", enum_name(s.statistic)}, {"sea_state", enum_name(s.sea_state)},
                         {"heading_deg", {s.heading_from_deg, s.heading_to_deg}}, {"speed_kn", {s.speed_from_kn, s.speed_to_kn}},

@@ -69,6 +69,7 @@ void run_hydrodynamics_stage(StudyContext& ctx);
 void run_response_stage(StudyContext& ctx);
 void run_statistics_stage(StudyContext& ctx);
 void run_design_stage(StudyContext& ctx);
+void run_operability_stage(StudyContext& ctx);
 void run_search_stage(StudyContext& ctx);
 // The study's [[checks]] on the results so far; returns how many failed.
 int run_checks_stage(StudyContext& ctx);

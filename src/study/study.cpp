@@ -8,8 +8,8 @@
 #include "seaload/core/files.hpp"
 #include "seaload/core/names.hpp"
 #include "seaload/core/parse.hpp"
-#include "seaload/core/version.hpp"
 #include "study/result_path.hpp"
+#include "seaload/report/page.hpp"
 #include "study/schema.hpp"
 
 namespace fs = std::filesystem;
@@ -20,9 +20,6 @@ namespace {
 
 using detail::Range;
 using detail::Section;
-
-// Stages that later versions add; a study naming them is rejected rather than half-run.
-const std::vector<std::string> future_sections = {"operability"};
 
 MassItem read_mass_item(Section& s) {
   MassItem it;
@@ -492,6 +489,99 @@ DesignSettings read_design(Section& s, const std::optional<EnvironmentSettings>&
   return d;
 }
 
+// The statistic a criteria table's column limits: RMS for *_rms_*, Ochi's for slamming, the
+// exceedance of a level for any other probability.
+CriterionStatistic table_statistic(const std::string& column) {
+  if (column.find("_rms_") != std::string::npos) return CriterionStatistic::rms;
+  if (column.rfind("slamming", 0) == 0) return CriterionStatistic::slamming_probability;
+  return CriterionStatistic::exceedance_probability;
+}
+
+// The height of the point whose relative motion a response is (NAME_relative_motion), if any.
+std::optional<Real> relative_motion_point_height(const Study& st, const std::string& response) {
+  for (const ResponsePoint& p : st.responses->requests.points)
+    if (response == p.name + "_relative_motion") return p.position.z();
+  return std::nullopt;
+}
+
+OperabilitySettings read_operability(Section& s, const Study& st, const fs::path& base) {
+  OperabilitySettings o;
+  if (!st.environment || st.environment->scatter.empty())
+    throw InputError("[operability] needs a scatter diagram: 'scatter' in [environment]", s.where());
+  std::optional<CriteriaTable> table;
+  if (auto file = s.optional_string("criteria_table")) {
+    o.criteria_table = existing_file(s, "criteria_table", *file, base);
+    try {
+      table = read_criteria_table(o.criteria_table);
+    } catch (const InputError& e) {
+      s.fail("criteria_table", e.what());
+    }
+    o.category = s.string_or("category", "");
+    if (o.category.empty() || !table->category.count(o.category)) {
+      std::string known;
+      for (const auto& [name, cells] : table->category) known += (known.empty() ? "'" : ", '") + name + "'";
+      s.fail("category", "must name a row of the criteria table (" + known + ")");
+    }
+  }
+  o.vessel_length = s.optional_number("vessel_length", Range::positive());
+  o.speeds_kn = s.number_array("speeds_kn", Range::non_negative());
+  if (o.speeds_kn.empty()) o.speeds_kn = st.speeds_kn;
+  if (!std::is_sorted(o.speeds_kn.begin(), o.speeds_kn.end()) || std::adjacent_find(o.speeds_kn.begin(), o.speeds_kn.end()) != o.speeds_kn.end())
+    s.fail("speeds_kn", "must increase");
+  if (o.speeds_kn.back() > st.speeds_kn.back())
+    s.fail("speeds_kn", "must lie within the study's speeds ([speeds] knots up to " + format_number(st.speeds_kn.back()) + " kn)");
+  o.speed_probabilities = s.number_array("speed_probabilities", Range::between(0, 1));
+  if (!o.speed_probabilities.empty()) {
+    Real sum = 0;
+    for (Real p : o.speed_probabilities) sum += p;
+    if (o.speed_probabilities.size() != o.speeds_kn.size() || std::abs(sum - 1) > 1e-6)
+      s.fail("speed_probabilities", "must give one probability per speed of speeds_kn, summing to 1");
+  }
+  o.heading_step_deg = s.number_or("heading_step_deg", o.heading_step_deg, {0.0, 90.0, true});
+  for (Section& c : s.array_of_tables("criteria")) {
+    OperabilitySettings::Criterion k;
+    k.where = c.where();
+    OperabilityCriterion& r = k.criterion;
+    r.response = c.string_or("response", "");
+    if (r.response.empty()) c.fail("response", "must name the response the criterion limits (as in raos/, e.g. \"bridge_acceleration_z\")");
+    k.table_limit = c.string_or("table_limit", "");
+    if (!k.table_limit.empty()) {
+      if (!table) c.fail("table_limit", "needs [operability] criteria_table and category to take the limit from");
+      if (c.has("statistic") || c.has("limit")) c.fail(c.has("limit") ? "limit" : "statistic", "is the table's when table_limit is given");
+      try {
+        criteria_table_limit(*table, o.category, k.table_limit, 100, 9.81);  // the column and cell checked here
+      } catch (const InputError& e) {
+        c.fail("table_limit", e.what());
+      }
+      r.statistic = table_statistic(k.table_limit);
+      r.source = "NORDFORSK table " + o.criteria_table.filename().string() + ", " + o.category + ", " + k.table_limit;
+    } else {
+      r.statistic = c.enum_or("statistic", r.statistic);
+      const bool probability = r.statistic == CriterionStatistic::exceedance_probability || r.statistic == CriterionStatistic::slamming_probability;
+      r.limit = c.number("limit", probability ? Range{0.0, 1.0, true} : Range::positive());
+      if (probability && !(r.limit < 1)) c.fail("limit", "a probability must be below 1");
+      r.source = c.string_or("source", "study");
+    }
+    k.threshold = c.optional_number("threshold", Range::non_negative());
+    k.threshold_velocity = c.optional_number("threshold_velocity", Range::non_negative());
+    const bool needs_level = r.statistic == CriterionStatistic::exceedance_probability || r.statistic == CriterionStatistic::slamming_probability;
+    if (needs_level && !k.threshold) {
+      const auto z = relative_motion_point_height(st, r.response);
+      if (!z) c.fail("threshold", "a probability criterion needs the level the response must exceed (m), or a point's relative motion (its height)");
+      k.threshold = std::abs(*z);
+    }
+    if (!needs_level && (k.threshold || k.threshold_velocity)) c.fail(k.threshold ? "threshold" : "threshold_velocity", "applies to probability criteria only");
+    if (r.statistic != CriterionStatistic::slamming_probability && k.threshold_velocity) c.fail("threshold_velocity", "applies to slamming_probability only");
+    r.threshold = k.threshold.value_or(0);
+    r.name = c.string_or("name", "");
+    c.finish();
+    o.criteria.push_back(k);
+  }
+  if (o.criteria.empty()) throw InputError("[operability] needs at least one [[operability.criteria]] (response, table_limit or statistic and limit)", s.where());
+  s.finish();
+  return o;
+}
+
 // [[search]]: its ranges and budgets checked here (before any evaluation), its response against
 // the study's responses when it runs.
 SearchSettings read_search(Section& s, const Study& st) {
@@ -587,6 +677,10 @@ void read_vessel_sections(Section& top, Section& vessel, Study& st, const fs::pa
     if (!st.responses) throw InputError("[design] tabulates the study's responses: it needs a [responses] section", d->where());
     st.design = read_design(*d, st.environment);
   }
+  if (auto o = top.optional_table("operability")) {
+    if (!st.responses) throw InputError("[operability] limits the study's responses: it needs a [responses] section", o->where());
+    st.operability = read_operability(*o, st, base);
+  }
   for (Section& s : top.array_of_tables("search")) {
     if (!st.responses) throw InputError("[[search]] maximises one of the study's responses: it needs a [responses] section", s.where());
     st.searches.push_back(read_search(s, st));
@@ -596,7 +690,7 @@ void read_vessel_sections(Section& top, Section& vessel, Study& st, const fs::pa
   read_hydrostatics(top, st);
 }
 
-// seaload_study, name, description and the sections not supported yet.
+// seaload_study, name and description.
 void read_header(Section& top, Study& st, const std::string& source) {
   const auto schema = top.optional_integer("seaload_study");
   if (!schema) throw InputError("missing 'seaload_study = " + std::to_string(study_schema_version) + "' (the schema version)", {source, 1, 1});
@@ -608,9 +702,6 @@ void read_header(Section& top, Study& st, const std::string& source) {
     top.fail("name", "must be a plain folder name, found '" + *name + "'");
   st.name = *name;
   st.description = top.string_or("description", "");
-  for (const auto& s : future_sections)
-    if (top.has(s)) throw InputError("section [" + s + "] is not supported yet by seaload " + std::string(version()), top.where(s));
-  for (const auto& s : future_sections) top.accept(s);
 }
 
 }  // namespace
@@ -645,7 +736,7 @@ Study load_study(const fs::path& file) {
     read_vessel_sections(top, *vessel, st, base);
   } else {
     if (!st.environment) throw InputError("a study needs a [vessel] or an [environment] section", {source, 1, 1});
-    for (const char* section : {"hydrostatics", "hydrodynamics", "responses", "speeds", "viscous", "fins", "modes", "design", "search"}) {
+    for (const char* section : {"hydrostatics", "hydrodynamics", "responses", "speeds", "viscous", "fins", "modes", "design", "operability", "search"}) {
       if (top.has(section)) throw InputError("[" + std::string(section) + "] needs a [vessel] to apply to", top.where(section));
       top.accept(section);
     }

@@ -61,7 +61,7 @@ TEST(Study, UnknownKeyNamesItsLineAndTheValidKeys) {
   test::expect_input_error([&] { load_study(dir / "t.toml"); }, {"t.toml:3:1:", "unknown key 'colour';", "vessel"});
 }
 
-TEST(Study, WrongTypeMissingMeshNegativeDraftAndFutureSections) {
+TEST(Study, WrongTypeMissingMeshNegativeDraftAndMisplacedSections) {
   test::TempDir dir;
   test::write_text(dir / "a.toml", replace(valid_study, "length = 20.0", "length = \"twenty\""));
   test::expect_input_error([&] { load_study(dir / "a.toml"); },
@@ -71,7 +71,7 @@ TEST(Study, WrongTypeMissingMeshNegativeDraftAndFutureSections) {
   test::write_text(dir / "c.toml", replace(valid_study, "draft = 2.5", "draft = -2.5"));
   test::expect_input_error([&] { load_study(dir / "c.toml"); }, {"c.toml:11:9:", "'draft'", "must be > 0, found -2.5"});
   test::write_text(dir / "d.toml", std::string(valid_study) + "\n[operability]\npolar = true\n");
-  test::expect_input_error([&] { load_study(dir / "d.toml"); }, {"d.toml:21:1:", "[operability] is not supported yet"});
+  test::expect_input_error([&] { load_study(dir / "d.toml"); }, {"d.toml:21:1:", "[operability] limits the study's responses: it needs a [responses] section"});
   test::write_text(dir / "e.toml", replace(valid_study, "seaload_study = 1", "seaload_study = 2"));
   test::expect_input_error([&] { load_study(dir / "e.toml"); }, {"e.toml:1:17:", "reads version 1"});
   test::write_text(dir / "f.toml", replace(valid_study, "[hydrostatics]", "[hydrostatics"));

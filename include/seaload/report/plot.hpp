@@ -50,6 +50,23 @@ void plot_amplitude_and_phase(const std::vector<TransferFunctionAxis>& columns, 
 void plot_polar(const std::vector<Curve>& curves, const std::string& title, const std::string& radius_label, bool mirror,
                 const std::filesystem::path& file);
 
+// A polar chart over heading and speed (an operability chart): heading on the angle as in
+// plot_polar (head seas at the top), speed on the radius, each (speed, heading) cell a wedge
+// filled by value[s][h] on a colour scale from value_min to value_max, the number cell_mark[s][h]
+// printed in it (0: none) and explained by `mark_notes` (entry k for mark k + 1) beside the chart;
+// mirrored to the other side when `mirror`.
+struct PolarChart {
+  std::vector<Real> heading_deg, speed_kn;  // increasing
+  std::vector<std::vector<Real>> value;
+  std::vector<std::vector<int>> cell_mark;
+  std::vector<std::string> mark_notes;
+  Real value_min = 0, value_max = 1;
+  std::string value_label, title;
+  bool mirror = false;
+  bool high_is_good = true;  // the scale runs red (low) to green (high); false: the other way
+};
+void plot_polar_chart(const PolarChart& chart, const std::filesystem::path& file);
+
 // A map of a quantity over the period-Hs plane (a response over the sea states): value[i][j] at
 // (period[j], hs[i]) on a regular grid, shaded cell by cell with labelled contour lines and a
 // colour scale, the scatter diagram's counts (classes by their edges, empty when none) printed in

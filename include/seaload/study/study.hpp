@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "seaload/bem/solver.hpp"
+#include "seaload/design/operability.hpp"
 #include "seaload/design/search.hpp"
 #include "seaload/design/short_term.hpp"
 #include "seaload/environment/contour.hpp"
@@ -146,6 +147,26 @@ struct DesignSettings {
   std::vector<Map> maps;
 };
 
+// [operability]: the limiting Hs of each wave period of [environment] scatter and the operable
+// share of its sea states, for criteria on the study's responses, at headings 0-180 deg and the
+// speeds (transfer functions from the encounter-frequency grid, the drag linearized in each sea
+// state).
+struct OperabilitySettings {
+  std::filesystem::path criteria_table;   // limits by category (criteria/), for the criteria with table_limit
+  std::string category;                   // its row ("merchant ships")
+  std::optional<Real> vessel_length;      // m, for length-dependent limits and Ochi's velocity; else the mesh's length
+  std::vector<Real> speeds_kn;            // increasing; default the study's speeds
+  std::vector<Real> speed_probabilities;  // one per speed, summing to 1; default equal
+  Real heading_step_deg = 15;             // 0 to 180 deg
+  struct Criterion {
+    OperabilityCriterion criterion;  // its limit filled in at the run from table_limit when given
+    std::string table_limit;         // the table's column, or empty (the criterion's own limit)
+    std::optional<Real> threshold, threshold_velocity;  // else: a point's height, Ochi's velocity
+    SourceLocation where;
+  };
+  std::vector<Criterion> criteria;
+};
+
 // [[search]]: the worst condition for one response, by NLopt over heading, speed and the sea
 // state (on the environmental contour of a return period, parametrised by its angle; inside it,
 // by the angle and the fraction of the way from the median sea state out to the contour; or one
@@ -201,6 +222,7 @@ struct Study {
   std::vector<Fin> fins;                     // [[fins]]
   std::optional<ModesSettings> modes;
   std::optional<DesignSettings> design;
+  std::optional<OperabilitySettings> operability;
   std::vector<SearchSettings> searches;  // [[search]]
   std::vector<CheckSettings> checks;   // [[checks]]
   HydrostaticsOptions hydrostatics;    // the water (rho, g; the depth of [hydrodynamics]) and the reference point
