@@ -592,10 +592,10 @@ void plot_scatter_diagram(const ScatterPlot& sp, const fs::path& file) {
   Real max_count = 0;
   for (const auto& row : sp.counts)
     for (Real v : row) max_count = std::max(max_count, v);
-  PlotSession pls(file, 1500, 1200);
+  PlotSession pls(file, sp.legend_beside ? 2200 : 1500, 1200);
   pls->schr(0, 0.85);
   pls->col0(1);
-  pls->vpor(0.09, 0.96, 0.14, 0.91);
+  pls->vpor(sp.legend_beside ? 0.08 : 0.09, sp.legend_beside ? 0.64 : 0.96, 0.14, 0.91);
   pls->wind(te.front(), 1.02 * t_top, he.front(), 1.02 * hs_top);
   // Cells: grey level by log occurrence, the count printed in each non-empty cell.
   pls->scol0(11, 255, 255, 255);
@@ -626,8 +626,8 @@ void plot_scatter_diagram(const ScatterPlot& sp, const fs::path& file) {
     pls.draw(c, colour);
     entries.push_back({colour, c.label, c.line_style, c.marker, c.marker_size});
   }
-  pls->schr(0, 0.7);
-  if (!entries.empty()) pls.legend(entries, 0.12, 0.87);
+  pls->schr(0, sp.legend_beside ? 0.6 : 0.7);
+  if (!entries.empty()) pls.legend(entries, sp.legend_beside ? 0.66 : 0.12, sp.legend_beside ? 0.91 : 0.87);
   pls.finish();
 }
 

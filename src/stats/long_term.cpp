@@ -261,30 +261,53 @@ LongTermStatistics::WeibullFit LongTermStatistics::weibull_fit() const {
   return w;
 }
 
-std::vector<Contribution> LongTermStatistics::grouped(Real x, const std::function<std::string(const LongTermCase&)>& key) const {
-  std::map<std::string, Real> share;
+std::vector<Contribution> LongTermStatistics::grouped(Real x, const std::function<Contribution(const LongTermCase&)>& group) const {
+  std::map<std::string, Contribution> share;
   Real total = 0;
   for (const auto& c : cases_) {
     const Real e = c.probability * c.upcrossing_rate() * std::exp(-x * x / (2 * c.m0));
-    share[key(c)] += e;
+    const Contribution g = group(c);
+    share.emplace(g.what, g).first->second.fraction += e;
     total += e;
   }
   std::vector<Contribution> out;
-  for (const auto& [k, v] : share) out.push_back({k, total > 0 ? v / total : 0});
+  for (auto& [k, v] : share) {
+    v.fraction = total > 0 ? v.fraction / total : 0;
+    out.push_back(v);
+  }
   std::sort(out.begin(), out.end(), [](const Contribution& a, const Contribution& b) { return a.fraction > b.fraction; });
   return out;
 }
 
 std::vector<Contribution> LongTermStatistics::dominant_sea_states(Real x, int top) const {
-  auto out = grouped(x, [](const LongTermCase& c) { return "Hs " + number(c.hs) + " m, T " + number(c.period) + " s"; });
+  auto out = grouped(x, [](const LongTermCase& c) {
+    Contribution g{"Hs " + number(c.hs) + " m, T " + number(c.period) + " s"};
+    g.hs = c.hs, g.period = c.period;
+    return g;
+  });
   if (static_cast<int>(out.size()) > top) out.resize(top);
   return out;
 }
 std::vector<Contribution> LongTermStatistics::by_heading(Real x) const {
-  return grouped(x, [](const LongTermCase& c) { return "heading " + number(c.heading_deg) + " deg"; });
+  return grouped(x, [](const LongTermCase& c) {
+    Contribution g{"heading " + number(c.heading_deg) + " deg"};
+    g.heading_deg = c.heading_deg;
+    return g;
+  });
 }
 std::vector<Contribution> LongTermStatistics::by_speed(Real x) const {
-  return grouped(x, [](const LongTermCase& c) { return "speed " + number(c.speed_kn) + " kn"; });
+  return grouped(x, [](const LongTermCase& c) {
+    Contribution g{"speed " + number(c.speed_kn) + " kn"};
+    g.speed_kn = c.speed_kn;
+    return g;
+  });
+}
+std::vector<Contribution> LongTermStatistics::by_heading_and_speed(Real x) const {
+  return grouped(x, [](const LongTermCase& c) {
+    Contribution g{"heading " + number(c.heading_deg) + " deg, speed " + number(c.speed_kn) + " kn"};
+    g.heading_deg = c.heading_deg, g.speed_kn = c.speed_kn;
+    return g;
+  });
 }
 
 }  // namespace seaload

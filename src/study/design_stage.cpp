@@ -1,5 +1,6 @@
 // The [design] stage: design-load tables of the study's responses, short-term in each listed sea
 // state (RAOs solved there, the drag linearized in it) at every heading and speed.
+#include <cmath>
 #include <iomanip>
 #include <map>
 
@@ -51,7 +52,12 @@ std::string contributions_text(const std::vector<Contribution>& list, size_t top
 
 nlohmann::json contributions_json(const std::vector<Contribution>& list) {
   nlohmann::json out = nlohmann::json::array();
-  for (const Contribution& c : list) out.push_back({{"what", c.what}, {"fraction", c.fraction}});
+  for (const Contribution& c : list) {
+    nlohmann::json j = {{"what", c.what}, {"fraction", c.fraction}};
+    for (const auto& [key, v] : {std::pair{"hs_m", c.hs}, {"period_s", c.period}, {"heading_deg", c.heading_deg}, {"speed_kn", c.speed_kn}})
+      if (!std::isnan(v)) j[key] = v;
+    out.push_back(j);
+  }
   return out;
 }
 
@@ -274,6 +280,36 @@ void maps_part(StudyContext& ctx) {
   }
 }
 
+// The governing sea states of the design values on the scatter diagram: each response's dominant
+// sea state of its long-term values (the cell with the largest share of the exceedances) and the
+// contour-line method's sea states, a colour per response.
+void governing_sea_states_part(StudyContext& ctx) {
+  const DesignSettings& d = *ctx.study.design;
+  ScatterPlot plot = scatter_plot(ctx, "Governing sea states of the design values (occurrences: the scatter diagram)");
+  const nlohmann::json& results = ctx.results["design"];
+  for (size_t k = 0; k < d.responses.size(); ++k) {
+    const std::string& name = d.responses[k];
+    Curve long_term{name + ", long term", {}, {}, static_cast<int>(k), 1, 4, 1.3};
+    Curve contour{name + ", contour line", {}, {}, static_cast<int>(k), 1, 2, 1.3};
+    for (const auto& j : results.value("long_term", nlohmann::json::array()))
+      if (j["response"] == name && !j["dominant_sea_states"].empty()) {
+        long_term.x.push_back(j["dominant_sea_states"][0]["period_s"]);
+        long_term.y.push_back(j["dominant_sea_states"][0]["hs_m"]);
+      }
+    for (const auto& j : results.value("contour_line", nlohmann::json::array()))
+      if (j["response"] == name) contour.x.push_back(j["period_s"]), contour.y.push_back(j["hs_m"]);
+    for (Curve* c : {&long_term, &contour})
+      if (!c->x.empty()) plot.overlays.push_back(*c);
+  }
+  plot.legend_beside = true;
+  plot_scatter_diagram(plot, ctx.report.file("design_governing_sea_states.png"));
+  ctx.page.heading("Governing sea states", 3);
+  ctx.page.paragraph("Each response's dominant sea state of its long-term design values (circles: the scatter diagram's cell with the "
+                     "largest share of the exceedances at each level) and the sea states of its contour-line values (crosses), over "
+                     "the scatter diagram and the environmental contours.");
+  ctx.page.figure("design_governing_sea_states.png", "governing sea states");
+}
+
 }  // namespace
 
 void run_design_stage(StudyContext& ctx) {
@@ -316,6 +352,7 @@ void run_design_stage(StudyContext& ctx) {
   std::map<std::pair<std::string, Real>, Real> long_term;
   if (ctx.scatter) long_term = long_term_part(ctx, units);
   if (!d.return_periods_years.empty() && ctx.joint_model) contour_line_part(ctx, units, long_term);
+  if (ctx.scatter) governing_sea_states_part(ctx);
   if (!d.polars.empty()) polars_part(ctx, units);
   if (!d.maps.empty()) maps_part(ctx);
 }

@@ -107,17 +107,8 @@ void contours_part(StudyContext& ctx) {
 void scatter_part(StudyContext& ctx) {
   const ScatterDiagram& sd = *ctx.scatter;
   const std::string file = ctx.study.environment->scatter.filename().string();
-  ScatterPlot plot;
-  plot.hs_edges = sd.hs_edges();
-  plot.period_edges = sd.period_edges();
-  for (int i = 0; i < sd.counts.rows(); ++i) {
-    plot.counts.emplace_back();
-    for (int j = 0; j < sd.counts.cols(); ++j) plot.counts.back().push_back(sd.counts(i, j));
-  }
-  plot.overlays = ctx.contours;
   const std::string T = period_name(sd.period_kind);
-  plot.labels = {"Scatter diagram " + file + " (occurrences)", T + " (s)", "Hs (m)"};
-  plot_scatter_diagram(plot, ctx.report.file("scatter.png"));
+  plot_scatter_diagram(scatter_plot(ctx, "Scatter diagram " + file + " (occurrences)"), ctx.report.file("scatter.png"));
   ctx.page.heading("Scatter diagram", 3);
   ctx.page.paragraph(HtmlText(file + ": " + sd.source + "; " + format_number(sd.total()) + " observations of " +
                               format_number(sd.duration_hours) + "-hour sea states; mean " + T + " " + format_number(sd.mean_period(), 4) +
@@ -126,6 +117,20 @@ void scatter_part(StudyContext& ctx) {
 }
 
 }  // namespace
+
+ScatterPlot scatter_plot(const StudyContext& ctx, const std::string& title) {
+  const ScatterDiagram& sd = *ctx.scatter;
+  ScatterPlot plot;
+  plot.hs_edges = sd.hs_edges();
+  plot.period_edges = sd.period_edges();
+  for (int i = 0; i < sd.counts.rows(); ++i) {
+    plot.counts.emplace_back();
+    for (int j = 0; j < sd.counts.cols(); ++j) plot.counts.back().push_back(sd.counts(i, j));
+  }
+  plot.overlays = ctx.contours;
+  plot.labels = {title, std::string(period_name(sd.period_kind)) + " (s)", "Hs (m)"};
+  return plot;
+}
 
 void run_environment_stage(StudyContext& ctx) {
   const EnvironmentSettings& env = *ctx.study.environment;

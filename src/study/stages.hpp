@@ -74,6 +74,9 @@ void run_search_stage(StudyContext& ctx);
 // The study's [[checks]] on the results so far; returns how many failed.
 int run_checks_stage(StudyContext& ctx);
 
+// The scatter diagram's plot (counts in their cells, the environmental contours over it).
+ScatterPlot scatter_plot(const StudyContext& ctx, const std::string& title);
+
 // The per-sea-state motions of every speed (ctx.sea_state_motions), made once.
 void prepare_sea_state_motions(StudyContext& ctx);
 

@@ -89,6 +89,7 @@ struct ScatterPlot {
   std::vector<std::vector<Real>> counts;
   std::vector<Curve> overlays;  // x = period (s), y = Hs (m)
   PlotLabels labels;
+  bool legend_beside = false;   // the legend right of the diagram (many entries), not over it
 };
 void plot_scatter_diagram(const ScatterPlot& plot, const std::filesystem::path& file);
 

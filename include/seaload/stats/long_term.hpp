@@ -7,6 +7,7 @@
 #pragma once
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -81,6 +82,9 @@ std::vector<std::vector<LongTermCase>> long_term_cases_per_sea_state(
 struct Contribution {
   std::string what;  // "Hs 5.5 m, Tz 9.5 s" / "heading 180 deg" / "speed 10 kn"
   Real fraction = 0; // share of the exceedances of the design value
+  // What the group is, as numbers (NaN for what it is not grouped by).
+  Real hs = std::numeric_limits<Real>::quiet_NaN(), period = std::numeric_limits<Real>::quiet_NaN();
+  Real heading_deg = std::numeric_limits<Real>::quiet_NaN(), speed_kn = std::numeric_limits<Real>::quiet_NaN();
 };
 
 class LongTermStatistics {
@@ -103,11 +107,13 @@ class LongTermStatistics {
   std::vector<Contribution> dominant_sea_states(Real x, int top = 5) const;
   std::vector<Contribution> by_heading(Real x) const;
   std::vector<Contribution> by_speed(Real x) const;
+  std::vector<Contribution> by_heading_and_speed(Real x) const;  // the governing condition first
   const std::vector<LongTermCase>& cases() const { return cases_; }
   Real duration_hours() const { return duration_h_; }
 
  private:
-  std::vector<Contribution> grouped(Real x, const std::function<std::string(const LongTermCase&)>& key) const;
+  // The shares grouped by the contribution `group` makes of a case (its `what` the key).
+  std::vector<Contribution> grouped(Real x, const std::function<Contribution(const LongTermCase&)>& group) const;
   std::vector<LongTermCase> cases_;
   Real duration_h_;
   Real rate_ = 0;
