@@ -26,11 +26,36 @@ struct SeaStateRegion {
   std::vector<std::pair<Real, Real>> contour;
   std::pair<Real, Real> median;
   PeriodKind period_kind = PeriodKind::zero_crossing;
+  // sea_state = "scatter": the populated region, per period class the Hs from the lower edge of
+  // its lowest populated class to the upper edge of its highest (empty columns: none).
+  const ScatterDiagram* scatter = nullptr;
+  std::vector<Real> period_edges;
+  std::vector<std::pair<Real, Real>> populated_hs;  // per period class; (0, 0) when empty
+  // Hs at `fraction` of the populated range of the period's class (0 when it has none).
+  Real populated_hs_at(Real period, Real fraction) const {
+    const auto j = std::upper_bound(period_edges.begin(), period_edges.end(), period) - period_edges.begin() - 1;
+    const auto [lo, hi] = populated_hs[static_cast<size_t>(std::clamp<long>(j, 0, static_cast<long>(populated_hs.size()) - 1))];
+    return lo + fraction * (hi - lo);
+  }
 };
 
 SeaStateRegion sea_state_region(const StudyContext& ctx, const SearchSettings& s) {
   SeaStateRegion out;
   if (s.sea_state == SearchSeaState::fixed) return out;
+  if (s.sea_state == SearchSeaState::scatter) {
+    const ScatterDiagram& sd = *ctx.scatter;
+    out.scatter = &sd;
+    out.period_kind = sd.period_kind;
+    out.period_edges = sd.period_edges();
+    const std::vector<Real> he = sd.hs_edges();
+    for (int j = 0; j < sd.counts.cols(); ++j) {
+      int lo = -1, hi = -1;
+      for (int i = 0; i < sd.counts.rows(); ++i)
+        if (sd.counts(i, j) > 0) hi = i, lo = lo < 0 ? i : lo;
+      out.populated_hs.push_back(lo < 0 ? std::pair<Real, Real>{0, 0} : std::pair{std::max(he[lo], 1e-3 * he.back()), he[hi + 1]});
+    }
+    return out;
+  }
   const JointModel& model = *ctx.joint_model;
   out.contour = environmental_contour(model, s.return_period_years, ctx.sea_state_hours, ctx.study.environment->contour_method).points;
   const Real hs = model.hs_quantile(0.5);
@@ -53,8 +78,8 @@ std::pair<Real, Real> sea_state_at(const SeaStateRegion& r, Real angle_deg, Real
 // One evaluation's condition and its statistics.
 struct Condition {
   Real heading_deg = 0, speed_kn = 0, hs = 0, period = 0;
-  SpectrumPtr sea;
-  ShortTermDesignRow row;  // empty statistics when the response vanishes there
+  SpectrumPtr sea;         // none outside the scatter diagram's populated cells
+  ShortTermDesignRow row;  // empty statistics when the response vanishes there (or no sea state)
 };
 
 class Search {
@@ -65,7 +90,19 @@ class Search {
     options_.fractile = s.fractile;
     options_.gravity = ctx.database->water.gravity;
     variables_ = {{"heading_deg", s.heading_from_deg, s.heading_to_deg}, {"speed_kn", s.speed_from_kn, s.speed_to_kn}};
-    if (s.sea_state != SearchSeaState::fixed) variables_.push_back({"contour_angle_deg", 0, 360});
+    if (s.sea_state == SearchSeaState::scatter) {
+      // The periods from the first populated class to the last, and the fraction of the way up
+      // the period's populated Hs range: the region's top edge is a bound the search can reach.
+      size_t first = 0, last = region_.populated_hs.size() - 1;
+      while (first < last && region_.populated_hs[first].second == 0) ++first;
+      while (last > first && region_.populated_hs[last].second == 0) --last;
+      std::string period = std::string(period_name(region_.period_kind)) + "_s";
+      std::transform(period.begin(), period.end(), period.begin(), ::tolower);
+      variables_.push_back({period, region_.period_edges[first], region_.period_edges[last + 1]});
+      variables_.push_back({"fraction_of_populated_hs", 0, 1});
+    } else if (s.sea_state != SearchSeaState::fixed) {
+      variables_.push_back({"contour_angle_deg", 0, 360});
+    }
     if (s.sea_state == SearchSeaState::inside_contour) variables_.push_back({"fraction_to_contour", 0, 1});
   }
   const std::vector<SearchVariable>& variables() const { return variables_; }
@@ -79,6 +116,11 @@ class Search {
       c.sea = make_spectrum(s_.fixed_sea_state);
       c.hs = s_.fixed_sea_state.hs;
       c.period = s_.fixed_sea_state.period;
+    } else if (s_.sea_state == SearchSeaState::scatter) {
+      c.period = x[2];
+      c.hs = region_.populated_hs_at(c.period, x[3]);
+      if (!(c.hs > 0)) return c;  // a period class without sea states: nothing to maximise there
+      c.sea = sea_state_spectrum(setup_, c.hs, c.period, region_.period_kind);
     } else {
       std::tie(c.hs, c.period) = sea_state_at(region_, x[2], s_.sea_state == SearchSeaState::inside_contour ? x[3] : 1.0);
       c.sea = sea_state_spectrum(setup_, c.hs, c.period, region_.period_kind);
@@ -121,7 +163,8 @@ std::string statistic_label(const SearchSettings& s) {
 }
 
 // The log's points over heading and speed, and for a contour's sea states over the contour (Hs
-// against T): files `stem`_conditions.png and `stem`_contour.png.
+// against T), for the scatter diagram's over it: files `stem`_conditions.png and
+// `stem`_contour.png or `stem`_scatter.png.
 std::vector<std::string> plot_log(StudyContext& ctx, const SearchSettings& s, const SeaStateRegion& region, const std::vector<Condition>& tried,
                                   const Condition& best, const std::string& stem) {
   const std::string title = "Search '" + s.name + "': " + statistic_label(s) + " of " + s.response;
@@ -141,7 +184,13 @@ std::vector<std::string> plot_log(StudyContext& ctx, const SearchSettings& s, co
   const Real h0 = s.heading_from_deg, h1 = s.heading_to_deg, u0 = s.speed_from_kn, u1 = s.speed_to_kn;
   conditions.insert(conditions.begin(), Curve{"search range", {h0, h1, h1, h0, h0}, {u0, u0, u1, u1, u0}, 6, 2});
   plot_curves(conditions, {title, "heading (deg)", "speed (kn)", 1.4}, ctx.report.file(files.back()));
-  if (s.sea_state != SearchSeaState::fixed) {
+  if (s.sea_state == SearchSeaState::scatter) {
+    ScatterPlot plot = scatter_plot(ctx, title);
+    for (const Curve& c : points(true)) plot.overlays.push_back(c);
+    plot.legend_beside = true;
+    files.push_back(stem + "_scatter.png");
+    plot_scatter_diagram(plot, ctx.report.file(files.back()));
+  } else if (s.sea_state != SearchSeaState::fixed) {
     Curve contour{format_number(s.return_period_years) + "-year contour", {}, {}, 0};
     for (const auto& [hs, t] : region.contour) contour.x.push_back(t), contour.y.push_back(hs);
     contour.x.push_back(region.contour.front().second);
@@ -205,7 +254,7 @@ void run_search_stage(StudyContext& ctx) {
     const Real exact_value = search.statistic(exact);
     nlohmann::json j = {{"name", s.name}, {"response", s.response}, {"statistic", statistic_label(s)}, {"unit", unit},
                         {"value", r.value}, {"exact_value", exact_value}, {"heading_deg", best.heading_deg}, {"speed_kn", best.speed_kn},
-                        {"hs_m", best.hs}, {"period_s", best.period}, {"sea_state", best.sea->description()},
+                        {"hs_m", best.hs}, {"period_s", best.period}, {"sea_state", best.sea ? best.sea->description() : ""},
                         {"rms", best.row.statistics.rms}, {"significant_amplitude", best.row.statistics.significant_amplitude},
                         {"most_probable_maximum", best.row.statistics.most_probable_maximum}, {"fractile_extreme", best.row.fractile_extreme},
                         {"tz_s", best.row.statistics.tz}, {"evaluations", r.evaluations}, {"global_outcome", r.global_outcome},

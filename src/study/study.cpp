@@ -599,6 +599,9 @@ SearchSettings read_search(Section& s, const Study& st) {
     auto sea = s.optional_table("sea_state_spectrum");
     if (!sea) s.fail("sea_state", "\"fixed\" needs its sea state in [search.sea_state_spectrum] (type, hs, tp/tz/t1, gamma)");
     r.fixed_sea_state = read_spectrum_request(*sea);
+  } else if (r.sea_state == SearchSeaState::scatter) {
+    if (!st.environment || st.environment->scatter.empty())
+      s.fail("sea_state", "\"scatter\" searches the scatter diagram's populated cells: it needs 'scatter' in [environment]");
   } else {
     if (!st.environment || st.environment->joint_model.empty())
       s.fail("sea_state", "\"" + std::string(enum_name(r.sea_state)) + "\" needs a joint Hs-T model: 'joint_model' in [environment]");

@@ -152,3 +152,64 @@ TEST(SearchStudy, PolarsFromTheGridMatchTheDesignTableAtTheStudysHeadingsAndSpee
   EXPECT_GT(compared, 9 * 40);
   EXPECT_TRUE(std::filesystem::is_regular_file(dir / "out" / "design_polar_midship_My.png"));
 }
+
+TEST(SearchStudy, TheScattersPopulatedCellsBoundTheSeaState) {
+  // One populated cell, Hs 1-3 m and Tz 4-6 s (the others empty), heading and speed held: without
+  // drag the RAOs do not depend on the sea state, so the MPM grows with Hs and the worst sea state
+  // is at the cell's top, Hs 3 m (a bound of the search's fraction of the populated Hs), at the
+  // worst period within 4-6 s. The search must stay in the cell and reach at least the design
+  // table's MPM at Hs 3 m and Tz 4, 5 and 6 s.
+  test::TempDir dir;
+  test::write_text(dir / "climate.csv", "Hs_m\\Tz_s,5.0,7.0\n2.0,1,0\n4.0,0,0\n");  // classes 1-3-5 m, 4-6-8 s
+  std::string study = std::string(test::box_vessel) + R"([hydrodynamics]
+omega_range = [0.5, 4.0, 36]
+headings_deg = [150]
+[responses]
+roll_damping_fraction = 0.1
+[environment]
+scatter = "climate.csv"
+[design]
+responses = ["heave"]
+)";
+  for (int tz : {4, 5, 6}) study += "[[design.sea_states]]\ntype = \"issc\"\nhs = 3.0\ntz = " + std::to_string(tz) + ".0\n";
+  study += R"([[search]]
+name = "heave"
+response = "heave"
+statistic = "mpm"
+sea_state = "scatter"
+heading_deg = [150, 150]
+speed_kn = [0, 0]
+evaluations = 80
+polish_evaluations = 30
+)";
+  test::write_text(dir / "s.toml", study);
+  run_study(load_study(dir / "s.toml"), {dir / "out", {}});
+  const auto results = nlohmann::json::parse(read_file(dir / "out" / "summary.json"))["results"];
+  Real table = 0;
+  for (const auto& row : results["design"]["short_term"]) table = std::max(table, row["most_probable_maximum"].get<Real>());
+  const auto& found = results["search"][0];
+  EXPECT_GE(found["value"].get<Real>(), table * (1 - 1e-6));
+  EXPECT_NEAR(found["hs_m"].get<Real>(), 3.0, 0.03);
+  EXPECT_GE(found["period_s"].get<Real>(), 4.0);
+  EXPECT_LE(found["period_s"].get<Real>(), 6.0);
+  // Every logged point lies in the cell.
+  std::ifstream log(dir / "out" / found["log"].get<std::string>());
+  std::string line;
+  std::getline(log, line);
+  EXPECT_EQ(line, "evaluation,phase,heading_deg,speed_kn,tz_s,fraction_of_populated_hs,hs_m,period_s,value,unit");
+  int rows = 0;
+  while (std::getline(log, line)) {
+    std::vector<Real> v;
+    std::stringstream ss(line);
+    std::string cell;
+    for (int k = 0; std::getline(ss, cell, ','); ++k)
+      if (k >= 2 && k <= 8) v.push_back(std::stod(cell));
+    EXPECT_GE(v[4], 1.0 - 1e-12) << line;  // Hs within the populated class
+    EXPECT_LE(v[4], 3.0 + 1e-12) << line;
+    EXPECT_GE(v[5], 4.0 - 1e-12) << line;  // the periods of the populated class only
+    EXPECT_LE(v[5], 6.0 + 1e-12) << line;
+    ++rows;
+  }
+  EXPECT_EQ(rows, found["evaluations"].get<int>());
+  EXPECT_TRUE(std::filesystem::is_regular_file(dir / "out" / "search_heave_scatter.png"));
+}

@@ -169,15 +169,17 @@ struct OperabilitySettings {
 
 // [[search]]: the worst condition for one response, by NLopt over heading, speed and the sea
 // state (on the environmental contour of a return period, parametrised by its angle; inside it,
-// by the angle and the fraction of the way from the median sea state out to the contour; or one
-// fixed sea state). The transfer functions at any heading and speed come from the study's
+// by the angle and the fraction of the way from the median sea state out to the contour; in the
+// scatter diagram's populated region, by the period and the fraction of the way up the Hs of its
+// class's populated cells; or one fixed sea state). The transfer functions at any heading and speed come from the study's
 // encounter-frequency grid (interpolated, no panel solve), the drag linearized in each sea state.
-enum class SearchSeaState { contour, inside_contour, fixed };
+enum class SearchSeaState { contour, inside_contour, scatter, fixed };
 template <>
 struct EnumNames<SearchSeaState> {
   static const std::vector<std::pair<SearchSeaState, const char*>>& list() {
     static const std::vector<std::pair<SearchSeaState, const char*>> v = {
-        {SearchSeaState::contour, "contour"}, {SearchSeaState::inside_contour, "inside_contour"}, {SearchSeaState::fixed, "fixed"}};
+        {SearchSeaState::contour, "contour"}, {SearchSeaState::inside_contour, "inside_contour"}, {SearchSeaState::scatter, "scatter"},
+        {SearchSeaState::fixed, "fixed"}};
     return v;
   }
 };
