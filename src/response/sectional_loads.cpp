@@ -220,6 +220,26 @@ std::vector<Eigen::MatrixXcd> sectional_loads(const HydroDatabase& db, const Mot
   return CutLoads(db, motions, model, mass_items, cut).loads(motions);
 }
 
+Eigen::VectorXcd panel_pressures(const HydroDatabase& db, const MotionRaos& motions, size_t f, size_t h) {
+  require_panels(db);
+  if (db.dofs.size() != 6) throw InputError("panel pressures need a rigid body (the database has " + std::to_string(db.dofs.size()) + " dofs)");
+  if (motions.speed != 0) throw InputError("panel pressures are given at zero speed only (the pressure at speed needs dphi/dx on the panels)");
+  if (motions.omega != db.omega || motions.wave_direction != db.wave_direction || f >= db.omega.size() || h >= db.wave_direction.size())
+    throw InputError("panel pressures need motions solved from the database, at one of its frequencies and wave directions");
+  const PanelPotentials& pp = db.panels;
+  const Real w = db.omega[f], rho = db.water.density, g = db.water.gravity;
+  const Eigen::VectorXcd xi = motions.motion[f].row(static_cast<long>(h)).transpose();
+  const Vec3& r = db.rotation_center;
+  const long n = static_cast<long>(pp.area.size());
+  Eigen::VectorXcd p = Complex(0, -w * rho) * (pp.incident[f].col(static_cast<long>(h)) + pp.diffraction[f].col(static_cast<long>(h)));
+  p += w * w * rho * (pp.radiation[f] * xi);
+  for (long i = 0; i < n; ++i) {
+    const Vec3 d = pp.centroid[static_cast<size_t>(i)] - r;
+    p[i] -= rho * g * (xi[2] + xi[3] * d.y() - xi[4] * d.x());
+  }
+  return p;
+}
+
 Vec6 still_water_sectional_load(const HydroDatabase& db, const std::vector<MassItem>& mass_items, const Cut& cut) {
   require_panels(db);
   const PanelPotentials& pp = db.panels;

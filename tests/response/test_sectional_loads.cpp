@@ -77,6 +77,62 @@ TEST(SectionalLoads, TheTwoSidesOfACutAreEqualAndOpposite) {
   EXPECT_EQ(largest(none), 0);
 }
 
+TEST(SectionalLoads, PanelPressuresIntegrateToTheCutLoad) {
+  // A load case for a structural model: the panel pressures over the part, -Int p n dA, with the
+  // part's weight turned into body axes, m g (theta_2, -theta_1, 0), and its inertia give the cut's
+  // load, F_cut = -omega^2 M_P xi - F_external. The pressures are panel means: for the moments the
+  // first moments of the parts that vary over a panel (the incident potential's, Int phi_I (x - c)
+  // dA, and the hydrostatic change's, -rho g I grad u_z) are added, as a load mapping onto a
+  // structural mesh would integrate them.
+  const BoxParameters p = test::box_6x2x1();
+  const Mesh box = test::box_mesh(p, 400);
+  const HydroDatabase db = solve_database(box, {0.8, 1.6, 2.4}, {180, 135, 90});
+  const Hydrostatics hs = compute_hydrostatics(box);
+  const std::vector<MassItem> items = box_masses(p, hs.water.density * hs.volume, -0.3);
+  const Stability s = compute_stability(hs, combine_mass_items(items));
+  const MotionModel model = rigid(s.mass_matrix, s.restoring);
+  const MotionRaos motions = solve_motions(db, model);
+  const Cut cut{"fore", {Vec3(1.1, 0, 0), Vec3(1, 0, 0)}, {}};
+  const auto loads = sectional_loads(db, motions, model, items, cut);
+  std::vector<MassItem> part_items;
+  for (const MassItem& m : items)
+    if (m.position.x() > 1.1) part_items.push_back(m);
+  const MassProperties part = combine_mass_items(part_items);
+  const Vec3 r = db.rotation_center, point = cut.plane.point;
+  const Real rho = db.water.density, g = db.water.gravity;
+  const Mat6 inertia = rigid_body_mass_matrix(part, r);
+  const PanelPotentials& pp = db.panels;
+  Real scale = 0;
+  for (const auto& l : loads) scale = std::max(scale, l.cwiseAbs().maxCoeff());
+  for (size_t f = 0; f < db.omega.size(); ++f)
+    for (size_t h = 0; h < db.wave_direction.size(); ++h) {
+      const Real w = db.omega[f];
+      const Eigen::VectorXcd pressure = panel_pressures(db, motions, f, h);
+      const Eigen::VectorXcd xi = motions.motion[f].row(static_cast<long>(h)).transpose();
+      const Eigen::Vector3cd grad_uz(-xi[4], xi[3], 0);
+      Eigen::Matrix<Complex, 6, 1> external = Eigen::Matrix<Complex, 6, 1>::Zero();
+      for (size_t j = 0; j < pp.area.size(); ++j) {
+        if (!(pp.centroid[j].x() > 1.1)) continue;
+        const Eigen::Vector3cd n = pp.normal[j].cast<Complex>(), d = (pp.centroid[j] - r).cast<Complex>();
+        const Eigen::Vector3cd first_moment = Complex(0, -w * rho) * pp.incident_moment[f].block<1, 3>(static_cast<long>(j), 3 * static_cast<long>(h)).transpose() -
+                                              rho * g * (pp.second_moment[j].cast<Complex>() * grad_uz);
+        external.head<3>() -= pressure[static_cast<long>(j)] * pp.area[j] * n;
+        external.tail<3>() -= complex_cross(pressure[static_cast<long>(j)] * pp.area[j] * d + first_moment, n);
+      }
+      const Eigen::Vector3cd weight = part.mass * g * Eigen::Vector3cd(xi[4], -xi[3], 0);
+      external.head<3>() += weight;
+      external.tail<3>() += complex_cross((part.centre_of_gravity - r).cast<Complex>(), weight);
+      Eigen::Matrix<Complex, 6, 1> load = -w * w * (inertia.cast<Complex>() * xi.head<6>()) - external;
+      load.tail<3>() += complex_cross((r - point).cast<Complex>(), Eigen::Vector3cd(load.head<3>()));  // about the cut's point
+      for (int k = 0; k < 6; ++k)
+        EXPECT_NEAR(std::abs(load[k] - loads[f](static_cast<long>(h), k)), 0.0, 1e-9 * scale) << "frequency " << f << ", direction " << h << ", " << k;
+    }
+  // Pressures at speed are refused.
+  MotionRaos moving = motions;
+  moving.speed = 2.0;
+  EXPECT_THROW(panel_pressures(db, moving, 0, 0), InputError);
+}
+
 TEST(SectionalLoads, VanishInTheLongWaveLimit) {
   // omega -> 0: the box rides the wave quasi-statically (heave = elevation, pitch = slope -> 0), the
   // incident pressure rho g eta is the hydrostatic change of the heave, and the weight and buoyancy

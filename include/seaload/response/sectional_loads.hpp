@@ -68,6 +68,16 @@ class CutLoads {
   Vec3 reference_, point_;
 };
 
+// The linear pressure at each panel of the database (the panel's mean), Pa per metre of wave
+// amplitude, for rigid-body motions solved from it at zero speed, frequency index f and wave
+// direction h: p = -i omega rho (phi_I + phi_D) + omega^2 rho sum_j xi_j phi_j - rho g u_z, with
+// u_z = xi_3 + theta_1 (y - r_y) - theta_2 (x - r_x) the panel's vertical displacement (the
+// hydrostatic pressure change as it moves). Over a cut's part, -Int p n dA with the part's weight
+// in body axes and inertia gives the cut's load (the panels' first moments of the incident and
+// hydrostatic parts aside: the centroid value holds for forces, the moments need them). InputError
+// at speed, with generalised modes or without panel potentials.
+Eigen::VectorXcd panel_pressures(const HydroDatabase& db, const MotionRaos& motions, size_t f, size_t h);
+
 // The still-water load across the cut (hydrostatic pressure -rho g z on the part's panels and the
 // part's weight), the same components.
 Vec6 still_water_sectional_load(const HydroDatabase& db, const std::vector<MassItem>& mass_items, const Cut& cut);
