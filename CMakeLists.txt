@@ -91,7 +91,7 @@ seaload_module(stats
   SOURCES src/stats/transfer_function.cpp src/stats/short_term.cpp src/stats/long_term.cpp
   DEPS seaload_environment OpenMP::OpenMP_CXX)
 seaload_module(design
-  SOURCES src/design/short_term.cpp src/design/search.cpp src/design/contour_line.cpp src/design/operability.cpp
+  SOURCES src/design/short_term.cpp src/design/search.cpp src/design/contour_line.cpp src/design/operability.cpp src/design/design_wave.cpp
   DEPS seaload_stats PkgConfig::NLOPT)
 seaload_module(report
   SOURCES src/report/plot.cpp src/report/report_dir.cpp src/report/page.cpp

@@ -27,7 +27,7 @@ seaload_test(test_response SOURCES response/test_motions.cpp response/test_secti
 seaload_test(test_hydrodb SOURCES hydrodb/test_hydrodb.cpp hydrodb/test_peer_files.cpp DEPS seaload_hydrodb PkgConfig::NETCDF)
 seaload_test(test_core SOURCES core/test_files.cpp core/test_numerics.cpp core/test_vocabulary.cpp DEPS seaload_core)
 seaload_test(test_report SOURCES report/test_page.cpp DEPS seaload_report)
-seaload_test(test_design SOURCES design/test_short_term.cpp design/test_search.cpp design/test_contour_line.cpp design/test_operability.cpp DEPS seaload_design)
+seaload_test(test_design SOURCES design/test_short_term.cpp design/test_search.cpp design/test_contour_line.cpp design/test_operability.cpp design/test_design_wave.cpp DEPS seaload_design)
 seaload_test(test_environment SOURCES environment/test_spectrum.cpp environment/test_spreading.cpp
                                       environment/test_scatter.cpp environment/test_contour.cpp environment/test_fit.cpp
              DEPS seaload_environment)
@@ -35,7 +35,7 @@ seaload_test(test_stats SOURCES stats/test_short_term.cpp stats/test_response.cp
              DEPS seaload_stats)
 seaload_test(test_study SOURCES study/test_study.cpp study/test_run.cpp study/test_environment_study.cpp study/test_hydrodynamics_study.cpp
                                study/test_response_study.cpp study/test_cache_key.cpp study/test_peer_studies.cpp study/test_checks.cpp
-                               study/test_search_study.cpp study/test_operability_study.cpp
+                               study/test_search_study.cpp study/test_operability_study.cpp study/test_design_wave_study.cpp
              DEPS seaload_study PkgConfig::NETCDF)
 add_dependencies(test_study seaload)
 seaload_test(test_cli SOURCES cli/test_cli.cpp DEPS seaload_core)

@@ -3,11 +3,12 @@
 #include <iomanip>
 #include <ostream>
 
+#include "seaload/core/errors.hpp"
 #include "seaload/mesh/io.hpp"
 
 namespace seaload {
 
-void write_vtk(const Mesh& m, std::ostream& out) {
+void write_vtk(const Mesh& m, std::ostream& out, const std::vector<std::pair<std::string, std::vector<Real>>>& cell_scalars) {
   const size_t n = m.faces.size() + m.lid_faces.size();
   size_t entries = 0;
   for (const auto* faces : {&m.faces, &m.lid_faces})
@@ -30,6 +31,13 @@ void write_vtk(const Mesh& m, std::ostream& out) {
       const Vec3 nrm = panel_geometry(m, f).normal;
       out << nrm.x() << " " << nrm.y() << " " << nrm.z() << "\n";
     }
+  for (const auto& [name, values] : cell_scalars) {
+    if (values.size() != m.faces.size())
+      throw Error("VTK cell data '" + name + "': " + std::to_string(values.size()) + " values for " + std::to_string(m.faces.size()) + " panels");
+    out << "SCALARS " << name << " double 1\nLOOKUP_TABLE default\n";
+    for (Real v : values) out << v << "\n";
+    for (size_t i = 0; i < m.lid_faces.size(); ++i) out << "0\n";
+  }
 }
 
 }  // namespace seaload

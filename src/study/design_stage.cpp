@@ -3,8 +3,12 @@
 #include <cmath>
 #include <iomanip>
 #include <map>
+#include <sstream>
 
 #include "seaload/core/files.hpp"
+#include "seaload/response/sectional_loads.hpp"
+#include "seaload/mesh/io.hpp"
+#include "seaload/design/design_wave.hpp"
 #include "seaload/design/contour_line.hpp"
 #include "seaload/design/short_term.hpp"
 #include "seaload/environment/contour.hpp"
@@ -81,9 +85,11 @@ std::map<std::pair<std::string, Real>, Real> long_term_part(StudyContext& ctx, c
       const Real x = st.value_at_probability(q);
       if (l > 0) by_return_period[{d.responses[k], d.return_periods_years[l - 1]}] = x;
       const auto sea_states = st.dominant_sea_states(x, 5), headings = st.by_heading(x), speeds = st.by_speed(x);
+      const Contribution governing = st.by_heading_and_speed(x).front();
       nlohmann::json j = {{"response", d.responses[k]}, {"unit", units.at(d.responses[k])}, {"probability", q}, {"design_value", x},
                           {"dominant_sea_states", contributions_json(sea_states)}, {"headings", contributions_json(headings)},
-                          {"speeds", contributions_json(speeds)}};
+                          {"speeds", contributions_json(speeds)},
+                          {"governing", {{"heading_deg", governing.heading_deg}, {"speed_kn", governing.speed_kn}, {"share", governing.fraction}}}};
       if (l > 0) j["return_period_years"] = d.return_periods_years[l - 1];
       results.push_back(j);
       table.rows.push_back({d.responses[k], level, format_number(q, 3), Html{html_label(format_number(x, 4) + " " + units.at(d.responses[k]))},
@@ -280,6 +286,132 @@ void maps_part(StudyContext& ctx) {
   }
 }
 
+// Equivalent design waves (design/design_wave.hpp) of the long-term and contour-line design values
+// at their governing heading and speed, from the study's RAOs there (the drag linearized as
+// [viscous] says, as in the RAO tables); the responses in each wave with their phases relative to
+// the design response's maximum; and for the waves of the largest return period met at zero speed
+// the panel pressures at the instant of that maximum as a structural load case (CSV, VTK).
+void design_waves_part(StudyContext& ctx, const std::map<std::string, std::string>& units) {
+  const DesignSettings& d = *ctx.study.design;
+  const HydroDatabase& db = *ctx.database;
+  struct Wanted {
+    std::string method, response;
+    Real value, heading_deg, speed_kn, years;
+  };
+  std::vector<Wanted> wanted;
+  const nlohmann::json& design = ctx.results["design"];
+  for (const auto& j : design.value("long_term", nlohmann::json::array()))
+    wanted.push_back({j.contains("return_period_years") ? "long term, " + format_number(j["return_period_years"].get<Real>()) + " years"
+                                                        : "long term, probability " + format_number(j["probability"].get<Real>(), 3),
+                      j["response"], j["design_value"], j["governing"]["heading_deg"], j["governing"]["speed_kn"],
+                      j.value("return_period_years", 0.0)});
+  for (const auto& j : design.value("contour_line", nlohmann::json::array()))
+    wanted.push_back({"contour line, " + format_number(j["return_period_years"].get<Real>()) + " years", j["response"], j["value"], j["heading_deg"],
+                      j["speed_kn"], j["return_period_years"]});
+  if (wanted.empty()) return;
+  const Real largest_years = d.return_periods_years.empty() ? 0 : *std::max_element(d.return_periods_years.begin(), d.return_periods_years.end());
+  // The responses of every speed, evaluated once.
+  std::map<size_t, std::vector<NamedResponse>> by_speed;
+  auto responses_at = [&](size_t v) -> const std::vector<NamedResponse>& {
+    auto it = by_speed.find(v);
+    if (it == by_speed.end()) it = by_speed.emplace(v, ctx.responses->evaluate(ctx.motions_by_speed[v], d.responses)).first;
+    return it->second;
+  };
+  Mesh full = expand_symmetry(*ctx.mesh);
+  full.lid_faces.clear();
+  nlohmann::json& results = ctx.results["design"]["design_waves"];
+  results = nlohmann::json::array();
+  Table table{{{"design value", ""}, {"response", ""}, {"value", ""}, {"heading", "deg"}, {"speed", "kn"}, {"period", "s"}, {"wavelength", "m"},
+               {"amplitude", "m"}, {"H/λ", ""}, {"load case", ""}},
+              {}};
+  std::ostringstream responses_csv;
+  responses_csv << "wave,response,unit,amplitude,phase_deg,value_at_maximum\n" << std::setprecision(10);
+  for (size_t k = 0; k < wanted.size(); ++k) {
+    const Wanted& w = wanted[k];
+    const size_t v = static_cast<size_t>(std::find(ctx.study.speeds_kn.begin(), ctx.study.speeds_kn.end(), w.speed_kn) - ctx.study.speeds_kn.begin());
+    const auto hit = std::find_if(db.wave_direction.begin(), db.wave_direction.end(), [&](Real b) { return std::abs(b * 180 / pi - w.heading_deg) < 1e-6; });
+    if (v >= ctx.study.speeds_kn.size() || hit == db.wave_direction.end()) continue;  // not a solved condition (cannot happen)
+    const size_t h = static_cast<size_t>(hit - db.wave_direction.begin());
+    const std::vector<NamedResponse>& all = responses_at(v);
+    const auto design_response = std::find_if(all.begin(), all.end(), [&](const NamedResponse& r) { return r.name == w.response; });
+    std::vector<Real> amplitude;
+    for (const Eigen::VectorXcd& x : design_response->value) amplitude.push_back(std::abs(x[static_cast<long>(h)]));
+    const DesignWave wave = equivalent_design_wave(db.omega, amplitude, w.value, db.water.gravity, db.water.depth);
+    const Complex at_maximum = std::polar(1.0, -std::arg(design_response->value[wave.frequency_index][static_cast<long>(h)]));
+    const std::string id = "wave " + std::to_string(k + 1);
+    nlohmann::json j = {{"wave", k + 1}, {"design_value", w.method}, {"response", w.response}, {"unit", units.at(w.response)}, {"value", w.value},
+                        {"heading_deg", w.heading_deg}, {"speed_kn", w.speed_kn}, {"omega_rad_s", wave.omega}, {"period_s", wave.period_s},
+                        {"wavelength_m", wave.wavelength_m}, {"amplitude_m", wave.amplitude_m}, {"steepness", wave.steepness},
+                        {"breaks", wave.breaks}, {"responses", nlohmann::json::array()}};
+    for (const NamedResponse& r : all) {
+      if (!units.count(r.name)) continue;  // evaluated beside the design's responses (its cut's other components)
+      const Complex x = wave.amplitude_m * r.value[wave.frequency_index][static_cast<long>(h)] * at_maximum;
+      j["responses"].push_back({{"response", r.name}, {"amplitude", std::abs(x)}, {"phase_deg", std::arg(x) * 180 / pi}, {"value_at_maximum", x.real()}});
+      responses_csv << k + 1 << "," << r.name << "," << units.at(r.name) << "," << std::abs(x) << "," << std::arg(x) * 180 / pi << ","
+                    << x.real() << "\n";
+    }
+    // The load case: at zero speed, for the largest return period's values.
+    std::string load_case;
+    if (w.speed_kn == 0 && w.years == largest_years && largest_years > 0 && !db.panels.empty() && db.dofs.size() == 6) {
+      const Eigen::VectorXcd p = wave.amplitude_m * at_maximum * panel_pressures(db, ctx.motions_by_speed[v], wave.frequency_index, h);
+      const std::string stem = "design_wave_" + std::to_string(k + 1) + "_" + w.response;
+      const PanelPotentials& pp = db.panels;
+      write_file_atomically(ctx.report.file(stem + "_pressure.csv"), [&](std::ostream& os) {
+        os << "panel,x_m,y_m,z_m,nx,ny,nz,area_m2,pressure_amplitude_pa,pressure_phase_deg,pressure_at_maximum_pa\n" << std::setprecision(10);
+        for (size_t i = 0; i < pp.area.size(); ++i)
+          os << i + 1 << "," << pp.centroid[i].x() << "," << pp.centroid[i].y() << "," << pp.centroid[i].z() << "," << pp.normal[i].x() << ","
+             << pp.normal[i].y() << "," << pp.normal[i].z() << "," << pp.area[i] << "," << std::abs(p[static_cast<long>(i)]) << ","
+             << std::arg(p[static_cast<long>(i)]) * 180 / pi << "," << p[static_cast<long>(i)].real() << "\n";
+      });
+      // VTK cell data on the full wetted mesh: each face takes the database panel at its centroid.
+      std::vector<Real> at_maximum_pa(full.faces.size()), amplitude_pa(full.faces.size());
+      const Real tolerance = 1e-6 * (1 + bounding_box(full).max.norm());
+      for (size_t i = 0; i < full.faces.size(); ++i) {
+        const Vec3 c = panel_geometry(full, full.faces[i]).centroid;
+        size_t best = 0;
+        for (size_t q = 1; q < pp.centroid.size(); ++q)
+          if ((pp.centroid[q] - c).squaredNorm() < (pp.centroid[best] - c).squaredNorm()) best = q;
+        if ((pp.centroid[best] - c).norm() > tolerance) throw Error("design wave pressures: a mesh panel has no database panel at its centroid");
+        at_maximum_pa[i] = p[static_cast<long>(best)].real();
+        amplitude_pa[i] = std::abs(p[static_cast<long>(best)]);
+      }
+      write_file_atomically(ctx.report.file(stem + ".vtk"),
+                            [&](std::ostream& os) { write_vtk(full, os, {{"pressure_at_maximum_pa", at_maximum_pa}, {"pressure_amplitude_pa", amplitude_pa}}); });
+      j["pressure_csv"] = stem + "_pressure.csv";
+      j["pressure_vtk"] = stem + ".vtk";
+      load_case = stem;
+    }
+    results.push_back(j);
+    HtmlText link = load_case.empty() ? HtmlText(w.speed_kn == 0 ? "" : "at speed: not yet")
+                                      : HtmlText(html_link(load_case + "_pressure.csv", "CSV")) << ", " << html_link(load_case + ".vtk", "VTK");
+    table.rows.push_back({w.method, w.response, Html{html_label(format_number(w.value, 4) + " " + units.at(w.response))}, format_number(w.heading_deg, 4),
+                          format_number(w.speed_kn, 3), format_number(wave.period_s, 4), format_number(wave.wavelength_m, 4),
+                          format_number(wave.amplitude_m, 4), format_number(wave.steepness, 3) + (wave.breaks ? " (breaks: above 1/7)" : ""), link});
+  }
+  write_file_atomically(ctx.report.file("design_waves.csv"), [&](std::ostream& os) {
+    os << "wave,design_value,response,unit,value,heading_deg,speed_kn,omega_rad_s,period_s,wavelength_m,amplitude_m,steepness,breaks\n"
+       << std::setprecision(10);
+    for (const auto& j : results)
+      os << j["wave"] << ",\"" << j["design_value"].get<std::string>() << "\"," << j["response"].get<std::string>() << ","
+         << j["unit"].get<std::string>() << "," << j["value"] << "," << j["heading_deg"] << "," << j["speed_kn"] << "," << j["omega_rad_s"] << ","
+         << j["period_s"] << "," << j["wavelength_m"] << "," << j["amplitude_m"] << "," << j["steepness"] << "," << (j["breaks"].get<bool>() ? 1 : 0) << "\n";
+  });
+  write_file_atomically(ctx.report.file("design_wave_responses.csv"), [&](std::ostream& os) { os << responses_csv.str(); });
+  ctx.page.heading("Equivalent design waves", 3);
+  ctx.page.paragraph(HtmlText("For each design value, the regular wave at its governing heading and speed (the long-term value's "
+                              "largest share of exceedances, the contour-line value's own) at the frequency where the response's RAO "
+                              "peaks there, its amplitude the design value over that RAO (the study's RAOs, the drag linearized as "
+                              "[viscous] says); H/λ above 1/7 would break. The other responses in each wave, with their phases "
+                              "relative to the design response's maximum, are in ")
+                     << html_link("design_wave_responses.csv", "design_wave_responses.csv") << "; the waves in "
+                     << html_link("design_waves.csv", "design_waves.csv")
+                     << ". For the largest return period's waves met at rest, the panel pressures (incident, scattered, radiated "
+                        "and the hydrostatic change as the hull moves) at the instant of the maximum are a structural load case: "
+                        "with the hull's weight and inertia they integrate to the cut loads. At speed the pressures need the "
+                        "potentials' derivative along the stream on the panels, not yet computed.");
+  ctx.page.table(table);
+}
+
 // The governing sea states of the design values on the scatter diagram: each response's dominant
 // sea state of its long-term values (the cell with the largest share of the exceedances) and the
 // contour-line method's sea states, a colour per response.
@@ -353,6 +485,7 @@ void run_design_stage(StudyContext& ctx) {
   if (ctx.scatter) long_term = long_term_part(ctx, units);
   if (!d.return_periods_years.empty() && ctx.joint_model) contour_line_part(ctx, units, long_term);
   if (ctx.scatter) governing_sea_states_part(ctx);
+  design_waves_part(ctx, units);
   if (!d.polars.empty()) polars_part(ctx, units);
   if (!d.maps.empty()) maps_part(ctx);
 }

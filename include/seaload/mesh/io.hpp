@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <iosfwd>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "seaload/core/types.hpp"
 #include "seaload/mesh/mesh.hpp"
@@ -22,7 +24,9 @@ Mesh read_stl(const std::string& bytes, const std::string& source);  // ASCII or
 void write_gdf(const Mesh& mesh, std::ostream& out, Real gravity = default_gravity);
 void write_nemoh(const Mesh& mesh, std::ostream& out);
 void write_stl(const Mesh& mesh, std::ostream& out, bool binary = false);  // quads split in two triangles
-void write_vtk(const Mesh& mesh, std::ostream& out);
+// With `cell_scalars`: named values per wetted panel (in the mesh's face order) as cell data too,
+// zero on lid panels.
+void write_vtk(const Mesh& mesh, std::ostream& out, const std::vector<std::pair<std::string, std::vector<Real>>>& cell_scalars = {});
 
 struct MeshReadOptions {
   bool expand_symmetry = false;  // append the mirror images of a half/quarter mesh
