@@ -104,6 +104,13 @@ RunSummary run_study(const Study& st, const RunOptions& options) {
     summary.checks = static_cast<int>(st.checks.size());
     summary.failed_checks = detail::run_checks_stage(ctx);
   }
+  if (!st.variants.empty()) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const int failed = detail::run_sweep_stage(ctx);
+    ctx.results["stage_seconds"]["sweep"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    for (const Study& v : st.variants) summary.checks += static_cast<int>(v.checks.size());
+    summary.failed_checks += failed;
+  }
   write_summary(ctx, date);
   page.write(report.file("index.html"));
   report.commit();

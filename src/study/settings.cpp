@@ -218,6 +218,11 @@ nlohmann::json settings_json(const Study& st) {
       j["criteria"].push_back(k);
     }
   }
+  for (const Study& v : st.variants) {
+    nlohmann::json set = nlohmann::json::object();
+    for (const auto& [key, value] : v.variant_settings) set[key] = value;
+    out["sweep"].push_back({{"name", v.variant_name}, {"set", set}});
+  }
   for (const SearchSettings& s : st.searches) {
     nlohmann::json j = {{"name", s.name}, {"response", s.response}, {"statistic", enum_name(s.statistic)}, {"sea_state", enum_name(s.sea_state)},
                         {"heading_deg", {s.heading_from_deg, s.heading_to_deg}}, {"speed_kn", {s.speed_from_kn, s.speed_to_kn}},

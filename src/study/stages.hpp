@@ -71,6 +71,9 @@ void run_statistics_stage(StudyContext& ctx);
 void run_design_stage(StudyContext& ctx);
 void run_operability_stage(StudyContext& ctx);
 void run_search_stage(StudyContext& ctx);
+// The study's [[sweep]] variants, each run into variants/NAME/, compared; returns how many of
+// their checks failed.
+int run_sweep_stage(StudyContext& ctx);
 // The study's [[checks]] on the results so far; returns how many failed.
 int run_checks_stage(StudyContext& ctx);
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <sstream>
 
 #include "seaload/core/errors.hpp"
 #include "seaload/core/files.hpp"
@@ -709,16 +710,73 @@ void read_header(Section& top, Study& st, const std::string& source) {
 
 }  // namespace
 
-Study load_study(const fs::path& file) {
-  const std::string source = file.string();
-  if (!fs::is_regular_file(file)) throw InputError("study file not found", {source});
-  toml::table root;
-  try {
-    root = toml::parse_file(source);
-  } catch (const toml::parse_error& e) {
-    const auto& b = e.source().begin;
-    throw InputError(std::string(e.description()), {source, static_cast<int>(b.line), static_cast<int>(b.column)});
+namespace {
+
+Study study_from_table(const toml::table& root, const fs::path& file, const std::string& source, bool allow_sweep);
+
+// Sets `value` at a dotted path of the study's tables ("vessel.generator.hull_spacing"; a number
+// indexes an array of tables, "fins.0.area"); the table holding it must exist.
+void set_at_path(toml::table& root, const std::string& path, const toml::node& value, const std::string& variant) {
+  std::vector<std::string> parts;
+  std::stringstream ss(path);
+  for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
+  auto fail = [&](const std::string& why) { throw InputError("[[sweep]] '" + variant + "': set \"" + path + "\": " + why); };
+  if (parts.empty() || std::any_of(parts.begin(), parts.end(), [](const std::string& p) { return p.empty(); })) fail("an empty key");
+  toml::table* table = &root;
+  for (size_t k = 0; k + 1 < parts.size(); ++k) {
+    toml::node* next = table->get(parts[k]);
+    if (!next) fail("the study has no '" + parts[k] + "'");
+    if (toml::array* a = next->as_array()) {
+      if (k + 2 >= parts.size() || parts[k + 1].find_first_not_of("0123456789") != std::string::npos)
+        fail("'" + parts[k] + "' is a list: give the entry's index (from 0) after it");
+      const size_t i = std::stoul(parts[++k]);
+      if (i >= a->size() || !(*a)[i].is_table()) fail("'" + parts[k - 1] + "' has no table at index " + parts[k]);
+      table = (*a)[i].as_table();
+    } else if (toml::table* t = next->as_table()) {
+      table = t;
+    } else {
+      fail("'" + parts[k] + "' is a value, not a table");
+    }
   }
+  table->insert_or_assign(parts.back(), value);
+}
+
+// [[sweep]]: each variant a copy of the study with its `set` values (the sweep itself left out),
+// loaded as a study of its own so its errors show before anything runs.
+std::vector<Study> read_sweep(const toml::table& root, const Study& base, const fs::path& file, const std::string& source) {
+  std::vector<Study> variants;
+  Section top(root, "", source);
+  std::set<std::string> names;
+  for (Section& v : top.array_of_tables("sweep")) {
+    const std::string name = v.string_or("name", "");
+    if (name.empty() || name.find_first_of("/\\") != std::string::npos || name == "." || name == "..")
+      v.fail("name", "must name the variant, a plain folder name (its report is variants/NAME)");
+    if (!names.insert(name).second) v.fail("name", "'" + name + "' names another variant too");
+    const toml::node* set = root["sweep"].as_array()->get(variants.size());
+    const toml::table* values = set->as_table()->get_as<toml::table>("set");
+    if (!values || values->empty()) v.fail("set", "must give the values that make the variant, e.g. set = { \"fins.0.area\" = 10.0 }");
+    v.accept("set");
+    v.finish();
+    toml::table copy = root;
+    copy.erase("sweep");
+    for (const auto& [key, value] : *values) set_at_path(copy, std::string(key.str()), value, name);
+    try {
+      variants.push_back(study_from_table(copy, file, source, false));
+    } catch (const InputError& e) {
+      throw InputError("[[sweep]] '" + name + "': " + e.message(), e.where());
+    }
+    variants.back().variant_name = name;
+    for (const auto& [key, value] : *values) {
+      std::ostringstream text;
+      value.visit([&](auto&& n) { text << n; });
+      variants.back().variant_settings.push_back({std::string(key.str()), text.str()});
+    }
+  }
+  (void)base;
+  return variants;
+}
+
+Study study_from_table(const toml::table& root, const fs::path& file, const std::string& source, bool allow_sweep) {
   Study st;
   st.file = fs::absolute(file);
   const fs::path base = st.file.parent_path();
@@ -744,9 +802,28 @@ Study load_study(const fs::path& file) {
       top.accept(section);
     }
   }
+  if (allow_sweep && top.has("sweep")) {
+    st.variants = read_sweep(root, st, file, source);
+  }
+  top.accept("sweep");
   top.finish();
   st.settings = settings_json(st);
   return st;
+}
+
+}  // namespace
+
+Study load_study(const fs::path& file) {
+  const std::string source = file.string();
+  if (!fs::is_regular_file(file)) throw InputError("study file not found", {source});
+  toml::table root;
+  try {
+    root = toml::parse_file(source);
+  } catch (const toml::parse_error& e) {
+    const auto& b = e.source().begin;
+    throw InputError(std::string(e.description()), {source, static_cast<int>(b.line), static_cast<int>(b.column)});
+  }
+  return study_from_table(root, file, source, true);
 }
 
 }  // namespace seaload

@@ -229,6 +229,11 @@ struct Study {
   std::vector<CheckSettings> checks;   // [[checks]]
   HydrostaticsOptions hydrostatics;    // the water (rho, g; the depth of [hydrodynamics]) and the reference point
   bool reference_point_given = false;  // otherwise the CoG (or the origin without a mass model)
+  // [[sweep]]: the variants, each the study with some values set (name, set = { "dotted.key" = value });
+  // a variant has its name and what was set (key, value as written), and no variants of its own.
+  std::vector<Study> variants;
+  std::string variant_name;
+  std::vector<std::pair<std::string, std::string>> variant_settings;
   nlohmann::json settings;             // every setting as resolved, defaults included: settings_json(*this)
 };
 
