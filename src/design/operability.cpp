@@ -8,12 +8,24 @@
 #include <sstream>
 
 #include "seaload/core/errors.hpp"
+#include "seaload/core/numerics.hpp"
 
 namespace seaload {
 
 Real ochi_threshold_velocity(Real length_m, Real gravity) { return 0.093 * std::sqrt(gravity * length_m); }
 
-Real criterion_value(const OperabilityCriterion& c, const ResponseMoments& m) {
+Real motion_sickness_incidence(Real a, Real omega, Real g) {
+  const Real mu = -0.819 + 2.32 * std::pow(std::log10(omega), 2);
+  return 100 * normal_cdf((std::log10(a / g) - mu) / 0.4);
+}
+
+namespace {
+
+constexpr Real mean_absolute_per_rms = 0.7978845608028654;  // sqrt(2 / pi)
+
+}  // namespace
+
+Real criterion_value(const OperabilityCriterion& c, const ResponseMoments& m, Real g) {
   switch (c.statistic) {
     case CriterionStatistic::rms: return std::sqrt(m.m0);
     case CriterionStatistic::significant: return 2 * std::sqrt(m.m0);
@@ -23,11 +35,14 @@ Real criterion_value(const OperabilityCriterion& c, const ResponseMoments& m) {
       // threshold, independent Gaussian processes: the product of their Rayleigh exceedances.
       if (!(m.m0 > 0) || !(m.m2 > 0)) return 0.0;
       return std::exp(-c.threshold * c.threshold / (2 * m.m0) - c.threshold_velocity * c.threshold_velocity / (2 * m.m2));
+    case CriterionStatistic::motion_sickness_incidence:
+      if (!(m.m0 > 0) || !(m.m2 > 0)) return 0.0;
+      return motion_sickness_incidence(mean_absolute_per_rms * std::sqrt(m.m0), std::sqrt(m.m2 / m.m0), g);
   }
   return 0;
 }
 
-Real criterion_limiting_hs(const OperabilityCriterion& c, const ResponseMoments& m, Real hs) {
+Real criterion_limiting_hs(const OperabilityCriterion& c, const ResponseMoments& m, Real hs, Real g) {
   const Real infinite = std::numeric_limits<Real>::infinity();
   // Per unit Hs^2: the moments of the same RAOs in a sea state of Hs = 1 m.
   const Real m0 = m.m0 / (hs * hs), m2 = m.m2 / (hs * hs);
@@ -41,13 +56,18 @@ Real criterion_limiting_hs(const OperabilityCriterion& c, const ResponseMoments&
       if (!(m2 > 0)) return infinite;
       return std::sqrt((c.threshold * c.threshold / m0 + c.threshold_velocity * c.threshold_velocity / m2) / (-2 * std::log(c.limit)));
     }
+    case CriterionStatistic::motion_sickness_incidence: {  // log10(0.798 sqrt(m0) Hs / g) = mu + 0.4 z, z = Phi^-1(MSI / 100)
+      if (!(m2 > 0)) return infinite;
+      const Real omega = std::sqrt(m2 / m0), mu = -0.819 + 2.32 * std::pow(std::log10(omega), 2);
+      return g * std::pow(10.0, mu + 0.4 * normal_quantile(c.limit / 100)) / (mean_absolute_per_rms * std::sqrt(m0));
+    }
   }
   return infinite;
 }
 
 LimitingWaveHeight limiting_wave_height(const std::vector<OperabilityCriterion>& criteria,
-                                        const std::function<std::vector<ResponseMoments>(Real hs)>& moments, Real cap_hs, Real tolerance,
-                                        int max_iterations) {
+                                        const std::function<std::vector<ResponseMoments>(Real hs)>& moments, Real cap_hs, Real g,
+                                        Real tolerance, int max_iterations) {
   if (criteria.empty()) throw InputError("operability needs at least one criterion");
   if (!(cap_hs > 0)) throw InputError("the limiting wave height's cap must be positive");
   LimitingWaveHeight out;
@@ -59,7 +79,7 @@ LimitingWaveHeight limiting_wave_height(const std::vector<OperabilityCriterion>&
     Real next = std::numeric_limits<Real>::infinity();
     int governing = -1;
     for (size_t c = 0; c < criteria.size(); ++c) {
-      const Real h = criterion_limiting_hs(criteria[c], m[c], hs);
+      const Real h = criterion_limiting_hs(criteria[c], m[c], hs, g);
       if (h < next) next = h, governing = static_cast<int>(c);
     }
     if (next >= cap_hs && hs == cap_hs) {  // every criterion met at the cap

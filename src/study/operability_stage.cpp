@@ -21,7 +21,10 @@ std::vector<OperabilityCriterion> resolved_criteria(StudyContext& ctx, Real leng
   const OperabilitySettings& o = *ctx.study.operability;
   const Real g = ctx.database->water.gravity;
   std::optional<CriteriaTable> table;
-  if (!o.criteria_table.empty()) table = read_criteria_table(o.criteria_table);
+  if (!o.criteria_table.empty()) {
+    table = read_criteria_table(o.criteria_table);
+    ctx.input(o.criteria_table, "operability criteria");
+  }
   std::vector<OperabilityCriterion> out;
   for (const OperabilitySettings::Criterion& k : o.criteria) {
     OperabilityCriterion c = k.criterion;
@@ -32,9 +35,11 @@ std::vector<OperabilityCriterion> resolved_criteria(StudyContext& ctx, Real leng
       const bool probability = c.statistic == CriterionStatistic::exceedance_probability || c.statistic == CriterionStatistic::slamming_probability;
       const std::string what = c.statistic == CriterionStatistic::rms           ? "RMS "
                                : c.statistic == CriterionStatistic::significant ? "significant "
+                               : c.statistic == CriterionStatistic::motion_sickness_incidence ? "motion sickness (% in 2 h) of "
                                : c.statistic == CriterionStatistic::slamming_probability ? "slamming of "
                                                                                          : "P(> " + format_number(c.threshold, 3) + " m) of ";
-      c.name = what + c.response + " ≤ " + format_number(c.limit, 3) + (probability ? "" : " " + response_unit(ctx, c.response));
+      const bool percent = c.statistic == CriterionStatistic::motion_sickness_incidence;
+      c.name = what + c.response + " ≤ " + format_number(c.limit, 3) + (probability ? "" : percent ? " %" : " " + response_unit(ctx, c.response));
     }
     out.push_back(c);
   }
@@ -101,7 +106,7 @@ void run_operability_stage(StudyContext& ctx) {
           }
           return m;
         };
-        cell.by_period.push_back(limiting_wave_height(criteria, moments, cap));
+        cell.by_period.push_back(limiting_wave_height(criteria, moments, cap, g));
         evaluations += cell.by_period.back().evaluations;
       }
       std::vector<Real> limits;
@@ -140,7 +145,7 @@ void run_operability_stage(StudyContext& ctx) {
   for (size_t c = 0; c < criteria.size(); ++c) {
     const OperabilityCriterion& k = criteria[c];
     const bool probability = k.statistic == CriterionStatistic::exceedance_probability || k.statistic == CriterionStatistic::slamming_probability;
-    const std::string unit = probability ? "per cycle" : response_unit(ctx, k.response);
+    const std::string unit = probability ? "per cycle" : k.statistic == CriterionStatistic::motion_sickness_incidence ? "%" : response_unit(ctx, k.response);
     results["criteria"].push_back({{"name", k.name}, {"response", k.response}, {"statistic", enum_name(k.statistic)}, {"limit", k.limit},
                                    {"unit", unit}, {"threshold_m", k.threshold}, {"threshold_velocity_m_s", k.threshold_velocity},
                                    {"source", k.source}});

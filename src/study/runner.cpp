@@ -85,11 +85,8 @@ RunSummary run_study(const Study& st, const RunOptions& options) {
   summary.report_dir = options.output_dir.empty() ? fs::path("reports") / st.name : options.output_dir;
   ReportDirectory report(summary.report_dir);
   const std::string date = utc_now();
-  ReportPage page(st.vessel ? st.vessel->name + " — " + st.name : st.name);
-  if (!st.description.empty()) page.paragraph(HtmlText(st.description));
-  page.paragraph(HtmlText("seaload " + std::string(version()) + " (commit " + git_commit() + "), " + date + ". Study file: ")
-                 << html_code(st.file.filename().string()) << "; all settings, input files with their SHA-256 and the results in "
-                 << html_link("summary.json", "summary.json") << ".");
+  const std::string title = st.vessel ? st.vessel->name + " — " + st.name : st.name;
+  ReportPage page(title);  // the stages' detail sections
   detail::StudyContext ctx(st, options, report, page);
   ctx.input(st.file, "study");
   const auto stages = stages_of(st);
@@ -112,7 +109,14 @@ RunSummary run_study(const Study& st, const RunOptions& options) {
     summary.failed_checks += failed;
   }
   write_summary(ctx, date);
-  page.write(report.file("index.html"));
+  ReportPage front(title);
+  if (!st.description.empty()) front.paragraph(HtmlText(st.description));
+  front.paragraph(HtmlText("seaload " + std::string(version()) + " (commit " + git_commit() + "), " + date + ". Study file: ")
+                  << html_code(st.file.filename().string()) << "; all settings, input files with their SHA-256 and the results in "
+                  << html_link("summary.json", "summary.json") << ".");
+  detail::write_front_page(ctx, front);
+  front.append(page);
+  front.write(report.file("index.html"));
   report.commit();
   progress.step();
   summary.hydrostatics = ctx.hydrostatics;

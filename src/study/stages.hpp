@@ -80,6 +80,10 @@ int run_checks_stage(StudyContext& ctx);
 // The scatter diagram's plot (counts in their cells, the environmental contours over it).
 ScatterPlot scatter_plot(const StudyContext& ctx, const std::string& title);
 
+// The report's front page as a certification summary from the run's results: the inputs with their
+// hashes, the conventions, the design loads, the checks, the operability and the searches.
+void write_front_page(const StudyContext& ctx, ReportPage& front);
+
 // The per-sea-state motions of every speed (ctx.sea_state_motions), made once.
 void prepare_sea_state_motions(StudyContext& ctx);
 

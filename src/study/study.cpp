@@ -559,8 +559,10 @@ OperabilitySettings read_operability(Section& s, const Study& st, const fs::path
     } else {
       r.statistic = c.enum_or("statistic", r.statistic);
       const bool probability = r.statistic == CriterionStatistic::exceedance_probability || r.statistic == CriterionStatistic::slamming_probability;
-      r.limit = c.number("limit", probability ? Range{0.0, 1.0, true} : Range::positive());
+      const bool percent = r.statistic == CriterionStatistic::motion_sickness_incidence;
+      r.limit = c.number("limit", probability ? Range{0.0, 1.0, true} : percent ? Range{0.0, 100.0, true} : Range::positive());
       if (probability && !(r.limit < 1)) c.fail("limit", "a probability must be below 1");
+      if (percent && !(r.limit < 100)) c.fail("limit", "a motion sickness incidence must be below 100 %");
       r.source = c.string_or("source", "study");
     }
     k.threshold = c.optional_number("threshold", Range::non_negative());

@@ -43,19 +43,36 @@ TEST(Operability, LimitingHsOfEachStatisticAgainstTheHandComputedOne) {
   const ResponseMoments m = moments_in(tf, 3.0, tz);
   EXPECT_NEAR(m.m0, c * c * 9 / 16, 2e-4 * m.m0);
   OperabilityCriterion rms{"rms", "x", CriterionStatistic::rms, 0.5, 0, 0, ""};
-  EXPECT_NEAR(criterion_limiting_hs(rms, m, 3.0), 4 * 0.5 / c, 1e-3);
+  EXPECT_NEAR(criterion_limiting_hs(rms, m, 3.0, 9.81), 4 * 0.5 / c, 1e-3);
   OperabilityCriterion sig{"sig", "x", CriterionStatistic::significant, 0.5, 0, 0, ""};
-  EXPECT_NEAR(criterion_limiting_hs(sig, m, 3.0), 2 * 0.5 / c, 1e-3);
+  EXPECT_NEAR(criterion_limiting_hs(sig, m, 3.0, 9.81), 2 * 0.5 / c, 1e-3);
   OperabilityCriterion wet{"wet", "x", CriterionStatistic::exceedance_probability, 0.05, 2.0, 0, ""};
-  EXPECT_NEAR(criterion_limiting_hs(wet, m, 3.0), 4 * 2.0 / (c * std::sqrt(-2 * std::log(0.05))), 2e-3);
+  EXPECT_NEAR(criterion_limiting_hs(wet, m, 3.0, 9.81), 4 * 2.0 / (c * std::sqrt(-2 * std::log(0.05))), 2e-3);
   const Real v = ochi_threshold_velocity(73.2, 9.81);
   EXPECT_NEAR(v, 0.093 * std::sqrt(9.81 * 73.2), 1e-12);
   OperabilityCriterion slam{"slam", "x", CriterionStatistic::slamming_probability, 0.03, 2.0, v, ""};
   const Real by_hand = 4 / c * std::sqrt((4.0 + v * v * std::pow(tz / (2 * pi), 2)) / (-2 * std::log(0.03)));
-  EXPECT_NEAR(criterion_limiting_hs(slam, m, 3.0), by_hand, 2e-3 * by_hand);
+  EXPECT_NEAR(criterion_limiting_hs(slam, m, 3.0, 9.81), by_hand, 2e-3 * by_hand);
   // At that Hs the statistic equals the limit.
-  EXPECT_NEAR(criterion_value(slam, moments_in(tf, by_hand, tz)), 0.03, 2e-4);
-  EXPECT_NEAR(criterion_value(wet, moments_in(tf, 3.0, tz)), std::exp(-4.0 / (2 * c * c * 9 / 16)), 1e-4);
+  EXPECT_NEAR(criterion_value(slam, moments_in(tf, by_hand, tz), 9.81), 0.03, 2e-4);
+  EXPECT_NEAR(criterion_value(wet, moments_in(tf, 3.0, tz), 9.81), std::exp(-4.0 / (2 * c * c * 9 / 16)), 1e-4);
+}
+
+TEST(Operability, MotionSicknessIncidenceAfterOHanlonAndMcCauley) {
+  // The model's own numbers: at omega = 1 rad/s, mu = -0.819, so a mean |a| of g 10^-0.819 =
+  // 0.1517 g makes half the people sick in 2 hours, and 10^(-0.819 - 0.4 x 1.2816) g a tenth.
+  EXPECT_NEAR(motion_sickness_incidence(9.81 * std::pow(10.0, -0.819), 1.0, 9.81), 50.0, 1e-9);
+  EXPECT_NEAR(motion_sickness_incidence(9.81 * std::pow(10.0, -0.819 - 0.4 * 1.2815515655446004), 1.0, 9.81), 10.0, 1e-9);
+  // Away from 1 rad/s people tolerate more: mu = -0.819 + 2.32 (log10 2)^2 at 2 rad/s.
+  EXPECT_NEAR(motion_sickness_incidence(9.81 * std::pow(10.0, -0.819 + 2.32 * std::pow(std::log10(2.0), 2)), 2.0, 9.81), 50.0, 1e-9);
+  // A vertical acceleration of RAO c in an ISSC sea: sigma = c Hs / 4, its frequency
+  // sqrt(m2/m0) = 2 pi / Tz; for MSI 20 %: Hs = 4 g 10^(mu + 0.4 z) / (0.798 c), z = Phi^-1(0.2).
+  const Real c = 0.3, tz = 2 * pi;  // omega = 1 rad/s
+  const TransferFunction tf = constant_rao("a", c);
+  const OperabilityCriterion msi{"msi", "a", CriterionStatistic::motion_sickness_incidence, 20.0, 0, 0, ""};
+  const Real by_hand = 4 * 9.81 * std::pow(10.0, -0.819 + 0.4 * -0.8416212335729143) / (std::sqrt(2 / pi) * c);
+  EXPECT_NEAR(criterion_limiting_hs(msi, moments_in(tf, 2.0, tz), 2.0, 9.81), by_hand, 2e-3 * by_hand);
+  EXPECT_NEAR(criterion_value(msi, moments_in(tf, by_hand, tz), 9.81), 20.0, 0.05);
 }
 
 TEST(Operability, TheGoverningCriterionSetsTheLimitAndTheCapHolds) {
@@ -64,12 +81,12 @@ TEST(Operability, TheGoverningCriterionSetsTheLimitAndTheCapHolds) {
   const std::vector<OperabilityCriterion> criteria = {{"a rms", "a", CriterionStatistic::rms, 1.0, 0, 0, ""},
                                                       {"b rms", "b", CriterionStatistic::rms, 1.5, 0, 0, ""}};
   auto moments = [&](Real hs) { return std::vector<ResponseMoments>{moments_in(a, hs, tz), moments_in(b, hs, tz)}; };
-  const LimitingWaveHeight l = limiting_wave_height(criteria, moments, 15.0);
+  const LimitingWaveHeight l = limiting_wave_height(criteria, moments, 15.0, 9.81);
   EXPECT_EQ(l.governing, 1);  // 4 x 1.5 / 2 = 3 m against 4 x 1 / 0.5 = 8 m
   EXPECT_NEAR(l.hs, 3.0, 3e-3);
   EXPECT_FALSE(l.capped);
   EXPECT_LE(l.evaluations, 3);  // fixed RAOs: exact after one step, confirmed by the next
-  const LimitingWaveHeight capped = limiting_wave_height(criteria, moments, 2.0);
+  const LimitingWaveHeight capped = limiting_wave_height(criteria, moments, 2.0, 9.81);
   EXPECT_TRUE(capped.capped);
   EXPECT_EQ(capped.hs, 2.0);
   EXPECT_EQ(capped.governing, -1);
@@ -81,7 +98,7 @@ TEST(Operability, SeaStateDependentRaosIterateToTheFixedPoint) {
   const Real tz = 9.0, L = 0.4;
   const std::vector<OperabilityCriterion> criteria = {{"rms", "x", CriterionStatistic::rms, L, 0, 0, ""}};
   auto moments = [&](Real hs) { return std::vector<ResponseMoments>{moments_in(constant_rao("x", 1 / (1 + hs / 4)), hs, tz)}; };
-  const LimitingWaveHeight l = limiting_wave_height(criteria, moments, 20.0, 1e-6);
+  const LimitingWaveHeight l = limiting_wave_height(criteria, moments, 20.0, 9.81, 1e-6);
   EXPECT_NEAR(l.hs, 4 * L / (1 - L), 2e-3);
   EXPECT_GT(l.evaluations, 3);
 }

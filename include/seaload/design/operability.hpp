@@ -15,14 +15,15 @@
 
 namespace seaload {
 
-enum class CriterionStatistic { rms, significant, exceedance_probability, slamming_probability };
+enum class CriterionStatistic { rms, significant, exceedance_probability, slamming_probability, motion_sickness_incidence };
 template <>
 struct EnumNames<CriterionStatistic> {
   static const std::vector<std::pair<CriterionStatistic, const char*>>& list() {
     static const std::vector<std::pair<CriterionStatistic, const char*>> v = {{CriterionStatistic::rms, "rms"},
                                                                                 {CriterionStatistic::significant, "significant"},
                                                                                 {CriterionStatistic::exceedance_probability, "exceedance_probability"},
-                                                                                {CriterionStatistic::slamming_probability, "slamming_probability"}};
+                                                                                {CriterionStatistic::slamming_probability, "slamming_probability"},
+                                                                                {CriterionStatistic::motion_sickness_incidence, "motion_sickness_incidence"}};
     return v;
   }
 };
@@ -31,7 +32,9 @@ struct OperabilityCriterion {
   std::string name;      // as tables and charts show it
   std::string response;  // the transfer function it limits
   CriterionStatistic statistic = CriterionStatistic::rms;
-  // rms, significant: in the response's unit; probabilities: per response cycle, in (0, 1).
+  // rms, significant: in the response's unit; probabilities: per response cycle, in (0, 1);
+  // motion_sickness_incidence: percent of people sick in 2 hours, in (0, 100), of a vertical
+  // acceleration (m/s^2).
   Real limit = 0;
   // exceedance_probability: the level (deck wetness: the freeboard); slamming_probability: the
   // clearance the relative motion must exceed (keel emergence: the draft there; a SWATH's wet deck:
@@ -47,13 +50,21 @@ struct OperabilityCriterion {
 Real ochi_threshold_velocity(Real length_m, Real gravity);
 
 // The criterion's statistic of a response with moments m (in encounter frequency): sqrt(m0),
-// 2 sqrt(m0), exp(-a^2 / 2 m0) (Rayleigh amplitudes), or Ochi's joint probability of the relative
-// motion exceeding the clearance c with its velocity above v_th, exp(-c^2 / 2 m0 - v_th^2 / 2 m2).
-Real criterion_value(const OperabilityCriterion& criterion, const ResponseMoments& m);
+// 2 sqrt(m0), exp(-a^2 / 2 m0) (Rayleigh amplitudes), Ochi's joint probability of the relative
+// motion exceeding the clearance c with its velocity above v_th, exp(-c^2 / 2 m0 - v_th^2 / 2 m2),
+// or the motion sickness incidence of a vertical acceleration (motion_sickness_incidence).
+Real criterion_value(const OperabilityCriterion& criterion, const ResponseMoments& m, Real gravity);
+
+// O'Hanlon & McCauley (1974) as Lloyd (1989) gives it: the percentage of people sick after 2 hours
+// of vertical motion of mean absolute acceleration a at frequency omega (rad/s),
+// MSI = 100 Phi((log10(a / g) - mu) / 0.4), mu = -0.819 + 2.32 (log10 omega)^2; for an irregular
+// motion a = 0.798 sqrt(m0) (the mean of |a| of a Gaussian process, sqrt(2/pi) sigma) and omega its
+// mean zero-crossing frequency sqrt(m2/m0).
+Real motion_sickness_incidence(Real mean_absolute_acceleration, Real omega, Real gravity);
 
 // The largest Hs meeting the criterion when the moments at Hs = hs are m and scale as Hs^2 (the
 // RAOs held fixed): the inverse of criterion_value; infinite when the response vanishes.
-Real criterion_limiting_hs(const OperabilityCriterion& criterion, const ResponseMoments& m, Real hs);
+Real criterion_limiting_hs(const OperabilityCriterion& criterion, const ResponseMoments& m, Real hs, Real gravity);
 
 struct LimitingWaveHeight {
   Real hs = 0;              // m, at most the cap
@@ -69,7 +80,7 @@ struct LimitingWaveHeight {
 // NumericalError when it does not settle in max_iterations.
 LimitingWaveHeight limiting_wave_height(const std::vector<OperabilityCriterion>& criteria,
                                         const std::function<std::vector<ResponseMoments>(Real hs)>& moments, Real cap_hs,
-                                        Real tolerance = 1e-3, int max_iterations = 30);
+                                        Real gravity, Real tolerance = 1e-3, int max_iterations = 30);
 
 // The share of the scatter diagram's occurrences within the limits, the limiting Hs given per
 // period class: a cell counts by the share of its Hs class below the limit (uniform in the class).

@@ -58,6 +58,8 @@ class ReportPage {
   void paragraph(const HtmlText& text);
   void table(const Table& table);
   void figure(const std::string& file, const std::string& description);  // an image of the report folder
+  // Another page's sections (its title left out) after this one's.
+  void append(const ReportPage& other) { body_ += other.body_; }
   std::string html() const;  // the whole page
   void write(const std::filesystem::path& file) const;
 
