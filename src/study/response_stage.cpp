@@ -241,6 +241,12 @@ std::vector<HtmlText> write_response(StudyContext& ctx, const ResponseOverSpeeds
     }
     peak_text += (peak_text.empty() ? "" : "; ") + largest_text;
   }
+  const std::string csv = "raos/" + resp.name + ".csv", png = "raos/" + resp.name + ".png";
+  write_transfer_function(ctx.report.file(csv), TransferFunction(resp.name, omega, heading_deg, over.speeds_kn, amplitude, phase));
+  r["raos"][resp.name] = {{"unit", resp.unit}, {"file", csv}, {"peaks", peaks}};
+  // A non-dimensional load is its dimensional one scaled (NAME_Mx_nd = NAME_Mx / rho g V): its table alone.
+  const bool non_dimensional = resp.name.size() > 3 && resp.name.compare(resp.name.size() - 3, 3, "_nd") == 0;
+  if (non_dimensional) return {resp.name, Html{html_label(resp.plot_unit)}, peak_text, html_link(csv, csv), HtmlText("as its dimensional one")};
   std::vector<Curve> by_omega, by_lambda, phase_omega, phase_lambda, legend;
   const std::vector<size_t> headings_shown = plotted_headings(heading_deg), speeds_shown = plotted_speeds(over.speeds_kn.size());
   for (size_t c = 0; c < headings_shown.size(); ++c)
@@ -269,11 +275,8 @@ std::vector<HtmlText> write_response(StudyContext& ctx, const ResponseOverSpeeds
       by_lambda.push_back(std::move(amplitude_lambda));
       phase_lambda.push_back(std::move(phase_l));
     }
-  const std::string csv = "raos/" + resp.name + ".csv", png = "raos/" + resp.name + ".png";
-  write_transfer_function(ctx.report.file(csv), TransferFunction(resp.name, omega, heading_deg, over.speeds_kn, amplitude, phase));
   plot_amplitude_and_phase({{"wave frequency ω (rad/s)", by_omega, phase_omega}, {"wavelength / vessel length λ/L (-)", by_lambda, phase_lambda}},
                            ctx.study.vessel->name + ": " + resp.name, "amplitude (" + resp.plot_unit + ")", ctx.report.file(png), legend);
-  r["raos"][resp.name] = {{"unit", resp.unit}, {"file", csv}, {"peaks", peaks}};
   return {resp.name, Html{html_label(resp.plot_unit)}, peak_text, html_link(csv, csv), html_link(png, "plot")};
 }
 
