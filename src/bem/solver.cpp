@@ -542,6 +542,37 @@ Eigen::MatrixXd BemSolver::zero_frequency_added_mass() const {
 }
 Eigen::MatrixXd BemSolver::infinite_frequency_added_mass() const { return impl_->added_mass_limit(-1.0); }
 
+Eigen::MatrixXcd BemSolver::field_potential(Real omega, const std::vector<Vec3>& points, const Eigen::MatrixXcd& potential,
+                                            const Eigen::MatrixXcd& normal_velocity) const {
+  const Impl& m = *impl_;
+  const int F = m.full(), P = static_cast<int>(points.size());
+  if (!(omega > 0)) throw InputError("the wave frequency must be positive");
+  if (potential.rows() != F || normal_velocity.rows() != F || potential.cols() != normal_velocity.cols())
+    throw InputError("field potentials need the body's potentials and normal velocities, one row per body panel (" + std::to_string(F) + ")");
+  for (const Vec3& x : points)
+    if (x.z() > 1e-9 * (1 + x.norm())) throw InputError("a field point must lie in the water (z <= 0)");
+  const Real K = omega * omega / m.o.water.gravity;
+  std::unique_ptr<FiniteDepthCorrection> depth;
+  if (m.finite_depth()) depth = std::make_unique<FiniteDepthCorrection>(K, m.o.water.depth);
+  // Row i: -(1/4 pi) (the dipole influence, the source influence) of every body panel at point i,
+  // in the potential formulation's terms (normal = -Int dG/dn_xi), so phi = D phi_S + S dphi/dn.
+  Eigen::MatrixXcd D(P, F), S(P, F);
+  long long evaluations = 0;
+#pragma omp parallel for schedule(dynamic) reduction(+ : evaluations)
+  for (int i = 0; i < P; ++i) {
+    const Collocation x{points[static_cast<size_t>(i)], Vec3::UnitZ()};
+    for (int g = 0; g < m.groups(); ++g)
+      for (int j = 0; j < m.nb; ++j) {
+        const SourcePanel p = m.source(g, j);
+        const Influence<Real> r = rankine_influence(x, p, 1.0, BemFormulation::potential, false);
+        const Influence<Complex> w = wave_influence(x, p, K, BemFormulation::potential, false, depth.get(), evaluations);
+        D(i, g * m.nb + j) = -(r.normal + w.normal) / (4 * pi);
+        S(i, g * m.nb + j) = -(r.source + w.source) / (4 * pi);
+      }
+  }
+  return D * potential + S * normal_velocity;
+}
+
 Eigen::MatrixXd BemSolver::far_field_damping(const FrequencyResult& r) const {
   const Impl& m = *impl_;
   if (m.finite_depth()) throw InputError("the far-field (Kochin) damping is computed in deep water only yet");

@@ -350,3 +350,68 @@ TEST(BemAdjoint, FunctionalsOfAnyWavesScatteredPotentialEqualTheDirectSolve) {
                   1e-10 * r.diffraction[h].cwiseAbs().maxCoeff());
     }
 }
+
+TEST(BemField, TheRadiatedWaveCarriesAwayTheDampingsEnergy) {
+  // A heaving hemisphere (radius 1, deep water) radiates a ring wave whose energy flux through a
+  // circle of radius R is the power the damping absorbs: pi R rho g^2 |eta|^2 / (2 omega) =
+  // B33 omega^2 / 2 per unit heave, eta = (omega^2 / g) phi_3 on the free surface. At KR = 30 the
+  // Hankel function's asymptotic form holds to 1e-4 and the local (evanescent) part has decayed.
+  // Measured 1e-4, 9e-4 and 3.5e-3 at ka 0.5, 1 and 1.5 (the 1200 panels' discretisation).
+  const Mesh mesh = hemisphere(1200);
+  BemOptions o;
+  o.headings_rad = {0.0};
+  const BemSolver solver(mesh, o);
+  for (Real ka : {0.5, 1.0, 1.5}) {
+    const Real w = std::sqrt(ka * default_gravity), K = ka, R = 30 / K;
+    const FrequencyResult r = solver.solve(w);
+    std::vector<Vec3> points;
+    for (int k = 0; k < 4; ++k) points.push_back(Vec3(R * std::cos(0.4 * k), R * std::sin(0.4 * k), 0.0));
+    const Eigen::MatrixXcd phi = solver.field_potential(w, points, r.radiation_potential.col(2), solver.dof_normals().col(2).cast<Complex>());
+    const Real expected = r.radiation_damping(2, 2) * w * w * w / (pi * R * default_water_density * default_gravity * default_gravity);
+    for (int k = 0; k < 4; ++k) {
+      const Real eta2 = std::norm(w * w / default_gravity * phi(k, 0));
+      EXPECT_NEAR(eta2 / expected, 1.0, 0.005) << "ka " << ka << ", point " << k;
+    }
+  }
+}
+
+TEST(BemField, TheScatteredWaveAroundABottomMountedCylinderMatchesMcCamyFuchs) {
+  // Diffraction by a vertical cylinder on the sea bed (radius a = 1, depth h = 3): the scattered
+  // elevation at (r, theta) on the free surface, for the incident e^{-ikx} of unit amplitude
+  // (e^{+i omega t}), eta_D = -sum eps_m (-i)^m J_m'(ka) / H_m'(ka) H_m(kr) cos(m theta) with
+  // H = H^(2) = J - i Y (McCamy & Fuchs 1954). At r = 2a within 1 %, as the surge force on this
+  // mesh (BottomMountedCylinderMatchesMcCamyFuchs; measured 0.5-0.9 %).
+  CylinderParameters p;
+  p.draft = 3.0;
+  MeshDensity d;
+  d.target_panels = 900;
+  Mesh m = generate_cylinder(p, d);
+  std::vector<Face> wall;
+  for (const Face& f : m.faces)
+    if (panel_geometry(m, f).normal.z() > -0.9) wall.push_back(f);
+  m.faces = wall;
+  BemOptions o;
+  o.headings_rad = {0.0};
+  o.water.depth = 3.0;
+  const BemSolver solver(m, o);
+  const Real ka = 1.0, w = std::sqrt(default_gravity * ka * std::tanh(ka * 3.0));
+  const FrequencyResult r = solver.solve(w);
+  const IncidentWave wave{ka, 0.0, w};
+  std::vector<Vec3> points;
+  const std::vector<Real> theta = {0.0, pi / 2, pi, 0.75 * pi};
+  for (Real t : theta) points.push_back(Vec3(2.0 * std::cos(t), 2.0 * std::sin(t), 0.0));
+  const Eigen::MatrixXcd phi = solver.field_potential(w, points, r.diffraction_potential.col(0), -solver.incident_normal_velocity({wave}));
+  auto H = [](int n, Real x) { return Complex(std::cyl_bessel_j(n, x), -std::cyl_neumann(n, x)); };
+  auto dJ = [](int n, Real x) { return 0.5 * (std::cyl_bessel_j(n - 1, x) - std::cyl_bessel_j(n + 1, x)); };
+  auto dH = [&](int n, Real x) { return 0.5 * (H(n - 1, x) - H(n + 1, x)); };
+  for (size_t k = 0; k < points.size(); ++k) {
+    Complex expected = 0;
+    for (int n = 0; n <= 30; ++n) {
+      const Real eps = n == 0 ? 1.0 : 2.0;
+      expected -= eps * std::pow(Complex(0, -1), n) * (n == 0 ? -std::cyl_bessel_j(1, ka) / (-H(1, ka)) : dJ(n, ka) / dH(n, ka)) * H(n, 2.0 * ka) *
+                  std::cos(n * theta[k]);
+    }
+    const Complex eta = Complex(0, -w / default_gravity) * phi(static_cast<long>(k), 0);
+    EXPECT_NEAR(std::abs(eta - expected), 0.0, 0.01 * std::abs(expected)) << "theta " << theta[k] << ": " << eta << " against " << expected;
+  }
+}

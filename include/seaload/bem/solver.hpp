@@ -135,6 +135,15 @@ class BemSolver {
   // minus the diffraction problems' right-hand side.
   Eigen::MatrixXcd incident_normal_velocity(const std::vector<IncidentWave>& waves) const;
 
+  // The potentials at points in the fluid off the body (on or below the free surface) from a
+  // solve's body values at omega: Green's representation over the body's panels with the
+  // free-surface Green function, 4 pi phi(x) = Int_S (phi dG/dn_xi - G dphi/dn) dS, for
+  // `potential` (body panels x problems, e.g. radiation_potential) and the same problems' normal
+  // velocities dphi/dn (dof_normals; minus incident_normal_velocity for the scattered wave).
+  // points x problems. The free-surface elevation of a potential is -(i omega / g) phi at z = 0.
+  Eigen::MatrixXcd field_potential(Real omega, const std::vector<Vec3>& points, const Eigen::MatrixXcd& potential,
+                                   const Eigen::MatrixXcd& normal_velocity) const;
+
   // Added mass in the limits omega -> 0 (rigid free surface, dphi/dz = 0; deep water only: in
   // finite depth the heave added mass grows like ln(1/omega), InputError) and omega -> infinity
   // (phi = 0 on the free surface; in finite depth with the sea bed's images).
