@@ -1,6 +1,6 @@
 // The design products of a study timed: every stage's share of the run, the design stage's parts
-// (short-term, long-term, contour-line, polars as summary.json gives them) and each search's
-// evaluations per second and its exact check.
+// (short-term, long-term, contour-line, polars as summary.json gives them), each search's
+// evaluations per second and its exact check, and the operability's sea states per second.
 // Run: build/bench/bench_design [STUDY]   (default studies/swath_b.toml)
 #include <chrono>
 #include <cmath>
@@ -28,6 +28,12 @@ int main(int argc, char** argv) {
   std::printf("%s: %.1f s end to end, no cache\n\n%-14s %8s %7s\n", file.string().c_str(), total, "stage", "s", "share");
   for (const auto& [stage, seconds] : r["stage_seconds"].items())
     std::printf("%-14s %8.1f %6.1f%%\n", stage.c_str(), seconds.get<double>(), 100 * seconds.get<double>() / total);
+  if (r.contains("operability")) {
+    const double seconds = r["stage_seconds"]["operability"];
+    const int solved = r["operability"]["sea_states_solved"];
+    std::printf("\noperability: %d sea states solved in %.1f s (%.0f per second), %zu speeds x %zu cells, %.4g %% operable\n", solved, seconds,
+                solved / seconds, r["operability"]["by_speed"].size(), r["operability"]["cells"].size(), r["operability"]["percent"].get<double>());
+  }
   if (r.contains("search"))
     for (const auto& s : r["search"])
       std::printf("\nsearch '%s': %d evaluations in %.1f s (%.1f per second), the exact check %.1f s; value %.6g, exact %.6g (%.2g relative)\n",

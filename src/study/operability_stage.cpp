@@ -1,6 +1,7 @@
 // The [operability] stage: the limiting Hs of each period of the scatter diagram at every heading
 // and speed (the criteria's responses from the encounter-frequency grid, the drag linearized in
 // each sea state), the operable share of the scatter diagram's sea states, and the charts.
+#include <cmath>
 #include <iomanip>
 #include <limits>
 
@@ -129,9 +130,22 @@ void run_operability_stage(StudyContext& ctx) {
   progress.finish();
 
   // Headings equally likely round the circle (on a mirrored 0-180 grid the ends stand for one
-  // side each: half weight), speeds as given or equally likely.
+  // side each: half weight), or with [statistics] headings' probabilities, each given heading's
+  // (folded onto 0-180 deg for a mirrored grid) going to the nearest operability heading; speeds
+  // as given or equally likely.
   std::vector<Real> heading_weight(H, 1.0);
   if (mirror) heading_weight.front() = heading_weight.back() = 0.5;
+  if (!setup.headings.empty()) {
+    std::fill(heading_weight.begin(), heading_weight.end(), 0.0);
+    for (const WeightedValue& w : setup.headings) {
+      Real deg = std::fmod(std::fmod(w.value, 360.0) + 360.0, 360.0);
+      if (mirror && deg > 180) deg = 360 - deg;
+      size_t nearest = 0;
+      for (size_t h = 1; h < H; ++h)
+        if (std::abs(heading_deg[h] - deg) < std::abs(heading_deg[nearest] - deg)) nearest = h;
+      heading_weight[nearest] += w.probability;
+    }
+  }
   Real weight_sum = 0;
   for (Real w : heading_weight) weight_sum += w;
   std::vector<Real> speed_probability = o.speed_probabilities.empty() ? std::vector<Real>(S, 1.0 / S) : o.speed_probabilities;
@@ -235,7 +249,7 @@ void run_operability_stage(StudyContext& ctx) {
                               "encounter-frequency grid, their RAOs solved again in each sea state tried (the drag linearized there: " +
                               format_number(evaluations) + " sea states). A cell of the scatter diagram counts as operable by the share "
                               "of its Hs class below the limit. Slamming after Ochi (1964): the relative motion above the clearance with "
-                              "its velocity above 0.093 √(g L), L = " + format_number(length, 4) + " m. Headings equally likely; "
+                              "its velocity above 0.093 √(g L), L = " + format_number(length, 4) + " m. Headings " + (setup.headings.empty() ? "equally likely" : "with [statistics] headings' probabilities") + "; "
                               "speeds " + (o.speed_probabilities.empty() ? "equally likely" : "with the given probabilities") +
                               ". Overall operability " + format_number(100 * overall, 4) + " %. Also ")
                      << html_link("operability.csv", "operability.csv") << " and "

@@ -111,6 +111,21 @@ TEST(OperabilityStudy, LimitingHsFromTheDesignTablesRmsAndTheShareByHand) {
     EXPECT_TRUE(std::filesystem::is_regular_file(dir / "out" / file)) << file;
 }
 
+TEST(OperabilityStudy, HeadingProbabilitiesFromTheStatisticsWeighTheCells) {
+  // All the headings' probability on 135 deg: the overall operability is that heading's cell's.
+  test::TempDir dir;
+  test::write_text(dir / "climate.csv", "Hs_m\\Tz_s,4.0,6.0\n0.5,30,10\n1.5,20,25\n2.5,5,10\n");
+  test::write_text(dir / "headings.csv", "heading_deg,probability\n135,1.0\n");
+  test::write_text(dir / "s.toml", box_study(std::string(operability) + "[statistics]\nresponses = [\"heave\"]\nheadings = \"headings.csv\"\n"));
+  run_study(load_study(dir / "s.toml"), {dir / "out", {}});
+  const auto o = nlohmann::json::parse(read_file(dir / "out" / "summary.json"))["results"]["operability"];
+  Real at_135 = -1;
+  for (const auto& cell : o["cells"])
+    if (cell["heading_deg"].get<Real>() == 135) at_135 = cell["percent"];
+  EXPECT_GT(at_135, 0);
+  EXPECT_NEAR(o["percent"].get<Real>(), at_135, 1e-9 * at_135);
+}
+
 TEST(OperabilityStudy, BadSettingsAreRefusedUpFront) {
   test::TempDir dir;
   test::write_text(dir / "climate.csv", "Hs_m\\Tz_s,4.0\n0.5,1\n");
