@@ -4,7 +4,8 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
-#include <regex>
+#include <cstdio>
+#include <cstdlib>
 #include <sstream>
 
 #include "seaload/core/errors.hpp"
@@ -146,12 +147,12 @@ std::vector<std::string> cells_of(const std::string& line) {
 
 // "A", or "A (L<=L1 m) to B (L>=L2 m)", at length L.
 Real cell_value(const std::string& cell, Real length_m, const std::string& where) {
-  static const std::regex number(R"(^[-+]?[0-9]*\.?[0-9]+([eE][-+]?[0-9]+)?$)");
-  static const std::regex by_length(R"(^([0-9.]+) \(L<=([0-9.]+) m\) to ([0-9.]+) \(L>=([0-9.]+) m\)$)");
-  std::smatch m;
-  if (std::regex_match(cell, number)) return std::stod(cell);
-  if (std::regex_match(cell, m, by_length)) {
-    const Real a = std::stod(m[1]), l1 = std::stod(m[2]), b = std::stod(m[3]), l2 = std::stod(m[4]);
+  char* end = nullptr;
+  const Real v = std::strtod(cell.c_str(), &end);
+  if (!cell.empty() && end == cell.c_str() + cell.size() && std::isfinite(v)) return v;
+  double a = 0, l1 = 0, b = 0, l2 = 0;
+  int used = -1;
+  if (std::sscanf(cell.c_str(), "%lf (L<=%lf m) to %lf (L>=%lf m)%n", &a, &l1, &b, &l2, &used) == 4 && used == static_cast<int>(cell.size())) {
     if (!(l2 > l1)) throw InputError(where + ": the lengths of '" + cell + "' must increase");
     return a + (b - a) * std::clamp((length_m - l1) / (l2 - l1), 0.0, 1.0);
   }

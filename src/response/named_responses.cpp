@@ -45,12 +45,37 @@ std::vector<Value> per_mode(const std::vector<std::pair<std::string, Value>>& va
   return out;
 }
 
+// Why the point's disturbed surface does not serve these motions ("" when it does).
+std::string disturbed_unavailable(const MotionRaos& m, const ResponsePoint& p) {
+  const std::string what = "point '" + p.name + "': its disturbed relative motion";
+  if (!p.disturbed) return what + " needs the disturbed surface there (disturbed_surface)";
+  if (m.speed != 0 || !m.encounter_frequency.empty()) return what + " is computed at zero speed only (at speed: not yet)";
+  if (p.disturbed->diffraction.size() != m.omega.size() ||
+      (!m.omega.empty() && p.disturbed->diffraction[0].size() != static_cast<long>(m.wave_direction.size())))
+    return what + " is known at the database's frequencies and wave directions only";
+  return "";
+}
+
+// The point's quantities for motions m; a disturbed one only where its surface serves m.
 std::vector<NamedResponse> point_responses(const MotionRaos& m, const ResponsePoint& p, Real g, Real depth) {
   std::vector<NamedResponse> out;
   // A flexible body's points move with its modes too.
   const std::vector<Vec3> modal = per_mode(p.modal_displacement, m, "point '" + p.name + "'");
   const char* axes[3] = {"x", "y", "z"};
   for (const std::string& q : p.quantities) {
+    if (q == "disturbed_relative_motion" || q == "disturbed_relative_velocity") {
+      const bool velocity = q == "disturbed_relative_velocity";
+      if (!disturbed_unavailable(m, p).empty()) continue;
+      NamedResponse r{p.name + "_" + q, velocity ? "m/s/m" : "m/m", velocity ? "m/s/m" : "m/m", 1.0, {}};
+      for (size_t f = 0; f < m.omega.size(); ++f) {
+        // eta_I + eta_D + sum_k (i omega xi_k) eta_k - u_z.
+        const Eigen::VectorXcd radiated = Complex(0, m.omega[f]) * (m.motion[f] * p.disturbed->radiation[f]);
+        const Eigen::VectorXcd relative = relative_vertical_motion(m, f, p.position, g, depth, modal) + p.disturbed->diffraction[f] + radiated;
+        r.value.push_back(relative.cwiseProduct(time_derivative(m, f, velocity ? 1 : 0)));
+      }
+      out.push_back(r);
+      continue;
+    }
     if (q == "relative_motion" || q == "relative_velocity") {
       const bool velocity = q == "relative_velocity";
       NamedResponse r{p.name + "_" + q, velocity ? "m/s/m" : "m/m", velocity ? "m/s/m" : "m/m", 1.0, {}};
@@ -72,6 +97,31 @@ std::vector<NamedResponse> point_responses(const MotionRaos& m, const ResponsePo
   }
   return out;
 }
+
+}  // namespace
+
+DisturbedSurface disturbed_surface(const BemSolver& solver, const HydroDatabase& db, const Vec3& point) {
+  const PanelPotentials& pp = db.panels;
+  if (pp.empty()) throw InputError("the disturbed surface needs the database's panel potentials (a seaload solve)");
+  const std::vector<Vec3>& centroids = solver.panel_centroids();
+  bool same = centroids.size() == pp.centroid.size();
+  for (size_t i = 0; same && i < centroids.size(); ++i) same = (centroids[i] - pp.centroid[i]).norm() < 1e-9 * (1 + centroids[i].norm());
+  if (!same) throw InputError("the disturbed surface needs the solver the database was solved with (its panels differ)");
+  const Real g = db.water.gravity;
+  const Vec3 x(point.x(), point.y(), 0.0);
+  DisturbedSurface out;
+  for (size_t f = 0; f < db.omega.size(); ++f) {
+    const Real w = db.omega[f], k = wavenumber(w, g, db.water.depth);
+    std::vector<IncidentWave> waves;
+    for (Real b : db.wave_direction) waves.push_back({k, b, w});
+    const Complex to_elevation(0, -w / g);
+    out.diffraction.push_back(to_elevation * solver.field_potential(w, {x}, pp.diffraction[f], -solver.incident_normal_velocity(waves)).row(0).transpose());
+    out.radiation.push_back(to_elevation * solver.field_potential(w, {x}, pp.radiation[f], solver.dof_normals().cast<Complex>()).row(0).transpose());
+  }
+  return out;
+}
+
+namespace {
 
 // Per frequency, directions x 6: from the modal summation of the given values.
 std::vector<Eigen::MatrixXcd> modal_rao(const MotionRaos& m, const std::vector<Vec6>& values, const std::string& what) {
@@ -136,7 +186,8 @@ std::vector<NamedResponse> stress_responses(const MotionRaos& m, const StressReq
 }  // namespace
 
 const std::vector<std::string>& point_quantities() {
-  static const std::vector<std::string> q = {"motion", "velocity", "acceleration", "relative_motion", "relative_velocity"};
+  static const std::vector<std::string> q = {"motion", "velocity", "acceleration", "relative_motion", "relative_velocity",
+                                             "disturbed_relative_motion", "disturbed_relative_velocity"};
   return q;
 }
 
@@ -169,8 +220,14 @@ std::vector<NamedResponse> ResponseSet::evaluate(const MotionRaos& motions, cons
   };
   std::vector<NamedResponse> list = motion_responses(motions);
   auto append = [&](std::vector<NamedResponse> more) { list.insert(list.end(), more.begin(), more.end()); };
-  for (const ResponsePoint& p : requests_.points)
-    if (asked(p.name)) append(point_responses(motions, p, db_.water.gravity, db_.water.depth));
+  for (const ResponsePoint& p : requests_.points) {
+    if (!asked(p.name)) continue;
+    append(point_responses(motions, p, db_.water.gravity, db_.water.depth));
+    // A disturbed quantity asked for by name where it cannot be given: say why.
+    for (const std::string& w : wanted)
+      if (w.rfind(p.name + "_disturbed_relative_", 0) == 0 && !disturbed_unavailable(motions, p).empty())
+        throw InputError(disturbed_unavailable(motions, p));
+  }
   for (size_t k = 0; k < requests_.cuts.size(); ++k)
     if (asked(requests_.cuts[k].cut.name))
       append(cut_responses(motions, requests_.cuts[k], cut_loads(motions, k), db_.water.density * db_.water.gravity * requests_.displaced_volume,

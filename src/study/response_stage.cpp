@@ -338,6 +338,13 @@ void run_response_stage(StudyContext& ctx) {
   check_database(st, *ctx.database);
   ctx.model = build_motion_model(*ctx.database, *ctx.mesh, motion_model_settings(ctx));
   ResponseRequests requests = st.responses->requests;
+  // Points measured against the disturbed surface: its scattered and radiated waves there, from
+  // the panel solver (the database's own, or made again for a cached one).
+  for (ResponsePoint& p : requests.points)
+    if (std::any_of(p.quantities.begin(), p.quantities.end(), [](const std::string& q) { return q.rfind("disturbed_", 0) == 0; })) {
+      if (!ctx.solver) ctx.solver = std::make_unique<BemSolver>(*ctx.mesh, bem_options(st), study_modes(st));
+      p.disturbed = disturbed_surface(*ctx.solver, *ctx.database, p.position);
+    }
   requests.displaced_volume = ctx.hydrostatics->volume;
   requests.vessel_length = waterline_length(*ctx.mesh);
   ctx.responses = std::make_unique<ResponseSet>(*ctx.database, *ctx.model, st.vessel->mass->items, requests);

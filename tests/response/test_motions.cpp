@@ -15,6 +15,7 @@
 #include "seaload/hydrostatics/mass.hpp"
 #include "seaload/mesh/generators.hpp"
 #include "seaload/response/motions.hpp"
+#include "seaload/response/named_responses.hpp"
 
 using namespace seaload;
 using test::rigid;
@@ -128,4 +129,63 @@ TEST(Motions, CriticalDampingAndBadMatrices) {
   EXPECT_THROW(natural_frequency(db, model, 0), NumericalError);  // no surge restoring
   model.mass = Eigen::MatrixXd::Identity(5, 5);
   EXPECT_THROW(solve_motions(db, model), InputError);
+}
+
+TEST(DisturbedRelativeMotion, ARestrainedCylindersSurfaceIsMcCamyAndFuchss) {
+  // A vertical cylinder on the sea bed (radius a = 1, depth 3, the wall alone), held still: its
+  // points' disturbed relative motion is the total elevation of the incident and scattered waves,
+  // sum eps_m (-i)^m [J_m(kr) - J_m'(ka) / H_m'(ka) H_m(kr)] cos(m theta), H = J - i Y
+  // (e^{+i omega t}; McCamy & Fuchs 1954), here at r = 2a; the incident-only relative motion is
+  // e^{-ik x} alone.
+  CylinderParameters p;
+  p.draft = 3.0;
+  MeshDensity d;
+  d.target_panels = 900;
+  Mesh m = generate_cylinder(p, d);
+  std::vector<Face> wall;
+  for (const Face& f : m.faces)
+    if (panel_geometry(m, f).normal.z() > -0.9) wall.push_back(f);
+  m.faces = wall;
+  BemOptions o;
+  o.headings_rad = {0.0};
+  o.water.depth = 3.0;
+  const BemSolver solver(m, o);
+  const Real ka = 1.0, w = std::sqrt(default_gravity * ka * std::tanh(ka * 3.0));
+  const HydroDatabase db = solve_database(solver, {w});
+  const MotionRaos held = solve_motions(db, rigid(1e3 * Eigen::MatrixXd::Identity(6, 6), 1e15 * Eigen::MatrixXd::Identity(6, 6)));
+  ResponseRequests requests;
+  const std::vector<Real> theta = {0.0, pi / 2, pi, 0.75 * pi};
+  for (size_t k = 0; k < theta.size(); ++k) {
+    ResponsePoint point{"p" + std::to_string(k), Vec3(2 * std::cos(theta[k]), 2 * std::sin(theta[k]), 0.5), {"relative_motion", "disturbed_relative_motion"}, {}, std::nullopt};
+    point.disturbed = disturbed_surface(solver, db, point.position);
+    requests.points.push_back(point);
+  }
+  const std::vector<MassItem> none;
+  MotionModel model = rigid(1e3 * Eigen::MatrixXd::Identity(6, 6), 1e15 * Eigen::MatrixXd::Identity(6, 6));
+  ResponseSet set(db, model, none, requests);
+  const std::vector<NamedResponse> all = set.evaluate(held);
+  auto H = [](int n, Real x) { return Complex(std::cyl_bessel_j(n, x), -std::cyl_neumann(n, x)); };
+  auto dJ = [](int n, Real x) { return n == 0 ? -std::cyl_bessel_j(1, x) : 0.5 * (std::cyl_bessel_j(n - 1, x) - std::cyl_bessel_j(n + 1, x)); };
+  auto dH = [&](int n, Real x) { return n == 0 ? -H(1, x) : 0.5 * (H(n - 1, x) - H(n + 1, x)); };
+  for (size_t k = 0; k < theta.size(); ++k) {
+    Complex total = 0;
+    for (int n = 0; n <= 30; ++n)
+      total += (n == 0 ? 1.0 : 2.0) * std::pow(Complex(0, -1), n) * (std::cyl_bessel_j(n, 2 * ka) - dJ(n, ka) / dH(n, ka) * H(n, 2 * ka)) *
+               std::cos(n * theta[k]);
+    auto value = [&](const std::string& name) {
+      for (const NamedResponse& r : all)
+        if (r.name == name) return r.value[0][0];
+      ADD_FAILURE() << "no response " << name;
+      return Complex(0);
+    };
+    const Complex disturbed = value("p" + std::to_string(k) + "_disturbed_relative_motion");
+    EXPECT_NEAR(std::abs(disturbed - total), 0.0, 0.01 * std::abs(total)) << "theta " << theta[k] << ": " << disturbed << " against " << total;
+    const Complex incident = value("p" + std::to_string(k) + "_relative_motion");
+    EXPECT_NEAR(std::abs(incident - std::exp(Complex(0, -ka * 2 * std::cos(theta[k])))), 0.0, 1e-6);
+  }
+  // At speed it is not given, and refused when asked for by name (not computed yet).
+  MotionRaos moving = held;
+  moving.speed = 1.0;
+  for (const NamedResponse& r : set.evaluate(moving)) EXPECT_EQ(r.name.find("disturbed"), std::string::npos) << r.name;
+  EXPECT_THROW(set.evaluate(moving, {"p0_disturbed_relative_motion"}), InputError);
 }

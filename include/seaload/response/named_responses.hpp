@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "seaload/bem/solver.hpp"
 #include "seaload/response/sectional_loads.hpp"
 #include "seaload/response/stress.hpp"
 
@@ -26,15 +27,32 @@ struct NamedResponse {
 // Six values per generalised mode, by mode name.
 using ModalValues = std::vector<std::pair<std::string, Vec6>>;
 
+// The free surface a point's disturbed relative motion is measured against, at the database's
+// frequencies: the scattered wave's elevation there per wave direction (m per m of wave
+// amplitude) and each dof's radiated wave's per unit velocity (m per m/s).
+struct DisturbedSurface {
+  std::vector<Eigen::VectorXcd> diffraction;  // [frequency](direction)
+  std::vector<Eigen::VectorXcd> radiation;    // [frequency](dof)
+};
+
 // A point whose motion is wanted: any of motion, velocity, acceleration (x, y, z each),
-// relative_motion and relative_velocity (vertical, against the incident wave).
+// relative_motion and relative_velocity (vertical, against the incident wave), and
+// disturbed_relative_motion and disturbed_relative_velocity (against the incident, scattered and
+// radiated waves' surface there, at zero speed: `disturbed` must be given).
 struct ResponsePoint {
   std::string name;
   Vec3 position = Vec3::Zero();
   std::vector<std::string> quantities = {"motion", "acceleration"};
   // With generalised modes: each mode's displacement there (m per unit modal amplitude), by name.
   std::vector<std::pair<std::string, Vec3>> modal_displacement;
+  std::optional<DisturbedSurface> disturbed;
 };
+
+// The disturbed surface at the point's horizontal position on the mean free surface, from the
+// solver the database was solved with (zero speed): eta = -(i omega / g) phi there
+// (BemSolver::field_potential). InputError when the database has no panel potentials or they are
+// not on the solver's panels.
+DisturbedSurface disturbed_surface(const BemSolver& solver, const HydroDatabase& db, const Vec3& point);
 const std::vector<std::string>& point_quantities();  // the valid quantities
 
 // A cut and which of its components Fx, Fy, Fz, Mx, My, Mz are wanted. With generalised modes the
