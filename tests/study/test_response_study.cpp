@@ -547,3 +547,22 @@ TEST(ResponseStudy, HsTzMapOfAResponse) {
                                          "[[design.maps]]\nresponse = \"heave\"\nheading_deg = 100\n");
   test::expect_input_error([&] { run_study(load_study(dir / "bad.toml"), {dir / "bad", {}}); }, {"heading_deg"});
 }
+
+TEST(ResponseStudy, DisturbedRelativeMotionAtRestAndRefusedAtSpeed) {
+  // A point beside the box: against the disturbed surface (the box's scattered and radiated waves
+  // there) its relative motion differs from the incident-only one; in long waves both vanish (the
+  // box and the water move together). A study at speed is refused at load.
+  test::TempDir dir;
+  std::string study = box_study;
+  auto replace_in = [&](const std::string& from, const std::string& to) { study.replace(study.find(from), from.size(), to); };
+  replace_in("quantities = [\"acceleration\", \"relative_motion\"]", "quantities = [\"relative_motion\", \"disturbed_relative_motion\"]");
+  replace_in("position = [3.0, 0.0, 1.0]", "position = [0.0, 2.0, 1.0]");
+  test::write_text(dir / "d.toml", study);
+  run_study(load_study(dir / "d.toml"), {dir / "d", {}});
+  const TransferFunction incident = read_transfer_function(dir / "d" / "raos" / "bow_relative_motion.csv");
+  const TransferFunction disturbed = read_transfer_function(dir / "d" / "raos" / "bow_disturbed_relative_motion.csv");
+  EXPECT_GT(std::abs(disturbed.amplitude(2.5, 180, 0) - incident.amplitude(2.5, 180, 0)), 0.05 * incident.amplitude(2.5, 180, 0));
+  EXPECT_LT(disturbed.amplitude(0.5, 180, 0), 0.1);
+  test::write_text(dir / "s.toml", study + "[speeds]\nknots = [0.0, 5.0]\n");
+  test::expect_input_error([&] { load_study(dir / "s.toml"); }, {"'bow'", "disturbed_relative_motion", "zero speed only"});
+}
