@@ -2,6 +2,9 @@
 // energy check and generalised modes.
 #include <gtest/gtest.h>
 
+#include "mesh_fixtures.hpp"
+#include "wave_solutions.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
@@ -294,15 +297,7 @@ TEST(BemFiniteDepth, BottomMountedCylinderMatchesMcCamyFuchs) {
                                                        {3.0, {4.10730, 5.70323, 4.28775, 1.76189}}};
   const Real kR[4] = {0.25, 0.5, 1.0, 2.0};
   for (const auto& [h, values] : reference) {
-    CylinderParameters p;
-    p.draft = h;
-    MeshDensity d;
-    d.target_panels = 900;
-    Mesh m = generate_cylinder(p, d);
-    std::vector<Face> wall;
-    for (const Face& f : m.faces)
-      if (panel_geometry(m, f).normal.z() > -0.9) wall.push_back(f);
-    m.faces = wall;
+    const Mesh m = test::bottom_mounted_cylinder_wall(h, 900);
     BemOptions o;
     o.headings_rad = {0.0};
     o.water.depth = h;
@@ -381,19 +376,10 @@ TEST(BemField, TheScatteredWaveAroundABottomMountedCylinderMatchesMcCamyFuchs) {
   // (e^{+i omega t}), eta_D = -sum eps_m (-i)^m J_m'(ka) / H_m'(ka) H_m(kr) cos(m theta) with
   // H = H^(2) = J - i Y (McCamy & Fuchs 1954). At r = 2a within 1 %, as the surge force on this
   // mesh (BottomMountedCylinderMatchesMcCamyFuchs; measured 0.5-0.9 %).
-  CylinderParameters p;
-  p.draft = 3.0;
-  MeshDensity d;
-  d.target_panels = 900;
-  Mesh m = generate_cylinder(p, d);
-  std::vector<Face> wall;
-  for (const Face& f : m.faces)
-    if (panel_geometry(m, f).normal.z() > -0.9) wall.push_back(f);
-  m.faces = wall;
   BemOptions o;
   o.headings_rad = {0.0};
   o.water.depth = 3.0;
-  const BemSolver solver(m, o);
+  const BemSolver solver(test::bottom_mounted_cylinder_wall(3.0, 900), o);
   const Real ka = 1.0, w = std::sqrt(default_gravity * ka * std::tanh(ka * 3.0));
   const FrequencyResult r = solver.solve(w);
   const IncidentWave wave{ka, 0.0, w};
@@ -401,16 +387,8 @@ TEST(BemField, TheScatteredWaveAroundABottomMountedCylinderMatchesMcCamyFuchs) {
   const std::vector<Real> theta = {0.0, pi / 2, pi, 0.75 * pi};
   for (Real t : theta) points.push_back(Vec3(2.0 * std::cos(t), 2.0 * std::sin(t), 0.0));
   const Eigen::MatrixXcd phi = solver.field_potential(w, points, r.diffraction_potential.col(0), -solver.incident_normal_velocity({wave}));
-  auto H = [](int n, Real x) { return Complex(std::cyl_bessel_j(n, x), -std::cyl_neumann(n, x)); };
-  auto dJ = [](int n, Real x) { return 0.5 * (std::cyl_bessel_j(n - 1, x) - std::cyl_bessel_j(n + 1, x)); };
-  auto dH = [&](int n, Real x) { return 0.5 * (H(n - 1, x) - H(n + 1, x)); };
   for (size_t k = 0; k < points.size(); ++k) {
-    Complex expected = 0;
-    for (int n = 0; n <= 30; ++n) {
-      const Real eps = n == 0 ? 1.0 : 2.0;
-      expected -= eps * std::pow(Complex(0, -1), n) * (n == 0 ? -std::cyl_bessel_j(1, ka) / (-H(1, ka)) : dJ(n, ka) / dH(n, ka)) * H(n, 2.0 * ka) *
-                  std::cos(n * theta[k]);
-    }
+    const Complex expected = test::mccamy_fuchs_elevation(ka, 2.0 * ka, theta[k], true);
     const Complex eta = Complex(0, -w / default_gravity) * phi(static_cast<long>(k), 0);
     EXPECT_NEAR(std::abs(eta - expected), 0.0, 0.01 * std::abs(expected)) << "theta " << theta[k] << ": " << eta << " against " << expected;
   }

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "response/response_fixtures.hpp"
+#include "mesh_fixtures.hpp"
+#include "wave_solutions.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -137,19 +139,10 @@ TEST(DisturbedRelativeMotion, ARestrainedCylindersSurfaceIsMcCamyAndFuchss) {
   // sum eps_m (-i)^m [J_m(kr) - J_m'(ka) / H_m'(ka) H_m(kr)] cos(m theta), H = J - i Y
   // (e^{+i omega t}; McCamy & Fuchs 1954), here at r = 2a; the incident-only relative motion is
   // e^{-ik x} alone.
-  CylinderParameters p;
-  p.draft = 3.0;
-  MeshDensity d;
-  d.target_panels = 900;
-  Mesh m = generate_cylinder(p, d);
-  std::vector<Face> wall;
-  for (const Face& f : m.faces)
-    if (panel_geometry(m, f).normal.z() > -0.9) wall.push_back(f);
-  m.faces = wall;
   BemOptions o;
   o.headings_rad = {0.0};
   o.water.depth = 3.0;
-  const BemSolver solver(m, o);
+  const BemSolver solver(test::bottom_mounted_cylinder_wall(3.0, 900), o);
   const Real ka = 1.0, w = std::sqrt(default_gravity * ka * std::tanh(ka * 3.0));
   const HydroDatabase db = solve_database(solver, {w});
   const MotionRaos held = solve_motions(db, rigid(1e3 * Eigen::MatrixXd::Identity(6, 6), 1e15 * Eigen::MatrixXd::Identity(6, 6)));
@@ -164,14 +157,8 @@ TEST(DisturbedRelativeMotion, ARestrainedCylindersSurfaceIsMcCamyAndFuchss) {
   MotionModel model = rigid(1e3 * Eigen::MatrixXd::Identity(6, 6), 1e15 * Eigen::MatrixXd::Identity(6, 6));
   ResponseSet set(db, model, none, requests);
   const std::vector<NamedResponse> all = set.evaluate(held);
-  auto H = [](int n, Real x) { return Complex(std::cyl_bessel_j(n, x), -std::cyl_neumann(n, x)); };
-  auto dJ = [](int n, Real x) { return n == 0 ? -std::cyl_bessel_j(1, x) : 0.5 * (std::cyl_bessel_j(n - 1, x) - std::cyl_bessel_j(n + 1, x)); };
-  auto dH = [&](int n, Real x) { return n == 0 ? -H(1, x) : 0.5 * (H(n - 1, x) - H(n + 1, x)); };
   for (size_t k = 0; k < theta.size(); ++k) {
-    Complex total = 0;
-    for (int n = 0; n <= 30; ++n)
-      total += (n == 0 ? 1.0 : 2.0) * std::pow(Complex(0, -1), n) * (std::cyl_bessel_j(n, 2 * ka) - dJ(n, ka) / dH(n, ka) * H(n, 2 * ka)) *
-               std::cos(n * theta[k]);
+    const Complex total = test::mccamy_fuchs_elevation(ka, 2 * ka, theta[k], false);
     auto value = [&](const std::string& name) {
       for (const NamedResponse& r : all)
         if (r.name == name) return r.value[0][0];
