@@ -326,6 +326,26 @@ void plot_amplitude_and_phase(const std::vector<TransferFunctionAxis>& columns, 
   pls.finish();
 }
 
+namespace {
+
+// A polar plot's point of heading beta at radius r: the angle 180 - beta from the top, clockwise
+// (head seas up, 90 deg, waves from starboard, to the right).
+std::pair<PLFLT, PLFLT> polar_point(Real beta_deg, Real r) {
+  const Real a = (180 - beta_deg) * pi / 180;
+  return {r * std::sin(a), r * std::cos(a)};
+}
+
+// The heading labels every 30 deg round a polar plot of radius `outer`.
+void polar_heading_labels(PlotSession& pls, Real outer) {
+  for (int beta = 0; beta < 360; beta += 30) {
+    const auto [lx, ly] = polar_point(beta, 1.1 * outer);
+    const std::string label = std::to_string(beta) + (beta == 180 ? "° head" : beta == 0 ? "° following" : "°");
+    pls->ptex(lx, ly, 1.0, 0.0, 0.5, plot_text(label).c_str());
+  }
+}
+
+}  // namespace
+
 void plot_polar(const std::vector<Curve>& curves, const std::string& title, const std::string& radius_label, bool mirror,
                 const fs::path& file) {
   if (curves.empty()) throw InputError("no curves to plot");
@@ -337,36 +357,27 @@ void plot_polar(const std::vector<Curve>& curves, const std::string& title, cons
   PlotSession pls(file, 2000, 1100);
   pls->vpas(0.03, 0.50, 0.06, 0.90, 1.0);
   pls->wind(-1.25 * outer, 1.25 * outer, -1.25 * outer, 1.25 * outer);
-  // Heading beta at the angle 180 - beta from the top, clockwise: head seas up, 90 deg (waves from
-  // starboard) to the right.
-  auto point = [](Real beta_deg, Real r) {
-    const Real a = (180 - beta_deg) * pi / 180;
-    return std::pair<PLFLT, PLFLT>{r * std::sin(a), r * std::cos(a)};
-  };
   pls->scol0(12, 200, 200, 200);
   pls->col0(12);
   pls->width(1.0);
   for (Real r = ring; r <= outer * (1 + 1e-9); r += ring) {
     std::vector<PLFLT> x, y;
     for (int k = 0; k <= 360; k += 2) {
-      const auto [px, py] = point(k, r);
+      const auto [px, py] = polar_point(k, r);
       x.push_back(px), y.push_back(py);
     }
     pls->line(static_cast<PLINT>(x.size()), x.data(), y.data());
   }
   pls->schr(0, 0.75);
   for (int beta = 0; beta < 360; beta += 30) {
-    const auto [px, py] = point(beta, outer);
+    const auto [px, py] = polar_point(beta, outer);
     const PLFLT x[2] = {0, px}, y[2] = {0, py};
-    pls->col0(12);
     pls->line(2, x, y);
-    pls->col0(1);
-    const auto [lx, ly] = point(beta, 1.1 * outer);
-    const std::string label = std::to_string(beta) + (beta == 180 ? "° head" : beta == 0 ? "° following" : "°");
-    pls->ptex(lx, ly, 1.0, 0.0, 0.5, plot_text(label).c_str());
   }
+  pls->col0(1);
+  polar_heading_labels(pls, outer);
   for (Real r = ring; r <= outer * (1 + 1e-9); r += ring) {
-    const auto [px, py] = point(172, r);
+    const auto [px, py] = polar_point(172, r);
     pls->ptex(px, py, 1.0, 0.0, 0.0, plot_text(format_number(r, 3)).c_str());
   }
   std::vector<PlotSession::Entry> entries;
@@ -375,7 +386,7 @@ void plot_polar(const std::vector<Curve>& curves, const std::string& title, cons
     Curve drawn = c;
     drawn.x.clear(), drawn.y.clear();
     for (size_t k = 0; k < c.x.size(); ++k) {
-      const auto [px, py] = point(c.x[k], c.y[k]);
+      const auto [px, py] = polar_point(c.x[k], c.y[k]);
       drawn.x.push_back(px), drawn.y.push_back(py);
     }
     const int colour = PlotSession::curve_colour(c, i);
@@ -414,10 +425,6 @@ void plot_polar_chart(const PolarChart& c, const fs::path& file) {
   PlotSession pls(file, 2000, 1150);
   pls->vpas(0.03, 0.52, 0.05, 0.90, 1.0);
   pls->wind(-1.22 * outer, 1.22 * outer, -1.22 * outer, 1.22 * outer);
-  auto point = [](Real beta_deg, Real r) {
-    const Real a = (180 - beta_deg) * pi / 180;
-    return std::pair<PLFLT, PLFLT>{r * std::sin(a), r * std::cos(a)};
-  };
   // Red-amber-green (colour map 1), reversed when low values are good.
   const PLFLT position[3] = {0.0, 0.5, 1.0}, red[3] = {0.84, 0.98, 0.18}, green[3] = {0.19, 0.82, 0.63}, blue[3] = {0.15, 0.35, 0.32};
   pls->scmap1l(true, 3, position, red, green, blue, nullptr);
@@ -433,11 +440,11 @@ void plot_polar_chart(const PolarChart& c, const fs::path& file) {
         const Real b0 = heading_edges[h], b1 = heading_edges[h + 1];
         const int steps = std::max(2, static_cast<int>(std::ceil((b1 - b0) / 2)));
         for (int k = 0; k <= steps; ++k) {
-          const auto [px, py] = point(b0 + (b1 - b0) * k / steps, ve[s + 1]);
+          const auto [px, py] = polar_point(b0 + (b1 - b0) * k / steps, ve[s + 1]);
           x.push_back(side ? -px : px), y.push_back(py);
         }
         for (int k = steps; k >= 0; --k) {
-          const auto [px, py] = point(b0 + (b1 - b0) * k / steps, ve[s]);
+          const auto [px, py] = polar_point(b0 + (b1 - b0) * k / steps, ve[s]);
           x.push_back(side ? -px : px), y.push_back(py);
         }
         pls->col1(level(c.value[s][h]));
@@ -449,19 +456,14 @@ void plot_polar_chart(const PolarChart& c, const fs::path& file) {
         pls->width(1.0);
         const int mark = s < c.cell_mark.size() && h < c.cell_mark[s].size() ? c.cell_mark[s][h] : 0;
         if (mark > 0) {
-          const auto [px, py] = point(c.heading_deg[h], 0.5 * (ve[s] + ve[s + 1]));
+          const auto [px, py] = polar_point(c.heading_deg[h], 0.5 * (ve[s] + ve[s + 1]));
           pls->schr(0, 0.55);
           pls->ptex(side ? -px : px, py - 0.012 * outer, 1.0, 0.0, 0.5, std::to_string(mark).c_str());
         }
       }
-  // Heading labels round the outside, speed labels along the 150-deg ray.
   pls->col0(1);
   pls->schr(0, 0.75);
-  for (int beta = 0; beta < 360; beta += 30) {
-    const auto [lx, ly] = point(beta, 1.1 * outer);
-    const std::string label = std::to_string(beta) + (beta == 180 ? "° head" : beta == 0 ? "° following" : "°");
-    pls->ptex(lx, ly, 1.0, 0.0, 0.5, plot_text(label).c_str());
-  }
+  polar_heading_labels(pls, outer);
   // The colour scale, the marks' notes and the title.
   pls->vpor(0.56, 0.58, 0.12, 0.82);
   pls->wind(0, 1, c.value_min, c.value_min + span);
