@@ -190,7 +190,7 @@ void polars_part(StudyContext& ctx, const std::map<std::string, std::string>& un
       }
     }
   }
-  const bool mirror = (ctx.mesh->symmetry.about_y0 || detect_symmetry(*ctx.mesh).about_y0) && std::abs(ctx.mass->centre_of_gravity.y()) < 1e-6 * (1 + ctx.mass->centre_of_gravity.norm());
+  const bool mirror = mirrored_about_centreplane(ctx);
   const std::string statistic = statistic_name(d.polar_statistic, o.fractile);
   ctx.page.heading("Response polar plots");
   ctx.page.paragraph("The " + statistic + " of each response against heading (0 following seas, 180 head seas at the top, every " +
@@ -443,6 +443,11 @@ void governing_sea_states_part(StudyContext& ctx) {
 }
 
 }  // namespace
+
+bool mirrored_about_centreplane(const StudyContext& ctx) {
+  const Vec3& cog = ctx.mass->centre_of_gravity;
+  return (ctx.mesh->symmetry.about_y0 || detect_symmetry(*ctx.mesh).about_y0) && std::abs(cog.y()) < 1e-6 * (1 + cog.norm());
+}
 
 void run_design_stage(StudyContext& ctx) {
   const DesignSettings& d = *ctx.study.design;

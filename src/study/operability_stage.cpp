@@ -9,7 +9,6 @@
 #include "seaload/core/files.hpp"
 #include "seaload/core/progress.hpp"
 #include "seaload/design/operability.hpp"
-#include "seaload/mesh/operations.hpp"
 #include "study/stages.hpp"
 
 namespace seaload::detail {
@@ -33,7 +32,7 @@ std::vector<OperabilityCriterion> resolved_criteria(StudyContext& ctx, Real leng
     if (c.statistic == CriterionStatistic::slamming_probability)
       c.threshold_velocity = k.threshold_velocity ? *k.threshold_velocity : ochi_threshold_velocity(length, g);
     if (c.name.empty()) {
-      const bool probability = c.statistic == CriterionStatistic::exceedance_probability || c.statistic == CriterionStatistic::slamming_probability;
+      const bool probability = is_probability(c.statistic);
       const std::string what = c.statistic == CriterionStatistic::rms           ? "RMS "
                                : c.statistic == CriterionStatistic::significant ? "significant "
                                : c.statistic == CriterionStatistic::motion_sickness_incidence ? "motion sickness (% in 2 h) of "
@@ -66,8 +65,7 @@ void run_operability_stage(StudyContext& ctx) {
   std::vector<std::string> responses;
   for (const OperabilityCriterion& c : criteria)
     if (std::find(responses.begin(), responses.end(), c.response) == responses.end()) responses.push_back(c.response);
-  const bool mirror = (ctx.mesh->symmetry.about_y0 || detect_symmetry(*ctx.mesh).about_y0) &&
-                      std::abs(ctx.mass->centre_of_gravity.y()) < 1e-6 * (1 + ctx.mass->centre_of_gravity.norm());
+  const bool mirror = mirrored_about_centreplane(ctx);
   std::vector<Real> heading_deg;
   const Real last = mirror ? 180 : 360 - 1e-9;
   for (Real h = 0; h <= last + 1e-9; h += o.heading_step_deg) heading_deg.push_back(std::min(h, 180.0 + 180.0 * !mirror));
@@ -158,7 +156,7 @@ void run_operability_stage(StudyContext& ctx) {
                        {}};
   for (size_t c = 0; c < criteria.size(); ++c) {
     const OperabilityCriterion& k = criteria[c];
-    const bool probability = k.statistic == CriterionStatistic::exceedance_probability || k.statistic == CriterionStatistic::slamming_probability;
+    const bool probability = is_probability(k.statistic);
     const std::string unit = probability ? "per cycle" : k.statistic == CriterionStatistic::motion_sickness_incidence ? "%" : response_unit(ctx, k.response);
     results["criteria"].push_back({{"name", k.name}, {"response", k.response}, {"statistic", enum_name(k.statistic)}, {"limit", k.limit},
                                    {"unit", unit}, {"threshold_m", k.threshold}, {"threshold_velocity_m_s", k.threshold_velocity},

@@ -77,6 +77,10 @@ int run_sweep_stage(StudyContext& ctx);
 // The study's [[checks]] on the results so far; returns how many failed.
 int run_checks_stage(StudyContext& ctx);
 
+// Whether the hull and its mass are symmetric about the centreplane (y = 0): polar plots and
+// operability over 0-180 deg then stand for both sides.
+bool mirrored_about_centreplane(const StudyContext& ctx);
+
 // The scatter diagram's plot (counts in their cells, the environmental contours over it).
 ScatterPlot scatter_plot(const StudyContext& ctx, const std::string& title);
 

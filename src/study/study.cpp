@@ -558,7 +558,7 @@ OperabilitySettings read_operability(Section& s, const Study& st, const fs::path
       r.source = "NORDFORSK table " + o.criteria_table.filename().string() + ", " + o.category + ", " + k.table_limit;
     } else {
       r.statistic = c.enum_or("statistic", r.statistic);
-      const bool probability = r.statistic == CriterionStatistic::exceedance_probability || r.statistic == CriterionStatistic::slamming_probability;
+      const bool probability = is_probability(r.statistic);
       const bool percent = r.statistic == CriterionStatistic::motion_sickness_incidence;
       r.limit = c.number("limit", probability ? Range{0.0, 1.0, true} : percent ? Range{0.0, 100.0, true} : Range::positive());
       if (probability && !(r.limit < 1)) c.fail("limit", "a probability must be below 1");
@@ -567,7 +567,7 @@ OperabilitySettings read_operability(Section& s, const Study& st, const fs::path
     }
     k.threshold = c.optional_number("threshold", Range::non_negative());
     k.threshold_velocity = c.optional_number("threshold_velocity", Range::non_negative());
-    const bool needs_level = r.statistic == CriterionStatistic::exceedance_probability || r.statistic == CriterionStatistic::slamming_probability;
+    const bool needs_level = is_probability(r.statistic);
     if (needs_level && !k.threshold) {
       const auto z = relative_motion_point_height(st, r.response);
       if (!z) c.fail("threshold", "a probability criterion needs the level the response must exceed (m), or a point's relative motion (its height)");

@@ -28,6 +28,12 @@ struct EnumNames<CriterionStatistic> {
   }
 };
 
+// Whether a statistic is a probability per response cycle (its limit in (0, 1), its level a
+// threshold): exceedance_probability and slamming_probability.
+inline bool is_probability(CriterionStatistic s) {
+  return s == CriterionStatistic::exceedance_probability || s == CriterionStatistic::slamming_probability;
+}
+
 struct OperabilityCriterion {
   std::string name;      // as tables and charts show it
   std::string response;  // the transfer function it limits
