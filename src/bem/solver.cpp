@@ -43,7 +43,10 @@ std::string gib(double bytes) {
   return s.str();
 }
 
-// The displacement of the mode's point at each centroid (within 1e-6 of the body's size).
+// The body panels' influence at points in the fluid (points x full surface).
+struct FieldInfluence {
+  Eigen::MatrixXcd dipole, source;
+};
 
 }  // namespace
 
@@ -153,6 +156,32 @@ struct BemSolver::Impl {
       for (int g = 0; g < groups(); ++g) psi.middleRows(g * nb, nb) += (chi[s][g] / groups()) * part;  // project's transpose
     }
     return psi;
+  }
+
+  // Rows i: -(1/4 pi) (the dipole influence, the source influence) of every body panel at field
+  // point i, in the potential formulation's terms (normal = -Int dG/dn_xi), so phi = D phi_S + S dphi/dn.
+  FieldInfluence field_influence(Real omega, const std::vector<Vec3>& points) const {
+    for (const Vec3& x : points)
+      if (x.z() > 1e-9 * (1 + x.norm())) throw InputError("a field point must lie in the water (z <= 0)");
+    const Real K = omega * omega / o.water.gravity;
+    std::unique_ptr<FiniteDepthCorrection> depth;
+    if (finite_depth()) depth = std::make_unique<FiniteDepthCorrection>(K, o.water.depth);
+    const int F = full(), P = static_cast<int>(points.size());
+    FieldInfluence out{Eigen::MatrixXcd(P, F), Eigen::MatrixXcd(P, F)};
+    long long evaluations = 0;
+#pragma omp parallel for schedule(dynamic) reduction(+ : evaluations)
+    for (int i = 0; i < P; ++i) {
+      const Collocation x{points[static_cast<size_t>(i)], Vec3::UnitZ()};
+      for (int g = 0; g < groups(); ++g)
+        for (int j = 0; j < nb; ++j) {
+          const SourcePanel p = source(g, j);
+          const Influence<Real> r = rankine_influence(x, p, 1.0, BemFormulation::potential, false);
+          const Influence<Complex> w = wave_influence(x, p, K, BemFormulation::potential, false, depth.get(), evaluations);
+          out.dipole(i, g * nb + j) = -(r.normal + w.normal) / (4 * pi);
+          out.source(i, g * nb + j) = -(r.source + w.source) / (4 * pi);
+        }
+    }
+    return out;
   }
 
   // The potential formulation's diagonal: 2 pi on the body and -4 pi on the lid. The extended
@@ -418,7 +447,7 @@ Eigen::MatrixXcd BemSolver::incident_normal_velocity(const std::vector<IncidentW
 }
 
 FrequencyResult BemSolver::solve(Real omega, const std::vector<IncidentWave>& waves, int incident_waves,
-                                 const Eigen::MatrixXd& functionals) const {
+                                 const Eigen::MatrixXd& functionals, const std::vector<Vec3>& field_points) const {
   const Impl& m = *impl_;
   const BemOptions& o = m.o;
   if (!(omega > 0)) throw InputError("the wave frequency must be positive");
@@ -507,6 +536,13 @@ FrequencyResult BemSolver::solve(Real omega, const std::vector<IncidentWave>& wa
     out.diffraction_adjoint = -m.transposed_potentials(functionals.transpose().cast<Complex>(), S, lu);
   }
   out.radiation_potential = phi.leftCols(D);
+  if (!field_points.empty()) {
+    // phi(x) = D phi + S dphi/dn: the scattered wave's D phi_D = f^T dphi0/dn by the adjoint of D's
+    // rows (its normal velocity is -dphi0/dn), and its S part directly.
+    const FieldInfluence field = m.field_influence(omega, field_points);
+    out.field_radiation = field.dipole * out.radiation_potential + field.source * m.dof_normals.cast<Complex>();
+    out.field_diffraction = -m.transposed_potentials(field.dipole.transpose(), S, lu) - field.source.transpose();
+  }
   out.diffraction_potential = phi.rightCols(H);
   // Forces on mode k: -Int p n_k dS with p = -i omega rho phi (n into the fluid).
   const Eigen::VectorXd area = Eigen::Map<const Eigen::VectorXd>(m.areas.data(), F);
@@ -544,33 +580,12 @@ Eigen::MatrixXd BemSolver::infinite_frequency_added_mass() const { return impl_-
 
 Eigen::MatrixXcd BemSolver::field_potential(Real omega, const std::vector<Vec3>& points, const Eigen::MatrixXcd& potential,
                                             const Eigen::MatrixXcd& normal_velocity) const {
-  const Impl& m = *impl_;
-  const int F = m.full(), P = static_cast<int>(points.size());
+  const int F = impl_->full();
   if (!(omega > 0)) throw InputError("the wave frequency must be positive");
   if (potential.rows() != F || normal_velocity.rows() != F || potential.cols() != normal_velocity.cols())
     throw InputError("field potentials need the body's potentials and normal velocities, one row per body panel (" + std::to_string(F) + ")");
-  for (const Vec3& x : points)
-    if (x.z() > 1e-9 * (1 + x.norm())) throw InputError("a field point must lie in the water (z <= 0)");
-  const Real K = omega * omega / m.o.water.gravity;
-  std::unique_ptr<FiniteDepthCorrection> depth;
-  if (m.finite_depth()) depth = std::make_unique<FiniteDepthCorrection>(K, m.o.water.depth);
-  // Row i: -(1/4 pi) (the dipole influence, the source influence) of every body panel at point i,
-  // in the potential formulation's terms (normal = -Int dG/dn_xi), so phi = D phi_S + S dphi/dn.
-  Eigen::MatrixXcd D(P, F), S(P, F);
-  long long evaluations = 0;
-#pragma omp parallel for schedule(dynamic) reduction(+ : evaluations)
-  for (int i = 0; i < P; ++i) {
-    const Collocation x{points[static_cast<size_t>(i)], Vec3::UnitZ()};
-    for (int g = 0; g < m.groups(); ++g)
-      for (int j = 0; j < m.nb; ++j) {
-        const SourcePanel p = m.source(g, j);
-        const Influence<Real> r = rankine_influence(x, p, 1.0, BemFormulation::potential, false);
-        const Influence<Complex> w = wave_influence(x, p, K, BemFormulation::potential, false, depth.get(), evaluations);
-        D(i, g * m.nb + j) = -(r.normal + w.normal) / (4 * pi);
-        S(i, g * m.nb + j) = -(r.source + w.source) / (4 * pi);
-      }
-  }
-  return D * potential + S * normal_velocity;
+  const FieldInfluence r = impl_->field_influence(omega, points);
+  return r.dipole * potential + r.source * normal_velocity;
 }
 
 Eigen::MatrixXd BemSolver::far_field_damping(const FrequencyResult& r) const {
@@ -655,12 +670,12 @@ HydroDatabase make_hydro_database(const BemSolver& solver, const BemOptions& o, 
 }
 
 HydroDatabase solve_database(const BemSolver& solver, const std::vector<Real>& omega, const Eigen::MatrixXd& functionals,
-                             std::vector<FrequencyResult>* results_out) {
+                             std::vector<FrequencyResult>* results_out, const std::vector<Vec3>& field_points) {
   const BemOptions& o = solver.options();
   std::vector<FrequencyResult> results;
   Progress progress("frequencies solved", static_cast<int>(omega.size()));
   for (Real w : omega) {
-    results.push_back(solver.solve(w, heading_waves(o, w), -1, functionals));
+    results.push_back(solver.solve(w, heading_waves(o, w), -1, functionals, field_points));
     progress.step();
   }
   progress.finish();

@@ -21,8 +21,23 @@ struct CasePotentials {
   Eigen::MatrixXcd incident_moment;                   // panels x 3: Int phi_incident (x - c) dA
   std::shared_ptr<const Eigen::MatrixXd> functionals; // when diffraction is empty: l (rows over the panels)
   Eigen::VectorXcd diffraction_values;                // l phi_D
+  // From the grid, at its surface points (on the mean free surface): the scattered wave's
+  // elevation and the radiated waves' per unit displacement of each dof (points x dofs), at speed.
+  std::shared_ptr<const std::vector<Vec3>> surface_points;
+  Eigen::VectorXcd surface_scattered;
+  std::shared_ptr<const Eigen::MatrixXcd> surface_radiated;
   bool empty() const { return !radiation; }
 };
+
+// The radiation potentials per unit displacement at speed U from the zero-speed ones per unit
+// velocity phi0 (rows: points or panels, columns: dofs) at w: Phi_j = i w phi0_j + U sum_l T_jl phi0_l
+// (m5 = n3, m6 = -n2: the potentials whose pressure radiation_force_at_speed integrates).
+Eigen::MatrixXcd radiation_potential_at_speed(const Eigen::MatrixXcd& phi0, Real w, Real U);
+
+// The free-surface elevation in the body frame at speed U from the linearized dynamic condition
+// about the stream -U, eta = -(1/g) (i w - U d/dx) phi at z = 0, with d/dx by central differences:
+// rows 3i, 3i+1, 3i+2 of `triplets` hold phi at (x - spacing, x, x + spacing) of surface point i.
+Eigen::MatrixXcd surface_elevation_at_speed(const Eigen::MatrixXcd& triplets, Real w, Real U, Real spacing, Real g);
 
 // A cut's part as functionals over the panels (6 x panels): the area-weighted generalised normals
 // (n, (x - r) x n) of the part's panels, zero elsewhere; its pressure force is -W p.

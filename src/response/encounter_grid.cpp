@@ -172,7 +172,9 @@ struct GridNode {
   // Int phi_j n_k dS per unit velocity, -(A + B / (i w)) / rho: analytic in w, poles at resonances.
   Eigen::MatrixXcd radiation_integral;
   Eigen::MatrixXcd radiation_potential;
-  Eigen::MatrixXcd diffraction_adjoint;  // panels x functionals (FrequencyResult::diffraction_adjoint)
+  // panels x (functionals, field points): FrequencyResult::diffraction_adjoint, field_diffraction
+  Eigen::MatrixXcd diffraction_adjoint;
+  Eigen::MatrixXcd field_radiation;  // field points x dofs
 };
 
 // The nodes (ids in creation order) and the poles of the resonances.
@@ -182,10 +184,12 @@ struct Grid {
   std::vector<Complex> poles;
 
   static GridNode solved_node(const FrequencyResult& r, Real rho) {
-    return {r.omega, true, radiation_integral(r, rho), r.radiation_potential, r.diffraction_adjoint};
+    Eigen::MatrixXcd adjoint(r.radiation_potential.rows(), r.diffraction_adjoint.cols() + r.field_diffraction.cols());
+    adjoint << r.diffraction_adjoint, r.field_diffraction;
+    return {r.omega, true, radiation_integral(r, rho), r.radiation_potential, adjoint, r.field_radiation};
   }
   void add_solved_node(const FrequencyResult& r, Real rho) { nodes.push_back(solved_node(r, rho)); }
-  void add_node(Real w) { nodes.push_back({w, false, {}, {}, {}}); }
+  void add_node(Real w) { nodes.push_back({w, false, {}, {}, {}, {}}); }
 
   // The frequency met nearest to t strictly inside (a, b); 0 when none is.
   Real met_near(Real t, Real a, Real b) const {
@@ -227,8 +231,14 @@ struct Grid {
   }
 };
 
-// Solves every node not solved yet (its radiation and the functionals' adjoint).
-void solve_pending(const BemSolver& solver, Grid& grid, const Eigen::MatrixXd& functionals, EncounterGridReport& report) {
+// What every node's adjoint problems evaluate on the scattered wave.
+struct Probes {
+  Eigen::MatrixXd functionals;
+  std::vector<Vec3> field_points;
+};
+
+// Solves every node not solved yet (its radiation and the probes' adjoint).
+void solve_pending(const BemSolver& solver, Grid& grid, const Probes& probes, EncounterGridReport& report) {
   std::vector<size_t> pending;
   for (size_t id = 0; id < grid.nodes.size(); ++id)
     if (!grid.nodes[id].solved) pending.push_back(id);
@@ -236,7 +246,7 @@ void solve_pending(const BemSolver& solver, Grid& grid, const Eigen::MatrixXd& f
   Progress progress("encounter frequencies solved", static_cast<int>(pending.size()));
   const auto t0 = Clock::now();
   for (size_t id : pending) {
-    grid.nodes[id] = Grid::solved_node(solver.solve(grid.nodes[id].w, {}, 0, functionals), rho);
+    grid.nodes[id] = Grid::solved_node(solver.solve(grid.nodes[id].w, {}, 0, probes.functionals, probes.field_points), rho);
     ++report.panel_solves;
     progress.step();
   }
@@ -313,7 +323,7 @@ Eigen::MatrixXcd weighted_sum(const std::vector<GridNode>& nodes, const detail::
 // The interpolation error measured on the final grid (sorted): at frequencies met inside the
 // intervals where it is likeliest largest (half next to the largest leave-one-out errors, half in
 // the widest intervals), solved and compared with what the grid predicts there, then kept as nodes.
-void check_interpolation(const BemSolver& solver, Grid& grid, const Eigen::MatrixXd& functionals, const EncounterGridOptions& options,
+void check_interpolation(const BemSolver& solver, Grid& grid, const Probes& probes, const EncounterGridOptions& options,
                          Real finest, const MotionModel& model, EncounterGridReport& report) {
   const Real rho = solver.options().water.density;
   const std::vector<size_t> ids = grid.ids_by_frequency();
@@ -337,7 +347,7 @@ void check_interpolation(const BemSolver& solver, Grid& grid, const Eigen::Matri
   take_largest([&](size_t i) { return w[i + 1] - w[i]; }, options.check_frequencies - half);
   const auto t0 = Clock::now();
   for (Real x : checks) {
-    const FrequencyResult r = solver.solve(x, {}, 0, functionals);
+    const FrequencyResult r = solver.solve(x, {}, 0, probes.functionals, probes.field_points);
     ++report.panel_solves;
     const detail::Stencil stencil = detail::interpolation_stencil(w, x, grid.poles);
     detail::Stencil by_id = stencil;
@@ -433,11 +443,20 @@ Real finest_spacing(const std::vector<Real>& omega0, const EncounterGridOptions&
   return finest;
 }
 
-// The zero-speed coefficients and radiation potentials interpolated to w.
+// The zero-speed coefficients and radiation potentials interpolated to w, and the radiated waves'
+// elevation at the surface points at speed.
 struct Interpolated {
   Eigen::MatrixXd added_mass, damping;
-  std::shared_ptr<const Eigen::MatrixXcd> potential;
+  std::shared_ptr<const Eigen::MatrixXcd> potential, surface_radiated;
 };
+
+// The step of the surface points' x-derivative: a 500th of the body's size (the diagonal of its
+// panels' centroids' bounding box).
+Real surface_spacing(const BemSolver& solver) {
+  Eigen::AlignedBox3d box;
+  for (const Vec3& c : solver.panel_centroids()) box.extend(c);
+  return box.diagonal().norm() / 500;
+}
 
 }  // namespace
 
@@ -451,18 +470,29 @@ Eigen::MatrixXd encounter_grid_functionals(const BemSolver& solver, const std::v
   return out;
 }
 
+std::vector<Vec3> encounter_grid_field_points(const BemSolver& solver, const std::vector<Vec3>& surface_points) {
+  const Real d = surface_spacing(solver);
+  std::vector<Vec3> out;
+  for (const Vec3& p : surface_points)
+    for (Real dx : {-d, 0.0, d}) out.push_back(Vec3(p.x() + dx, p.y(), 0));
+  return out;
+}
+
 struct EncounterGrid::Impl {
   const BemSolver& solver;
   MotionModel model;
   Grid grid;
   std::shared_ptr<const Eigen::MatrixXd> functionals;
+  std::vector<Vec3> field_points;
+  std::shared_ptr<const std::vector<Vec3>> surface_points;
   EncounterGridReport report;
 };
 
 EncounterGrid::EncounterGrid(const BemSolver& solver, const std::vector<Real>& omega0, const std::vector<Real>& headings,
                              const std::vector<Real>& speeds, const MotionModel& model, const EncounterGridOptions& options,
-                             const std::vector<FrequencyResult>& seed, const std::vector<Cut>& cuts)
-    : impl_(std::make_unique<Impl>(Impl{solver, model, {}, {}, {}})) {
+                             const std::vector<FrequencyResult>& seed, const std::vector<Cut>& cuts,
+                             const std::vector<Vec3>& surface_points)
+    : impl_(std::make_unique<Impl>(Impl{solver, model, {}, {}, {}, {}, {}})) {
   const BemOptions& o = solver.options();
   const long D = static_cast<long>(solver.dof_names().size());
   if (model.mass.rows() != D || model.stiffness.rows() != D || (model.damping.size() && model.damping.rows() != D))
@@ -471,9 +501,15 @@ EncounterGrid::EncounterGrid(const BemSolver& solver, const std::vector<Real>& o
   if (omega0.empty() || headings.empty() || speeds.empty()) throw InputError("the encounter-frequency grid needs waves and speeds");
   Impl& m = *impl_;
   m.functionals = std::make_shared<const Eigen::MatrixXd>(encounter_grid_functionals(solver, cuts));
-  for (const FrequencyResult& r : seed)
+  m.field_points = encounter_grid_field_points(solver, surface_points);
+  m.surface_points = std::make_shared<const std::vector<Vec3>>(surface_points);
+  const Probes probes{*m.functionals, m.field_points};
+  for (const FrequencyResult& r : seed) {
     if (r.diffraction_adjoint.cols() != m.functionals->rows())
       throw InputError("the encounter-frequency grid's seed was solved without its functionals (encounter_grid_functionals)");
+    if (r.field_diffraction.cols() != static_cast<long>(m.field_points.size()))
+      throw InputError("the encounter-frequency grid's seed was solved without its field points (encounter_grid_field_points)");
+  }
   Grid& grid = m.grid;
   EncounterGridReport& report = m.report;
   grid.met = frequencies_met(o.water, omega0, headings, speeds);
@@ -482,11 +518,11 @@ EncounterGrid::EncounterGrid(const BemSolver& solver, const std::vector<Real>& o
   const bool adaptive = initial_nodes(grid, options, finest, seed, o.water.density, report);
   const Real rational_tolerance = 0.1 * options.tolerance;
   do {
-    solve_pending(solver, grid, *m.functionals, report);
+    solve_pending(solver, grid, probes, report);
     if (adaptive) grid.find_poles(rational_tolerance);
   } while (adaptive && refine(grid, options, finest, model, o.water.density, report));
   grid.sort();
-  if (adaptive) check_interpolation(solver, grid, *m.functionals, options, finest, model, report);
+  if (adaptive) check_interpolation(solver, grid, probes, options, finest, model, report);
   report.poles = grid.poles;
   for (const GridNode& n : grid.nodes) report.nodes.push_back(n.w);
 }
@@ -525,18 +561,27 @@ MotionRaos EncounterGrid::motions(const std::vector<Real>& omega0, const std::ve
   for (size_t k = 0; k < met.waves.size(); ++k) by_frequency[met.waves[k].solve_omega].push_back(k);
   const std::vector<std::pair<Real, std::vector<size_t>>> groups(by_frequency.begin(), by_frequency.end());
   std::vector<Interpolated> interpolated(groups.size());
-  std::vector<Eigen::VectorXcd> diffraction(waves.size()), values(waves.size());
+  std::vector<Eigen::VectorXcd> diffraction(waves.size()), values(waves.size()), scattered(waves.size());
+  const long L = m.functionals->rows();
+  const bool surface = !m.surface_points->empty();
+  const Real spacing = surface_spacing(m.solver), g0 = o.water.gravity;
 #pragma omp parallel for schedule(dynamic)
   for (size_t g = 0; g < groups.size(); ++g) {
     const auto& [w, members] = groups[g];
     const detail::Stencil stencil = detail::interpolation_stencil(w_nodes, w, m.grid.poles);
     const Eigen::MatrixXcd integral = weighted_sum(nodes, stencil, &GridNode::radiation_integral);  // -(A + B / (i w)) / rho
     interpolated[g] = {-rho * integral.real(), rho * w * integral.imag(),
-                       std::make_shared<const Eigen::MatrixXcd>(weighted_sum(nodes, stencil, &GridNode::radiation_potential))};
+                       std::make_shared<const Eigen::MatrixXcd>(weighted_sum(nodes, stencil, &GridNode::radiation_potential)), nullptr};
+    if (surface) {
+      const Eigen::MatrixXcd field = detail::radiation_potential_at_speed(weighted_sum(nodes, stencil, &GridNode::field_radiation), w, U);
+      interpolated[g].surface_radiated = std::make_shared<const Eigen::MatrixXcd>(detail::surface_elevation_at_speed(field, w, U, spacing, g0));
+    }
     const Eigen::MatrixXcd adjoint = weighted_sum(nodes, stencil, &GridNode::diffraction_adjoint);
     for (size_t k : members) {
-      values[k] = adjoint.transpose() * incident_normal.col(static_cast<long>(k));
+      const Eigen::VectorXcd all = adjoint.transpose() * incident_normal.col(static_cast<long>(k));
+      values[k] = all.head(L);
       diffraction[k] = Complex(0, w * rho) * values[k].head(D);  // -Int p n dS with p = -i w rho phi_D
+      if (surface) scattered[k] = detail::surface_elevation_at_speed(all.tail(all.size() - L), w, U, spacing, g0).col(0);
     }
   }
   std::map<Real, const Interpolated*> at;
@@ -559,8 +604,17 @@ MotionRaos EncounterGrid::motions(const std::vector<Real>& omega0, const std::ve
       const Interpolated& r = *at.at(w);
       Eigen::MatrixXd a, b;
       forward_speed_radiation(r.added_mass, r.damping, w, U, a, b);
-      const detail::CasePotentials potentials{r.potential, incident.incident_potential.col(static_cast<long>(k)), {},
-                                              incident.incident_moment.middleCols(3 * static_cast<long>(k), 3), m.functionals, values[k]};
+      detail::CasePotentials potentials;
+      potentials.radiation = r.potential;
+      potentials.incident = incident.incident_potential.col(static_cast<long>(k));
+      potentials.incident_moment = incident.incident_moment.middleCols(3 * static_cast<long>(k), 3);
+      potentials.functionals = m.functionals;
+      potentials.diffraction_values = values[k];
+      if (surface) {
+        potentials.surface_points = m.surface_points;
+        potentials.surface_scattered = scattered[k];
+        potentials.surface_radiated = r.surface_radiated;
+      }
       cases[f][h] = {w, e.omega_e, e.wave, e.conjugated, a, b, incident.froude_krylov[k] + forward_speed_diffraction(diffraction[k], w, U),
                      potentials};
       out.encounter_frequency[f][h] = e.omega_e;
@@ -576,8 +630,9 @@ MotionRaos EncounterGrid::motions(const std::vector<Real>& omega0, const std::ve
 std::vector<MotionRaos> solve_motions_at_speeds(const BemSolver& solver, const std::vector<Real>& omega0, const std::vector<Real>& headings,
                                                 const std::vector<Real>& speeds, const MotionModel& model,
                                                 const EncounterGridOptions& options, EncounterGridReport* report,
-                                                const std::vector<FrequencyResult>& seed, const std::vector<Cut>& cuts) {
-  const EncounterGrid grid(solver, omega0, headings, speeds, model, options, seed, cuts);
+                                                const std::vector<FrequencyResult>& seed, const std::vector<Cut>& cuts,
+                                                const std::vector<Vec3>& surface_points) {
+  const EncounterGrid grid(solver, omega0, headings, speeds, model, options, seed, cuts, surface_points);
   EncounterGridReport out = grid.report();
   std::vector<MotionRaos> motions;
   for (Real U : speeds) motions.push_back(grid.motions(omega0, headings, U, &out));

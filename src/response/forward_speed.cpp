@@ -41,6 +41,21 @@ Eigen::MatrixXcd radiation_force_at_speed(const Eigen::MatrixXcd& z, Real w, Rea
   return -w * w * z + Complex(0, w * U) * (z * t.transpose() - t * z) - U * U * (t * z * t.transpose());
 }
 
+Eigen::MatrixXcd radiation_potential_at_speed(const Eigen::MatrixXcd& phi0, Real w, Real U) {
+  const Eigen::MatrixXcd t = m_terms(phi0.cols()).cast<Complex>();
+  return phi0 * (Complex(0, w) * Eigen::MatrixXcd::Identity(phi0.cols(), phi0.cols()) + U * t.transpose());
+}
+
+Eigen::MatrixXcd surface_elevation_at_speed(const Eigen::MatrixXcd& triplets, Real w, Real U, Real spacing, Real g) {
+  const long P = triplets.rows() / 3;
+  Eigen::MatrixXcd eta(P, triplets.cols());
+  for (long i = 0; i < P; ++i) {
+    const Eigen::RowVectorXcd dphi_dx = (triplets.row(3 * i + 2) - triplets.row(3 * i)) / (2 * spacing);
+    eta.row(i) = -(Complex(0, w) * triplets.row(3 * i + 1) - U * dphi_dx) / g;
+  }
+  return eta;
+}
+
 }  // namespace detail
 
 void forward_speed_radiation(const Eigen::MatrixXd& a0, const Eigen::MatrixXd& b0, Real w, Real U, Eigen::MatrixXd& a,

@@ -51,8 +51,12 @@ MotionRaos solve_motions(const HydroDatabase& db, const MotionModel& model) {
     const auto radiation = pp.empty() ? nullptr : std::make_shared<const Eigen::MatrixXcd>(pp.radiation[f]);
     for (size_t h = 0; h < db.wave_direction.size(); ++h) {
       detail::CasePotentials potentials;
-      if (radiation)
-        potentials = {radiation, pp.incident[f].col(h), pp.diffraction[f].col(h), pp.incident_moment[f].middleCols(3 * h, 3), nullptr, {}};
+      if (radiation) {
+        potentials.radiation = radiation;
+        potentials.incident = pp.incident[f].col(h);
+        potentials.diffraction = pp.diffraction[f].col(h);
+        potentials.incident_moment = pp.incident_moment[f].middleCols(3 * h, 3);
+      }
       cases[f].push_back({w, w, {k, db.wave_direction[h], w}, false, db.added_mass[f], db.radiation_damping[f],
                           force.row(h).transpose(), potentials});
     }

@@ -5,6 +5,7 @@
 
 #include "seaload/core/errors.hpp"
 #include "seaload/core/numerics.hpp"
+#include "response/cases.hpp"
 
 namespace seaload {
 
@@ -45,15 +46,51 @@ std::vector<Value> per_mode(const std::vector<std::pair<std::string, Value>>& va
   return out;
 }
 
-// Why the point's disturbed surface does not serve these motions ("" when it does).
-std::string disturbed_unavailable(const MotionRaos& m, const ResponsePoint& p) {
+// Where the disturbed surface at a point comes from for some motions: the motions' cases (from
+// the encounter-frequency grid, its surface point `index`) or the point's own (at rest).
+struct SurfaceSource {
+  const detail::SolvedCases* cases = nullptr;
+  size_t index = 0;
+  const DisturbedSurface* at_rest = nullptr;
+};
+
+// Why no disturbed surface at p serves the motions m ("" when one does, in `source`).
+std::string disturbed_unavailable(const MotionRaos& m, const ResponsePoint& p, SurfaceSource* source = nullptr) {
   const std::string what = "point '" + p.name + "': its disturbed relative motion";
+  const bool from_grid = m.speed != 0 || !m.encounter_frequency.empty();
+  if (from_grid) {
+    const bool cases = m.solved && !m.solved->cases.empty() && !m.solved->cases.front().empty();
+    const std::shared_ptr<const std::vector<Vec3>> points = cases ? m.solved->cases.front().front().potentials.surface_points : nullptr;
+    for (size_t i = 0; points && i < points->size(); ++i)
+      if (std::hypot((*points)[i].x() - p.position.x(), (*points)[i].y() - p.position.y()) <= 1e-9 * (1 + p.position.norm())) {
+        if (source) *source = {m.solved.get(), i, nullptr};
+        return "";
+      }
+    return what + " at speed needs motions from an encounter-frequency grid prepared with its point (surface_points)";
+  }
   if (!p.disturbed) return what + " needs the disturbed surface there (disturbed_surface)";
-  if (m.speed != 0 || !m.encounter_frequency.empty()) return what + " is computed at zero speed only (at speed: not yet)";
   if (p.disturbed->diffraction.size() != m.omega.size() ||
       (!m.omega.empty() && p.disturbed->diffraction[0].size() != static_cast<long>(m.wave_direction.size())))
     return what + " is known at the database's frequencies and wave directions only";
+  if (source) *source = {nullptr, 0, &*p.disturbed};
   return "";
+}
+
+// The scattered and radiated waves' elevation at the point per wave direction at frequency f,
+// in the motions' frame (the cases' own conjugated back where they were met at negative
+// encounter frequency: conj(e_D + E_R conj(xi))).
+Eigen::VectorXcd disturbance_elevation(const MotionRaos& m, size_t f, const SurfaceSource& s) {
+  if (s.at_rest) return s.at_rest->diffraction[f] + Complex(0, m.omega[f]) * (m.motion[f] * s.at_rest->radiation[f]);
+  Eigen::VectorXcd eta(m.wave_direction.size());
+  for (size_t h = 0; h < m.wave_direction.size(); ++h) {
+    const detail::MotionCase& c = s.cases->cases[f][h];
+    const Eigen::VectorXcd final_xi = m.motion[f].row(static_cast<long>(h)).transpose();
+    const Eigen::VectorXcd xi = c.conjugated ? Eigen::VectorXcd(final_xi.conjugate()) : final_xi;
+    const Complex e = c.potentials.surface_scattered[static_cast<long>(s.index)] +
+                      (c.potentials.surface_radiated->row(static_cast<long>(s.index)) * xi).value();
+    eta[static_cast<long>(h)] = c.conjugated ? std::conj(e) : e;
+  }
+  return eta;
 }
 
 // The point's quantities for motions m; a disturbed one only where its surface serves m.
@@ -65,12 +102,12 @@ std::vector<NamedResponse> point_responses(const MotionRaos& m, const ResponsePo
   for (const std::string& q : p.quantities) {
     if (q == "disturbed_relative_motion" || q == "disturbed_relative_velocity") {
       const bool velocity = q == "disturbed_relative_velocity";
-      if (!disturbed_unavailable(m, p).empty()) continue;
+      SurfaceSource source;
+      if (!disturbed_unavailable(m, p, &source).empty()) continue;
       NamedResponse r{p.name + "_" + q, velocity ? "m/s/m" : "m/m", velocity ? "m/s/m" : "m/m", 1.0, {}};
       for (size_t f = 0; f < m.omega.size(); ++f) {
-        // eta_I + eta_D + sum_k (i omega xi_k) eta_k - u_z.
-        const Eigen::VectorXcd radiated = Complex(0, m.omega[f]) * (m.motion[f] * p.disturbed->radiation[f]);
-        const Eigen::VectorXcd relative = relative_vertical_motion(m, f, p.position, g, depth, modal) + p.disturbed->diffraction[f] + radiated;
+        // eta_I + eta_D + sum_k xi_k eta_k - u_z.
+        const Eigen::VectorXcd relative = relative_vertical_motion(m, f, p.position, g, depth, modal) + disturbance_elevation(m, f, source);
         r.value.push_back(relative.cwiseProduct(time_derivative(m, f, velocity ? 1 : 0)));
       }
       out.push_back(r);

@@ -12,6 +12,7 @@
 #include "seaload/hydrostatics/mass.hpp"
 #include "seaload/mesh/generators.hpp"
 #include "seaload/response/forward_speed.hpp"
+#include "seaload/response/named_responses.hpp"
 #include "seaload/response/sectional_loads.hpp"
 
 using namespace seaload;
@@ -88,10 +89,13 @@ TEST(EncounterGrid, MotionsAndLoadsAtSpeedMatchTheExactSolveWithFewerPanelSolves
   exact_grid.method = EncounterGridMethod::exact;
   EncounterGridReport exact_report;
   const Cut centreplane{"centreplane", {Vec3(0, 0, 0), Vec3(0, 1, 0)}, {}};
+  // The wet deck's bow on the centreline, between the hulls, and a point beside a strut: their
+  // disturbed relative motion from the grid's surface points.
+  const std::vector<Vec3> deck{Vec3(20, 0, 4), Vec3(-5, 8, 4)};
   // At rest and at 11.6 kn on one grid: the waves at rest are met at their own frequencies.
   const std::vector<MotionRaos> exact =
-      solve_motions_at_speeds(solver, omega, headings, {0.0, U}, model, exact_grid, &exact_report, {}, {centreplane});
-  const EncounterGrid grid(solver, omega, headings, {0.0, U}, model, interpolated, {}, {centreplane});
+      solve_motions_at_speeds(solver, omega, headings, {0.0, U}, model, exact_grid, &exact_report, {}, {centreplane}, deck);
+  const EncounterGrid grid(solver, omega, headings, {0.0, U}, model, interpolated, {}, {centreplane}, deck);
   const EncounterGridReport& grid_report = grid.report();
   EXPECT_EQ(exact_report.panel_solves, exact_report.frequencies);
   EXPECT_LT(grid_report.panel_solves, 0.75 * exact_report.panel_solves);
@@ -118,6 +122,38 @@ TEST(EncounterGrid, MotionsAndLoadsAtSpeedMatchTheExactSolveWithFewerPanelSolves
   check(exact[1].motion, grid_at_speed.motion, "motion");
   check(sectional_loads(db, exact[1], model, items, centreplane), sectional_loads(db, grid_at_speed, model, items, centreplane),
         "centreplane load");
+  // The disturbed relative motion: the grid's at rest equals the database's (field potentials of
+  // its panel potentials) and at speed the exact solve's.
+  ResponseRequests requests;
+  for (size_t k = 0; k < deck.size(); ++k) {
+    ResponsePoint point{"deck" + std::to_string(k), deck[k], {"relative_motion", "disturbed_relative_motion", "disturbed_relative_velocity"}, {}, std::nullopt};
+    point.disturbed = disturbed_surface(solver, db, deck[k]);
+    requests.points.push_back(point);
+  }
+  ResponseSet set(db, model, items, requests);
+  auto values = [&](const MotionRaos& m, const std::string& name) {
+    std::vector<Eigen::MatrixXcd> out;
+    for (const NamedResponse& r : set.evaluate(m, {name}))
+      if (r.name == name)
+        for (const Eigen::VectorXcd& v : r.value) out.push_back(v);
+    EXPECT_EQ(out.size(), omega.size()) << name;
+    return out;
+  };
+  for (size_t k = 0; k < deck.size(); ++k) {
+    const std::string name = "deck" + std::to_string(k) + "_disturbed_relative_";
+    for (const char* q : {"motion", "velocity"}) {
+      const std::vector<Eigen::MatrixXcd> rest = values(at_rest, name + q), rest_grid = values(exact[0], name + q);
+      for (size_t f = 0; f < omega.size(); ++f) EXPECT_LT((rest_grid[f] - rest[f]).norm(), 1e-8 * rest[f].norm()) << name << q << " at rest";
+      check(values(exact[1], name + q), values(grid_at_speed, name + q), (name + q).c_str());
+    }
+    // The scattered and radiated waves matter there: against the incident wave alone the
+    // relative motion at speed differs by more than half the wave's amplitude.
+    const std::vector<Eigen::MatrixXcd> disturbed = values(exact[1], name + "motion"),
+                                        incident = values(exact[1], "deck" + std::to_string(k) + "_relative_motion");
+    Real difference = 0;
+    for (size_t f = 0; f < omega.size(); ++f) difference = std::max(difference, (disturbed[f] - incident[f]).cwiseAbs().maxCoeff());
+    EXPECT_GT(difference, 0.5) << name;
+  }
   std::printf("exact %d solves, grid %d solves (%zu nodes, %d refinements, leave-one-out %.3g, %zu poles)\n", exact_report.panel_solves,
               grid_report.panel_solves, grid_report.nodes.size(), grid_report.refinements, grid_report.leave_one_out_error, grid_report.poles.size());
 

@@ -3,6 +3,7 @@
 // Froude-Krylov force of a wave met at an encounter frequency equals the analytic one of a box.
 #include <gtest/gtest.h>
 
+#include "response/cases.hpp"
 #include "response/response_fixtures.hpp"
 
 #include <cmath>
@@ -134,4 +135,22 @@ TEST(ForwardSpeed, FollowingSeasMetAtNegativeEncounterFrequencyAreConjugated) {
   const Real k = w * w / default_gravity;
   EXPECT_NEAR(m.motion[0](0, 4).imag() / k, 1.0, 0.03);
   EXPECT_NEAR(m.motion[0](0, 4).real() / k, 0.0, 0.03);
+}
+
+TEST(ForwardSpeed, TheElevationAtSpeedOfTheIncidentWaveIsItsUnitAmplitudeInEveryFrame) {
+  // eta = -(1/g) (i omega_e - U d/dx) phi_I at a body-fixed point is the wave's own elevation
+  // e^{-i k (x cos b + y sin b)} whatever the speed: the convective term turns omega_e back into
+  // omega0. Head, beam and following seas (the last met at negative encounter frequency, solved
+  // turned round), with d/dx by the surface points' central differences.
+  const Real g = default_gravity, U = 6.0, spacing = 0.05;
+  const Vec3 x(3.0, -2.0, 0.0);
+  for (Real heading : {pi, pi / 2, 0.0}) {
+    const Encounter e = encounter(1.6, heading, U, g, INFINITY);
+    Eigen::MatrixXcd triplet(3, 1);
+    for (int i = 0; i < 3; ++i) triplet(i, 0) = incident_wave_potential(e.wave, x + Vec3((i - 1) * spacing, 0, 0), g, INFINITY);
+    const Complex eta = detail::surface_elevation_at_speed(triplet, e.solve_omega, U, spacing, g)(0, 0);
+    const Real k = e.wave.wavenumber;
+    const Complex expected = std::exp(Complex(0, -k * (x.x() * std::cos(heading) + x.y() * std::sin(heading))));
+    EXPECT_NEAR(std::abs((e.conjugated ? std::conj(eta) : eta) - expected), 0.0, (k * spacing) * (k * spacing)) << heading;
+  }
 }

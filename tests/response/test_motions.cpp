@@ -170,7 +170,8 @@ TEST(DisturbedRelativeMotion, ARestrainedCylindersSurfaceIsMcCamyAndFuchss) {
     const Complex incident = value("p" + std::to_string(k) + "_relative_motion");
     EXPECT_NEAR(std::abs(incident - std::exp(Complex(0, -ka * 2 * std::cos(theta[k])))), 0.0, 1e-6);
   }
-  // At speed it is not given, and refused when asked for by name (not computed yet).
+  // At speed it needs motions from an encounter-frequency grid prepared with the point: not given
+  // otherwise, and refused when asked for by name.
   MotionRaos moving = held;
   moving.speed = 1.0;
   for (const NamedResponse& r : set.evaluate(moving)) EXPECT_EQ(r.name.find("disturbed"), std::string::npos) << r.name;

@@ -103,6 +103,10 @@ struct FrequencyResult {
   // l phi_D = psi^T dphi0/dn for the scattered potential phi_D of ANY incident wave phi0 at this
   // frequency (the transpose of the discrete solution map: exactly the direct solve's value).
   Eigen::MatrixXcd diffraction_adjoint;
+  // With field points asked for: the radiation potentials there (points x dofs, per unit velocity)
+  // and, as for the functionals, f (body panels x points) with phi_D(x) = f^T dphi0/dn the
+  // scattered potential there of ANY incident wave at this frequency.
+  Eigen::MatrixXcd field_radiation, field_diffraction;
   SolveTiming timing;
 };
 
@@ -127,9 +131,9 @@ class BemSolver {
   // `incident_waves` waves only (every wave's when negative): the others get their diffraction
   // potential and force alone.
   // `functionals` (rows over the body panels, e.g. area-weighted normals of a part): their
-  // diffraction_adjoint at omega.
+  // diffraction_adjoint at omega. `field_points` (in the fluid): field_radiation and field_diffraction.
   FrequencyResult solve(Real omega, const std::vector<IncidentWave>& waves, int incident_waves = -1,
-                        const Eigen::MatrixXd& functionals = Eigen::MatrixXd()) const;
+                        const Eigen::MatrixXd& functionals = Eigen::MatrixXd(), const std::vector<Vec3>& field_points = {}) const;
 
   // The incident waves' normal velocity dphi0/dn at the body panels' centroids (panels x waves):
   // minus the diffraction problems' right-hand side.
@@ -188,9 +192,10 @@ HydroDatabase make_hydro_database(const BemSolver& solver, const BemOptions& opt
 // The database of the solver at the increasing frequencies `omega` (rad/s), one solve each, the
 // frequencies solved shown as progress: what `seaload solve` and a study's [hydrodynamics] run.
 // With `results`, it receives every solve, with the diffraction_adjoint of `functionals` when
-// given (e.g. the encounter-frequency grid's nodes at the database's frequencies).
+// given (e.g. the encounter-frequency grid's nodes at the database's frequencies) and the field
+// values of `field_points`.
 HydroDatabase solve_database(const BemSolver& solver, const std::vector<Real>& omega, const Eigen::MatrixXd& functionals = Eigen::MatrixXd(),
-                             std::vector<FrequencyResult>* results = nullptr);
+                             std::vector<FrequencyResult>* results = nullptr, const std::vector<Vec3>& field_points = {});
 
 // One frequency on a mesh: BemSolver(mesh, options).solve(omega).
 FrequencyResult solve_frequency(const Mesh& mesh, Real omega, const BemOptions& options);

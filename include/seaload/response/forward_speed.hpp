@@ -109,6 +109,12 @@ struct EncounterGridReport {
 // loads at speed need no solve per wave. Solves that seed a grid must be given the same.
 Eigen::MatrixXd encounter_grid_functionals(const BemSolver& solver, const std::vector<Cut>& cuts = {});
 
+// The field points the grid evaluates every wave's scattered and radiated potentials at for the
+// disturbed free surface at points (x, y) of the mean free surface: (x - d, y, 0), (x, y, 0),
+// (x + d, y, 0) each, d a 500th of the body's size (for the convective part -U dphi/dx of the
+// elevation at speed). Solves that seed a grid with surface points must be given the same.
+std::vector<Vec3> encounter_grid_field_points(const BemSolver& solver, const std::vector<Vec3>& surface_points);
+
 // The panel solves of the encounter frequencies that waves of frequencies omega0 from the
 // headings meet at the speeds (m/s, may be 0), and from them the motions at any heading and speed
 // whose encounter frequencies lie within the nodes' range: a search or a polar plot over heading
@@ -116,11 +122,14 @@ Eigen::MatrixXd encounter_grid_functionals(const BemSolver& solver, const std::v
 // the solver must outlive the grid. `seed`: solves of this solver with
 // encounter_grid_functionals(solver, cuts) the interpolated grid takes as nodes without solving
 // them again (e.g. the database's). `cuts`: the cuts whose loads (CutLoads) the motions must carry.
+// `surface_points`: the points of the mean free surface whose disturbed elevation (the scattered
+// and radiated waves') the motions must carry, for points' disturbed relative motion at speed.
 class EncounterGrid {
  public:
   EncounterGrid(const BemSolver& solver, const std::vector<Real>& omega0, const std::vector<Real>& headings_rad,
                 const std::vector<Real>& speeds, const MotionModel& model, const EncounterGridOptions& options = {},
-                const std::vector<FrequencyResult>& seed = {}, const std::vector<Cut>& cuts = {});
+                const std::vector<FrequencyResult>& seed = {}, const std::vector<Cut>& cuts = {},
+                const std::vector<Vec3>& surface_points = {});
   ~EncounterGrid();
   EncounterGrid(const EncounterGrid&) = delete;
   EncounterGrid& operator=(const EncounterGrid&) = delete;
@@ -143,7 +152,7 @@ std::vector<MotionRaos> solve_motions_at_speeds(const BemSolver& solver, const s
                                                 const std::vector<Real>& headings_rad, const std::vector<Real>& speeds,
                                                 const MotionModel& model, const EncounterGridOptions& grid = {},
                                                 EncounterGridReport* report = nullptr, const std::vector<FrequencyResult>& seed = {},
-                                                const std::vector<Cut>& cuts = {});
+                                                const std::vector<Cut>& cuts = {}, const std::vector<Vec3>& surface_points = {});
 
 // One speed (the grid's defaults).
 MotionRaos solve_motions_at_speed(const BemSolver& solver, const std::vector<Real>& omega0, const std::vector<Real>& headings_rad,

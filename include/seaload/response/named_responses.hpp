@@ -38,7 +38,9 @@ struct DisturbedSurface {
 // A point whose motion is wanted: any of motion, velocity, acceleration (x, y, z each),
 // relative_motion and relative_velocity (vertical, against the incident wave), and
 // disturbed_relative_motion and disturbed_relative_velocity (against the incident, scattered and
-// radiated waves' surface there, at zero speed: `disturbed` must be given).
+// radiated waves' surface there: for the database's motions at rest `disturbed` must be given;
+// motions from an encounter-frequency grid, at any speed, carry it when the grid was prepared
+// with the point among its surface_points).
 struct ResponsePoint {
   std::string name;
   Vec3 position = Vec3::Zero();
