@@ -105,6 +105,75 @@ long block_of(const Eigen::MatrixXd& functionals, const Eigen::MatrixXd& W) {
 
 }  // namespace
 
+namespace detail {
+
+PanelDerivativeX::PanelDerivativeX(const std::vector<Vec3>& centroid, const std::vector<Vec3>& normal, const std::vector<Real>& area)
+    : weights_(centroid.size()), normal_x_(centroid.size()), offset_(centroid.size(), 0.0) {
+  const size_t n = centroid.size();
+  for (size_t i = 0; i < n; ++i) {
+    normal_x_[i] = normal[i].x();
+    // The tangent plane's basis.
+    const Vec3 t1 = (std::abs(normal[i].x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).cross(normal[i]).normalized(), t2 = normal[i].cross(t1);
+    // Weighted least squares of f_j - f_i over the neighbours' tangent offsets (a, b): the
+    // gradient and, with six or more neighbours, the second derivatives (a^2/2, ab, b^2/2), so the
+    // gradient is second order where the neighbours surround the panel and first order at an edge.
+    std::vector<size_t> near;
+    std::vector<Real> height;  // each neighbour's offset along the normal
+    Eigen::MatrixXd basis;     // rows: the neighbours, weighted
+    bool spans = false;
+    // Widened where too few neighbours span the plane (a hull's nose: normals within 90 deg).
+    for (const auto& [reach, alike] : {std::pair{1.0, 0.5}, std::pair{2.0, 0.5}, std::pair{4.0, 0.0}}) {
+      near.clear();
+      height.clear();
+      std::vector<Eigen::Matrix<Real, 1, 5>> rows;
+      for (size_t j = 0; j < n; ++j) {
+        const Vec3 d = centroid[j] - centroid[i];
+        if (j == i || normal[j].dot(normal[i]) < alike || d.norm() > reach * (std::sqrt(area[i]) + std::sqrt(area[j]))) continue;
+        const Real a = d.dot(t1), b = d.dot(t2), w = 1 / std::hypot(a, b);
+        near.push_back(j);
+        height.push_back(d.dot(normal[i]));
+        rows.push_back(w * Eigen::Matrix<Real, 1, 5>(a, b, a * a / 2, a * b, b * b / 2));
+      }
+      const long columns = rows.size() >= 6 ? 5 : 2;
+      basis.resize(static_cast<long>(rows.size()), columns);
+      for (size_t q = 0; q < rows.size(); ++q) basis.row(static_cast<long>(q)) = rows[q].head(columns);
+      spans = rows.size() >= 2 && Eigen::JacobiSVD<Eigen::MatrixXd>(basis).singularValues().minCoeff() >
+                                      1e-3 * Eigen::JacobiSVD<Eigen::MatrixXd>(basis).singularValues().maxCoeff();
+      if (!spans && columns == 5) {  // a quadratic the neighbours do not determine: the gradient alone
+        basis = Eigen::MatrixXd(basis.leftCols(2));
+        const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(basis).singularValues();
+        spans = sv.minCoeff() > 1e-3 * sv.maxCoeff();
+      }
+      if (spans) break;
+    }
+    if (!spans) throw InputError("panel " + std::to_string(i + 1) + " has too few neighbours on its side of the surface for the derivative along x");
+    // The gradient's x component: (t1.x, t2.x) times the first two rows of the pseudo-inverse,
+    // each neighbour's weight w_j folded in.
+    const Eigen::MatrixXd inverse = basis.completeOrthogonalDecomposition().pseudoInverse();
+    const Eigen::RowVectorXd x_row = t1.x() * inverse.row(0) + t2.x() * inverse.row(1);
+    for (size_t q = 0; q < near.size(); ++q) {
+      const Real a = (centroid[near[q]] - centroid[i]).dot(t1), b = (centroid[near[q]] - centroid[i]).dot(t2);
+      const Real weight = x_row[static_cast<long>(q)] / std::hypot(a, b);
+      weights_[i].push_back({near[q], weight});
+      offset_[i] += weight * height[q];
+    }
+  }
+}
+
+Eigen::VectorXcd PanelDerivativeX::operator()(const Eigen::VectorXcd& f, const Eigen::VectorXcd& df_dn) const {
+  Eigen::VectorXcd out(f.size());
+  for (long i = 0; i < f.size(); ++i) {
+    // f_j - f_i = grad_s f . t_j + (df/dn) h_j: the neighbours' offsets h_j along the normal (the
+    // surface's curvature) taken out with the known normal derivative.
+    Complex d = (normal_x_[static_cast<size_t>(i)] - offset_[static_cast<size_t>(i)]) * df_dn[i];
+    for (const auto& [j, w] : weights_[static_cast<size_t>(i)]) d += w * (f[static_cast<long>(j)] - f[i]);
+    out[i] = d;
+  }
+  return out;
+}
+
+}  // namespace detail
+
 CutLoads::CutLoads(const HydroDatabase& db, const MotionRaos& motions, const MotionModel& model, const std::vector<MassItem>& mass_items,
                    const Cut& cut)
     : solved_(motions.solved), drag_(model.drag), reference_(db.rotation_center), point_(cut.plane.point) {
@@ -220,24 +289,51 @@ std::vector<Eigen::MatrixXcd> sectional_loads(const HydroDatabase& db, const Mot
   return CutLoads(db, motions, model, mass_items, cut).loads(motions);
 }
 
-Eigen::VectorXcd panel_pressures(const HydroDatabase& db, const MotionRaos& motions, size_t f, size_t h) {
+Eigen::VectorXcd panel_pressures(const HydroDatabase& db, const MotionRaos& motions, size_t f, size_t h, const BemSolver* solver) {
   require_panels(db);
   if (db.dofs.size() != 6) throw InputError("panel pressures need a rigid body (the database has " + std::to_string(db.dofs.size()) + " dofs)");
-  if (motions.speed != 0) throw InputError("panel pressures are given at zero speed only (the pressure at speed needs dphi/dx on the panels)");
-  if (motions.omega != db.omega || motions.wave_direction != db.wave_direction || f >= db.omega.size() || h >= db.wave_direction.size())
-    throw InputError("panel pressures need motions solved from the database, at one of its frequencies and wave directions");
   const PanelPotentials& pp = db.panels;
-  const Real w = db.omega[f], rho = db.water.density, g = db.water.gravity;
-  const Eigen::VectorXcd xi = motions.motion[f].row(static_cast<long>(h)).transpose();
+  const detail::SolvedCases* solved = motions.solved.get();
+  if (!solved || f >= solved->cases.size() || h >= solved->cases[f].size() || solved->cases[f][h].potentials.empty() ||
+      solved->cases[f][h].potentials.radiation->rows() != static_cast<long>(pp.area.size()))
+    throw InputError("panel pressures need motions solved with this database's panel potentials, at one of their frequencies and wave directions");
+  const detail::MotionCase& c = solved->cases[f][h];
+  const Real w = c.w, rho = db.water.density, g = db.water.gravity, U = solved->environment.speed;
+  // Everything in the frame of the problem solved, conjugated back at the end.
+  const Eigen::VectorXcd final_xi = motions.motion[f].row(static_cast<long>(h)).transpose();
+  const Eigen::VectorXcd xi = c.conjugated ? Eigen::VectorXcd(final_xi.conjugate()) : final_xi;
+  Eigen::VectorXcd scattered = c.potentials.diffraction;
+  if (scattered.size() == 0) {
+    // Motions from the encounter-frequency grid carry functionals of the scattered wave only.
+    if (!solver) throw InputError("panel pressures of motions at speed need the panel solver (the scattered wave on the panels)");
+    bool same = solver->panel_centroids().size() == pp.centroid.size();
+    for (size_t i = 0; same && i < pp.centroid.size(); ++i) same = (solver->panel_centroids()[i] - pp.centroid[i]).norm() < 1e-9 * (1 + pp.centroid[i].norm());
+    if (!same) throw InputError("panel pressures need the solver the database was solved with (its panels differ)");
+    scattered = solver->solve(w, {c.wave}, 0).diffraction_potential.col(0);
+  }
+  // p = -i omega0 rho phi_I - rho (i w - U d/dx)(phi_D + sum_j Phi_j xi_j) - rho g u_z: the
+  // incident wave's convective part turns i w into i omega0 exactly.
+  const Eigen::VectorXcd disturbance = scattered + detail::radiation_potential_at_speed(*c.potentials.radiation, w, U) * xi;
+  Eigen::VectorXcd p = Complex(0, -c.wave.omega0 * rho) * c.potentials.incident - Complex(0, w * rho) * disturbance;
   const Vec3& r = db.rotation_center;
   const long n = static_cast<long>(pp.area.size());
-  Eigen::VectorXcd p = Complex(0, -w * rho) * (pp.incident[f].col(static_cast<long>(h)) + pp.diffraction[f].col(static_cast<long>(h)));
-  p += w * w * rho * (pp.radiation[f] * xi);
+  if (U != 0) {
+    // The normal derivatives from the body conditions: -dphi_I/dn and sum_j xi_j dPhi_j/dn.
+    Eigen::MatrixXcd normals(n, 6);
+    Eigen::VectorXcd dn(n);
+    for (long i = 0; i < n; ++i) {
+      const size_t k = static_cast<size_t>(i);
+      normals.row(i) = detail::generalised_direction(pp.centroid[k], pp.normal[k], r, 6).cast<Complex>().transpose();
+      dn[i] = -pp.normal[k].cast<Complex>().dot(detail::orbital_velocity(c.wave, pp.centroid[k], g, db.water.depth));
+    }
+    dn += detail::radiation_potential_at_speed(normals, w, U) * xi;
+    p += rho * U * detail::PanelDerivativeX(pp.centroid, pp.normal, pp.area)(disturbance, dn);
+  }
   for (long i = 0; i < n; ++i) {
     const Vec3 d = pp.centroid[static_cast<size_t>(i)] - r;
     p[i] -= rho * g * (xi[2] + xi[3] * d.y() - xi[4] * d.x());
   }
-  return p;
+  return c.conjugated ? Eigen::VectorXcd(p.conjugate()) : p;
 }
 
 Vec6 still_water_sectional_load(const HydroDatabase& db, const std::vector<MassItem>& mass_items, const Cut& cut) {

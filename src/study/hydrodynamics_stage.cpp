@@ -1,6 +1,7 @@
 // The [hydrodynamics] stage: the panel solver over the study's frequencies and headings (or a
 // database read from a file), cached by a hash of the mesh and the settings, written into the
 // report as NetCDF and CSV with plots of added mass, damping and heave excitation.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iomanip>
@@ -53,7 +54,19 @@ bool keeps_encounter_grid(const Study& st) {
 }
 bool uses_encounter_grid(const Study& st) { return !moving_speeds(st).empty() || keeps_encounter_grid(st); }
 
+std::vector<Vec3> study_surface_points(const Study& st) {
+  std::vector<Vec3> out;
+  if (st.responses)
+    for (const ResponsePoint& p : st.responses->requests.points)
+      if (std::any_of(p.quantities.begin(), p.quantities.end(), [](const std::string& q) { return q.rfind("disturbed_", 0) == 0; }))
+        out.push_back(p.position);
+  return out;
+}
+
 Eigen::MatrixXd grid_functionals(const Study& st, const BemSolver& solver) { return encounter_grid_functionals(solver, study_cuts(st)); }
+std::vector<Vec3> grid_field_points(const Study& st, const BemSolver& solver) {
+  return encounter_grid_field_points(solver, study_surface_points(st));
+}
 
 BemOptions bem_options(const Study& st) {
   const HydrodynamicsSettings& hs = *st.hydrodynamics;
@@ -137,7 +150,7 @@ HydroDatabase solve(StudyContext& ctx, const fs::path& cached, nlohmann::json& r
   const std::vector<Real>& omega = ctx.study.hydrodynamics->omega;
   const bool at_speed = uses_encounter_grid(ctx.study);
   HydroDatabase db = solve_database(solver, omega, at_speed ? grid_functionals(ctx.study, solver) : Eigen::MatrixXd(),
-                                    at_speed ? &ctx.grid_seed : nullptr);
+                                    at_speed ? &ctx.grid_seed : nullptr, at_speed ? grid_field_points(ctx.study, solver) : std::vector<Vec3>());
   r["solve_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r["lid_panels"] = solver.lid_panel_count();
   r["symmetry_subproblems"] = solver.symmetry_subproblems();

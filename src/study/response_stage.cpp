@@ -107,10 +107,10 @@ void solve_motions_over_speeds(StudyContext& ctx, nlohmann::json& r) {
     // read from a file) has no factorisations, so its frequencies are solved here the same way:
     // the grid, and so the results, do not depend on the cache.
     if (ctx.grid_seed.empty() && ctx.study.encounter_grid.method == EncounterGridMethod::interpolated)
-      solve_database(*ctx.solver, db.omega, grid_functionals(ctx.study, *ctx.solver), &ctx.grid_seed);
+      solve_database(*ctx.solver, db.omega, grid_functionals(ctx.study, *ctx.solver), &ctx.grid_seed, grid_field_points(ctx.study, *ctx.solver));
     const auto [headings, speeds] = grid_waves(ctx.study, db);
     ctx.grid = std::make_unique<EncounterGrid>(*ctx.solver, db.omega, headings, speeds, *ctx.model, ctx.study.encounter_grid, ctx.grid_seed,
-                                               study_cuts(ctx.study));
+                                               study_cuts(ctx.study), study_surface_points(ctx.study));
     ctx.grid_seed.clear();
     EncounterGridReport grid = ctx.grid->report();
     for (Real U : moving) at_speed.push_back(ctx.grid->motions(db.omega, db.wave_direction, U, &grid));

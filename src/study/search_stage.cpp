@@ -131,7 +131,8 @@ class Search {
     if (exact) {
       EncounterGridOptions o = ctx_.study.encounter_grid;
       o.method = EncounterGridMethod::exact;
-      motions = std::move(solve_motions_at_speeds(*ctx_.solver, db.omega, {heading}, {speed}, *ctx_.model, o, nullptr, {}, study_cuts(ctx_.study)).front());
+      motions = std::move(solve_motions_at_speeds(*ctx_.solver, db.omega, {heading}, {speed}, *ctx_.model, o, nullptr, {}, study_cuts(ctx_.study),
+                                                         study_surface_points(ctx_.study)).front());
     } else {
       motions = ctx_.grid->motions(db.omega, {heading}, speed);
     }

@@ -127,10 +127,13 @@ std::vector<Real> moving_speeds(const Study& study);
 // and whether the grid outlives the response stage (searches and polars use it).
 bool uses_encounter_grid(const Study& study);
 bool keeps_encounter_grid(const Study& study);
-// The encounter-frequency grid's functionals for the study (the solver's dofs and the study's
-// cuts: encounter_grid_functionals), what the database's solves give the grid as its seed.
+// The encounter-frequency grid's functionals and field points for the study (the solver's dofs,
+// the study's cuts, the surface points of its disturbed point quantities: encounter_grid_functionals,
+// encounter_grid_field_points), what the database's solves give the grid as its seed.
 Eigen::MatrixXd grid_functionals(const Study& study, const BemSolver& solver);
+std::vector<Vec3> grid_field_points(const Study& study, const BemSolver& solver);
 std::vector<Cut> study_cuts(const Study& study);
+std::vector<Vec3> study_surface_points(const Study& study);
 // The study's generalised modes (none without [modes]).
 std::vector<GeneralizedMode> study_modes(const Study& study);
 // Everything a solved database depends on, hashed: the build, the study's settings of the solve

@@ -498,10 +498,11 @@ CriterionStatistic table_statistic(const std::string& column) {
   return CriterionStatistic::exceedance_probability;
 }
 
-// The height of the point whose relative motion a response is (NAME_relative_motion), if any.
+// The height of the point whose relative motion a response is (NAME_relative_motion or
+// NAME_disturbed_relative_motion), if any.
 std::optional<Real> relative_motion_point_height(const Study& st, const std::string& response) {
   for (const ResponsePoint& p : st.responses->requests.points)
-    if (response == p.name + "_relative_motion") return p.position.z();
+    if (response == p.name + "_relative_motion" || response == p.name + "_disturbed_relative_motion") return p.position.z();
   return std::nullopt;
 }
 
@@ -673,12 +674,6 @@ void read_vessel_sections(Section& top, Section& vessel, Study& st, const fs::pa
     st.responses = read_responses(*rs, st.vessel->mass);
   }
   read_response_options(top, st);
-  if (st.responses && st.speeds_kn.back() > 0)
-    for (const ResponsePoint& p : st.responses->requests.points)
-      for (const std::string& q : p.quantities)
-        if (q.rfind("disturbed_", 0) == 0)
-          throw InputError("[[responses.points]] '" + p.name + "': " + q + " is computed at zero speed only (at speed: not yet); the study's "
-                           "[speeds] go up to " + format_number(st.speeds_kn.back()) + " kn", {st.file.string()});
   if (auto md = top.optional_table("modes")) {
     if (!st.hydrodynamics || !st.hydrodynamics->database.empty())
       throw InputError("[modes] needs a [hydrodynamics] section that solves (the modes' radiation)", md->where());

@@ -4,8 +4,10 @@
 // should.
 #include <gtest/gtest.h>
 
+#include "response/cases.hpp"
 #include "response/response_fixtures.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "seaload/bem/solver.hpp"
@@ -127,10 +129,66 @@ TEST(SectionalLoads, PanelPressuresIntegrateToTheCutLoad) {
       for (int k = 0; k < 6; ++k)
         EXPECT_NEAR(std::abs(load[k] - loads[f](static_cast<long>(h), k)), 0.0, 1e-9 * scale) << "frequency " << f << ", direction " << h << ", " << k;
     }
-  // Pressures at speed are refused.
-  MotionRaos moving = motions;
-  moving.speed = 2.0;
-  EXPECT_THROW(panel_pressures(db, moving, 0, 0), InputError);
+  // Motions from the encounter-frequency grid (at rest here: the database's waves met at their own
+  // frequencies) need the solver for the scattered wave, and then give the same pressures.
+  BemOptions o;
+  o.headings_rad = db.wave_direction;
+  const BemSolver solver(box, o);
+  EncounterGridOptions exact;
+  exact.method = EncounterGridMethod::exact;
+  const MotionRaos grid = solve_motions_at_speeds(solver, db.omega, db.wave_direction, {0.0}, model, exact).front();
+  EXPECT_THROW(panel_pressures(db, grid, 1, 1), InputError);
+  for (size_t f = 0; f < db.omega.size(); ++f)
+    for (size_t h = 0; h < db.wave_direction.size(); ++h) {
+      const Eigen::VectorXcd a = panel_pressures(db, motions, f, h), b = panel_pressures(db, grid, f, h, &solver);
+      EXPECT_LT((a - b).norm(), 1e-9 * a.norm()) << f << " " << h;
+    }
+}
+
+TEST(SectionalLoads, PanelDerivativeAlongXOfTheIncidentWaveOnASwath) {
+  // d phi_I / dx at the panels of the SWATH-B hull (thin struts: each face's neighbours on its own
+  // side) from the potential's panel values and its normal derivative, against the wave's own
+  // derivative -i k cos(b) phi_I, to first order in the panel size or better.
+  SwathParameters sp;
+  Real previous = 1;
+  for (int panels : {400, 1600}) {
+    MeshDensity d;
+    d.target_panels = panels;
+    const Mesh swath = generate_swath(sp, d).mesh;
+    BemOptions o;
+    const BemSolver solver(swath, o);
+    const std::vector<Vec3>& c = solver.panel_centroids();
+    const std::vector<Vec3>& n = solver.panel_normals();
+    const IncidentWave wave{0.15, 135 * pi / 180, std::sqrt(0.15 * default_gravity)};
+    Eigen::VectorXcd phi(static_cast<long>(c.size())), dn(phi.size()), exact(phi.size());
+    for (size_t i = 0; i < c.size(); ++i) {
+      Real slope = 0;
+      phi[static_cast<long>(i)] = incident_wave_potential(wave, c[i], default_gravity, INFINITY, &slope);
+      const Eigen::Vector3cd gradient(Complex(0, -wave.wavenumber * std::cos(wave.direction_rad)), Complex(0, -wave.wavenumber * std::sin(wave.direction_rad)), slope);
+      dn[static_cast<long>(i)] = n[i].cast<Complex>().dot(gradient * phi[static_cast<long>(i)]);
+      exact[static_cast<long>(i)] = gradient[0] * phi[static_cast<long>(i)];
+    }
+    const Eigen::VectorXcd dx = detail::PanelDerivativeX(c, n, solver.panel_areas())(phi, dn);
+    // The area-weighted RMS error over the hull, and the 90th percentile (the strut's elliptic
+    // ends, where the normal turns within a panel or two, are the worst).
+    Real squares = 0, total = 0;
+    std::vector<Real> errors;
+    for (long i = 0; i < dx.size(); ++i) {
+      const Real e = std::abs(dx[i] - exact[i]) / exact.cwiseAbs().maxCoeff(), a = solver.panel_areas()[static_cast<size_t>(i)];
+      squares += a * e * e;
+      total += a;
+      errors.push_back(e);
+    }
+    std::sort(errors.begin(), errors.end());
+    const Real rms = std::sqrt(squares / total), ninetieth = errors[errors.size() * 9 / 10];
+    std::printf("%zu panels: d phi/dx error (of its largest value) RMS %.3g, 90th percentile %.3g, largest %.3g\n", c.size(), rms, ninetieth,
+                errors.back());
+    EXPECT_LT(rms, 0.5 * previous) << panels;  // first order or better
+    previous = rms;
+    if (panels == 1600) {
+      EXPECT_LT(ninetieth, 0.02);
+    }
+  }
 }
 
 TEST(SectionalLoads, VanishInTheLongWaveLimit) {

@@ -548,10 +548,11 @@ TEST(ResponseStudy, HsTzMapOfAResponse) {
   test::expect_input_error([&] { run_study(load_study(dir / "bad.toml"), {dir / "bad", {}}); }, {"heading_deg"});
 }
 
-TEST(ResponseStudy, DisturbedRelativeMotionAtRestAndRefusedAtSpeed) {
+TEST(ResponseStudy, DisturbedRelativeMotionAtRestAndAtSpeed) {
   // A point beside the box: against the disturbed surface (the box's scattered and radiated waves
   // there) its relative motion differs from the incident-only one; in long waves both vanish (the
-  // box and the water move together). A study at speed is refused at load.
+  // box and the water move together). At speed it comes from the encounter-frequency grid, whose
+  // waves at rest are the database's.
   test::TempDir dir;
   std::string study = box_study;
   auto replace_in = [&](const std::string& from, const std::string& to) { study.replace(study.find(from), from.size(), to); };
@@ -564,5 +565,10 @@ TEST(ResponseStudy, DisturbedRelativeMotionAtRestAndRefusedAtSpeed) {
   EXPECT_GT(std::abs(disturbed.amplitude(2.5, 180, 0) - incident.amplitude(2.5, 180, 0)), 0.05 * incident.amplitude(2.5, 180, 0));
   EXPECT_LT(disturbed.amplitude(0.5, 180, 0), 0.1);
   test::write_text(dir / "s.toml", study + "[speeds]\nknots = [0.0, 5.0]\n");
-  test::expect_input_error([&] { load_study(dir / "s.toml"); }, {"'bow'", "disturbed_relative_motion", "zero speed only"});
+  run_study(load_study(dir / "s.toml"), {dir / "s", {}});
+  const TransferFunction moving = read_transfer_function(dir / "s" / "raos" / "bow_disturbed_relative_motion.csv");
+  const TransferFunction moving_incident = read_transfer_function(dir / "s" / "raos" / "bow_relative_motion.csv");
+  for (Real w : {0.5, 1.5, 2.5}) EXPECT_NEAR(moving.amplitude(w, 180, 0), disturbed.amplitude(w, 180, 0), 1e-6) << w;
+  EXPECT_GT(std::abs(moving.amplitude(2.5, 180, 1) - moving_incident.amplitude(2.5, 180, 1)), 0.05 * moving_incident.amplitude(2.5, 180, 1));
+  EXPECT_LT(moving.amplitude(0.5, 180, 1), 0.1);
 }

@@ -26,6 +26,8 @@
 
 namespace seaload {
 
+class BemSolver;
+
 // The part is the intersection of the half-space `plane` and any `bounds` (e.g. the port hull
 // only, for a cut at a strut/lower-hull junction). Panels belong to it by their centroid, mass
 // items by their position.
@@ -69,14 +71,21 @@ class CutLoads {
 };
 
 // The linear pressure at each panel of the database (the panel's mean), Pa per metre of wave
-// amplitude, for rigid-body motions solved from it at zero speed, frequency index f and wave
-// direction h: p = -i omega rho (phi_I + phi_D) + omega^2 rho sum_j xi_j phi_j - rho g u_z, with
-// u_z = xi_3 + theta_1 (y - r_y) - theta_2 (x - r_x) the panel's vertical displacement (the
-// hydrostatic pressure change as it moves). Over a cut's part, -Int p n dA with the part's weight
-// in body axes and inertia gives the cut's load (the panels' first moments of the incident and
-// hydrostatic parts aside: the centroid value holds for forces, the moments need them). InputError
-// at speed, with generalised modes or without panel potentials.
-Eigen::VectorXcd panel_pressures(const HydroDatabase& db, const MotionRaos& motions, size_t f, size_t h);
+// amplitude, for rigid-body motions solved with its panel potentials, frequency index f and wave
+// direction h, at the motions' speed U (the encounter-frequency method, forward_speed.hpp):
+//   p = -i omega0 rho phi_I - rho (i omega_e - U d/dx)(phi_D + sum_j Phi_j xi_j) - rho g u_z,
+// Phi_j the radiation potentials per unit displacement (with the m-terms at speed), u_z =
+// xi_3 + theta_1 (y - r_y) - theta_2 (x - r_x) the panel's vertical displacement (the hydrostatic
+// pressure change as it moves), d/dx on the panels by PanelDerivativeX with the normal
+// derivatives of the body conditions. At rest, over a cut's part, -Int p n dA with the part's
+// weight in body axes and inertia gives the cut's load (the panels' first moments of the incident
+// and hydrostatic parts aside: the centroid value holds for forces, the moments need them); at
+// speed the cut load takes -U d/dx by Tuck's theorem with the uniform stream's m-terms instead (a
+// slender-hull approximation), so there the two agree only as far as the part is slender.
+// Motions from an encounter-frequency grid (at speed) need the solver the database was solved with
+// for the scattered wave on the panels (one panel solve). InputError with generalised modes or
+// without panel potentials.
+Eigen::VectorXcd panel_pressures(const HydroDatabase& db, const MotionRaos& motions, size_t f, size_t h, const BemSolver* solver = nullptr);
 
 // The still-water load across the cut (hydrostatic pressure -rho g z on the part's panels and the
 // part's weight), the same components.
