@@ -5,6 +5,7 @@
 #include <map>
 #include <sstream>
 
+#include "seaload/bem/solver.hpp"
 #include "seaload/core/files.hpp"
 #include "seaload/response/sectional_loads.hpp"
 #include "seaload/mesh/io.hpp"
@@ -289,8 +290,8 @@ void maps_part(StudyContext& ctx) {
 // Equivalent design waves (design/design_wave.hpp) of the long-term and contour-line design values
 // at their governing heading and speed, from the study's RAOs there (the drag linearized as
 // [viscous] says, as in the RAO tables); the responses in each wave with their phases relative to
-// the design response's maximum; and for the waves of the largest return period met at zero speed
-// the panel pressures at the instant of that maximum as a structural load case (CSV, VTK).
+// the design response's maximum; and for the waves of the largest return period the panel
+// pressures at the instant of that maximum as a structural load case (CSV, VTK).
 void design_waves_part(StudyContext& ctx, const std::map<std::string, std::string>& units) {
   const DesignSettings& d = *ctx.study.design;
   const HydroDatabase& db = *ctx.database;
@@ -350,10 +351,13 @@ void design_waves_part(StudyContext& ctx, const std::map<std::string, std::strin
       responses_csv << k + 1 << "," << r.name << "," << units.at(r.name) << "," << std::abs(x) << "," << std::arg(x) * 180 / pi << ","
                     << x.real() << "\n";
     }
-    // The load case: at zero speed, for the largest return period's values.
+    // The load case, for the largest return period's values: at speed the scattered wave on the
+    // panels from one panel solve at the wave's encounter frequency.
     std::string load_case;
-    if (w.speed_kn == 0 && w.years == largest_years && largest_years > 0 && !db.panels.empty() && db.dofs.size() == 6) {
-      const Eigen::VectorXcd p = wave.amplitude_m * at_maximum * panel_pressures(db, ctx.motions_by_speed[v], wave.frequency_index, h);
+    if (w.years == largest_years && largest_years > 0 && !db.panels.empty() && db.dofs.size() == 6) {
+      if (w.speed_kn > 0 && !ctx.solver) ctx.solver = std::make_unique<BemSolver>(*ctx.mesh, bem_options(ctx.study), study_modes(ctx.study));
+      const Eigen::VectorXcd p =
+          wave.amplitude_m * at_maximum * panel_pressures(db, ctx.motions_by_speed[v], wave.frequency_index, h, ctx.solver.get());
       const std::string stem = "design_wave_" + std::to_string(k + 1) + "_" + w.response;
       const PanelPotentials& pp = db.panels;
       write_file_atomically(ctx.report.file(stem + "_pressure.csv"), [&](std::ostream& os) {
@@ -382,7 +386,7 @@ void design_waves_part(StudyContext& ctx, const std::map<std::string, std::strin
       load_case = stem;
     }
     results.push_back(j);
-    HtmlText link = load_case.empty() ? HtmlText(w.speed_kn == 0 ? "" : "at speed: not yet")
+    HtmlText link = load_case.empty() ? HtmlText("")
                                       : HtmlText(html_link(load_case + "_pressure.csv", "CSV")) << ", " << html_link(load_case + ".vtk", "VTK");
     table.rows.push_back({w.method, w.response, Html{html_label(format_number(w.value, 4) + " " + units.at(w.response))}, format_number(w.heading_deg, 4),
                           format_number(w.speed_kn, 3), format_number(wave.period_s, 4), format_number(wave.wavelength_m, 4),
@@ -405,10 +409,12 @@ void design_waves_part(StudyContext& ctx, const std::map<std::string, std::strin
                               "relative to the design response's maximum, are in ")
                      << html_link("design_wave_responses.csv", "design_wave_responses.csv") << "; the waves in "
                      << html_link("design_waves.csv", "design_waves.csv")
-                     << ". For the largest return period's waves met at rest, the panel pressures (incident, scattered, radiated "
-                        "and the hydrostatic change as the hull moves) at the instant of the maximum are a structural load case: "
-                        "with the hull's weight and inertia they integrate to the cut loads. At speed the pressures need the "
-                        "potentials' derivative along the stream on the panels, not yet computed.");
+                     << ". For the largest return period's waves, the panel pressures (incident, scattered, radiated "
+                        "and the hydrostatic change as the hull moves; at speed −ρ(iω_e − U ∂/∂x) of the potentials, "
+                        "∂/∂x fitted over each panel's neighbours) at the instant of the maximum are a structural load case: "
+                        "with the hull's weight and inertia they integrate to the cut loads at rest; at speed the cut loads take "
+                        "the −U∂/∂x part by Tuck's theorem (a slender-hull approximation), so there the two differ as far as the "
+                        "hull is not slender.");
   ctx.page.table(table);
 }
 

@@ -81,4 +81,15 @@ tz = 5.0
     EXPECT_TRUE(std::filesystem::is_regular_file(dir / "out" / w["pressure_vtk"].get<std::string>()));
   }
   EXPECT_EQ(load_cases, 4);  // the 1-year values, all at rest
+  // At speed (the only speed here) the waves get their load case too.
+  test::write_text(dir / "v.toml", read_file(dir / "s.toml") + "[speeds]\nknots = [6.0]\n");
+  run_study(load_study(dir / "v.toml"), {dir / "v", {}});
+  int at_speed = 0;
+  const auto moving = nlohmann::json::parse(read_file(dir / "v" / "summary.json"))["results"]["design"]["design_waves"];
+  for (const auto& w : moving)
+    if (w["speed_kn"].get<Real>() > 0 && w.contains("pressure_csv")) {
+      ++at_speed;
+      EXPECT_TRUE(std::filesystem::is_regular_file(dir / "v" / w["pressure_vtk"].get<std::string>()));
+    }
+  EXPECT_GT(at_speed, 0);
 }
