@@ -54,6 +54,9 @@ class PanelDerivativeX {
   std::vector<Real> normal_x_, offset_;  // n_x and sum_j weight_j h_j (the neighbours' heights over the tangent plane)
 };
 
+// Whether the solver's panels are the database's (centroids within 1e-9 of their size).
+bool same_panels(const BemSolver& solver, const PanelPotentials& panels);
+
 // A cut's part as functionals over the panels (6 x panels): the area-weighted generalised normals
 // (n, (x - r) x n) of the part's panels, zero elsewhere; its pressure force is -W p.
 Eigen::MatrixXd cut_panel_weights(const std::vector<Vec3>& centroid, const std::vector<Vec3>& normal, const std::vector<Real>& area,

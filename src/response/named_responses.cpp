@@ -140,10 +140,7 @@ std::vector<NamedResponse> point_responses(const MotionRaos& m, const ResponsePo
 DisturbedSurface disturbed_surface(const BemSolver& solver, const HydroDatabase& db, const Vec3& point) {
   const PanelPotentials& pp = db.panels;
   if (pp.empty()) throw InputError("the disturbed surface needs the database's panel potentials (a seaload solve)");
-  const std::vector<Vec3>& centroids = solver.panel_centroids();
-  bool same = centroids.size() == pp.centroid.size();
-  for (size_t i = 0; same && i < centroids.size(); ++i) same = (centroids[i] - pp.centroid[i]).norm() < 1e-9 * (1 + centroids[i].norm());
-  if (!same) throw InputError("the disturbed surface needs the solver the database was solved with (its panels differ)");
+  if (!detail::same_panels(solver, pp)) throw InputError("the disturbed surface needs the solver the database was solved with (its panels differ)");
   const Real g = db.water.gravity;
   const Vec3 x(point.x(), point.y(), 0.0);
   DisturbedSurface out;

@@ -107,6 +107,13 @@ long block_of(const Eigen::MatrixXd& functionals, const Eigen::MatrixXd& W) {
 
 namespace detail {
 
+bool same_panels(const BemSolver& solver, const PanelPotentials& panels) {
+  const std::vector<Vec3>& c = solver.panel_centroids();
+  bool same = c.size() == panels.centroid.size();
+  for (size_t i = 0; same && i < c.size(); ++i) same = (c[i] - panels.centroid[i]).norm() < 1e-9 * (1 + c[i].norm());
+  return same;
+}
+
 PanelDerivativeX::PanelDerivativeX(const std::vector<Vec3>& centroid, const std::vector<Vec3>& normal, const std::vector<Real>& area)
     : weights_(centroid.size()), normal_x_(centroid.size()), offset_(centroid.size(), 0.0) {
   const size_t n = centroid.size();
@@ -306,9 +313,7 @@ Eigen::VectorXcd panel_pressures(const HydroDatabase& db, const MotionRaos& moti
   if (scattered.size() == 0) {
     // Motions from the encounter-frequency grid carry functionals of the scattered wave only.
     if (!solver) throw InputError("panel pressures of motions at speed need the panel solver (the scattered wave on the panels)");
-    bool same = solver->panel_centroids().size() == pp.centroid.size();
-    for (size_t i = 0; same && i < pp.centroid.size(); ++i) same = (solver->panel_centroids()[i] - pp.centroid[i]).norm() < 1e-9 * (1 + pp.centroid[i].norm());
-    if (!same) throw InputError("panel pressures need the solver the database was solved with (its panels differ)");
+    if (!detail::same_panels(*solver, pp)) throw InputError("panel pressures need the solver the database was solved with (its panels differ)");
     scattered = solver->solve(w, {c.wave}, 0).diffraction_potential.col(0);
   }
   // p = -i omega0 rho phi_I - rho (i w - U d/dx)(phi_D + sum_j Phi_j xi_j) - rho g u_z: the
