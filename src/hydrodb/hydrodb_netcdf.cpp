@@ -33,9 +33,9 @@ void HydroDatabase::check(const std::string& source) const {
         diffraction[f].rows() != static_cast<long>(H) || diffraction[f].cols() != static_cast<long>(D))
       fail("forces: wave directions x dofs expected");
   }
-  for (const auto* m : {&hydrostatic_stiffness, &inertia_matrix})
+  for (const auto* m : {&hydrostatic_stiffness, &inertia_matrix, &zero_frequency_added_mass, &infinite_frequency_added_mass})
     if (m->size() && (m->rows() != static_cast<long>(D) || m->cols() != static_cast<long>(D)))
-      fail("hydrostatic_stiffness / inertia_matrix: " + std::to_string(D) + " x " + std::to_string(D) + " expected, found " +
+      fail("hydrostatic_stiffness / inertia_matrix / limit added masses: " + std::to_string(D) + " x " + std::to_string(D) + " expected, found " +
            std::to_string(m->rows()) + " x " + std::to_string(m->cols()));
   if (panels.empty()) return;
   const size_t P = panels.area.size();
@@ -177,6 +177,11 @@ void write_hydrodb_netcdf(const fs::path& path, const HydroDatabase& given) {
   const bool stiffness = db.hydrostatic_stiffness.size() > 0, inertia = db.inertia_matrix.size() > 0;
   const int v_c = stiffness ? define("hydrostatic_stiffness", NC_DOUBLE, {d_inf, d_rad}, nullptr) : -1;
   const int v_m = inertia ? define("inertia_matrix", NC_DOUBLE, {d_inf, d_rad}, nullptr) : -1;
+  // The limit added masses, when a file gave them (seaload's names: Capytaine keeps its limits as
+  // omega = 0 and inf along omega).
+  const bool has_zero = db.zero_frequency_added_mass.size() > 0, has_infinite = db.infinite_frequency_added_mass.size() > 0;
+  const int v_a0 = has_zero ? define("zero_frequency_added_mass", NC_DOUBLE, {d_inf, d_rad}, nullptr) : -1;
+  const int v_ainf = has_infinite ? define("infinite_frequency_added_mass", NC_DOUBLE, {d_inf, d_rad}, nullptr) : -1;
   const PanelPotentials& pp = db.panels;
   const size_t P = pp.area.size();
   int v_pc = -1, v_pn = -1, v_pa = -1, v_ps = -1, v_pr = -1, v_pi = -1, v_pd = -1, v_pm = -1;
@@ -262,6 +267,8 @@ void write_hydrodb_netcdf(const fs::path& path, const HydroDatabase& given) {
   };
   if (stiffness) put_matrix(v_c, db.hydrostatic_stiffness);
   if (inertia) put_matrix(v_m, db.inertia_matrix);
+  if (has_zero) put_matrix(v_a0, db.zero_frequency_added_mass);
+  if (has_infinite) put_matrix(v_ainf, db.infinite_frequency_added_mass);
   if (!pp.empty()) {
     std::vector<double> c, n, sm;
     for (size_t i = 0; i < P; ++i)
@@ -593,6 +600,8 @@ HydroDatabase read_hydrodb_netcdf(const fs::path& path) {
   };
   matrix("hydrostatic_stiffness", db.hydrostatic_stiffness);
   matrix("inertia_matrix", db.inertia_matrix);
+  matrix("zero_frequency_added_mass", db.zero_frequency_added_mass);
+  matrix("infinite_frequency_added_mass", db.infinite_frequency_added_mass);
   if (r.has("panel_area")) {
     PanelPotentials& pp = db.panels;
     const Variable c = r.read("panel_centroid"), n = r.read("panel_normal"), area = r.read("panel_area"), sm = r.read("panel_second_moment");

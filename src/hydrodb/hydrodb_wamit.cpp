@@ -5,8 +5,10 @@
 //   k = 3 (.1) / 2 (.hst) for i, j <= 3, one more for each index >= 4;
 //   X_i = Xbar rho g A L^m, m = 2 for i <= 3, 3 for i >= 4.
 // Periods in seconds; WAMIT's time factor is e^{+i omega t} and its wave heading the direction the
-// waves travel, measured from +x, as ours. The .1 file's zero and infinite period rows (PER = 0 and
-// PER < 0, the limits omega -> 0 and infinity) are skipped.
+// waves travel, measured from +x, as ours. The .1 file's limit rows give the added mass at
+// omega -> 0 (PER = -1) and omega -> infinity (PER = 0); HAMS writes its limits first with every
+// first-column kind, omega -> 0 as 0 and infinity as -1 for wavenumbers and frequencies, as WAMIT
+// (-1 and 0) for periods and wavelengths (HAMS's CalWaveProperts).
 #include <cmath>
 #include <functional>
 #include <iomanip>
@@ -57,6 +59,16 @@ int mode_index(Real value, const fs::path& file, int line) {
   const int i = static_cast<int>(std::lround(value));
   if (i < 1 || std::abs(value - i) > 1e-9) throw InputError("a mode index must be a whole number >= 1, found " + std::to_string(value), {file.string(), line});
   return i - 1;
+}
+
+enum class Limit { zero_frequency, infinite_frequency };
+
+// Which limit a first-column value <= 0 of a limit row stands for.
+Limit limit_of(Real value, FrequencyColumn column, const fs::path& file, int line) {
+  const bool period_like = column == FrequencyColumn::period || column == FrequencyColumn::wavelength;
+  if (value == -1) return period_like ? Limit::zero_frequency : Limit::infinite_frequency;
+  if (value == 0) return period_like ? Limit::infinite_frequency : Limit::zero_frequency;
+  throw InputError("a limit row's first column is -1 or 0, found " + std::to_string(value), {file.string(), line});
 }
 
 // L^(base + number of rotational indices).
@@ -156,9 +168,15 @@ HydroDatabase read_wamit(const fs::path& first_file, const WamitOptions& o) {
   // .1: PER I J Abar Bbar.
   const fs::path f1 = fs::path(stem.string() + ".1");
   std::map<Real, std::map<std::pair<int, int>, std::pair<Real, Real>>> radiation;
+  std::map<Limit, std::map<std::pair<int, int>, Real>> limits;
   int modes = 0;
   for (const auto& [line, v] : numeric_rows(f1, 4)) {
-    if (v[0] <= 0) continue;  // the omega -> 0 / infinity limits
+    if (v[0] <= 0) {  // the omega -> 0 / infinity limits: PER I J A
+      const int i = mode_index(v[1], f1, line), j = mode_index(v[2], f1, line);
+      modes = std::max({modes, i + 1, j + 1});
+      limits[limit_of(v[0], o.frequency_column, f1, line)][{i, j}] = v[3];
+      continue;
+    }
     if (v.size() < 5) throw InputError("expected PER I J A B, found 4 numbers", {f1.string(), line});
     const int i = mode_index(v[1], f1, line), j = mode_index(v[2], f1, line);
     modes = std::max({modes, i + 1, j + 1});
@@ -223,6 +241,11 @@ HydroDatabase read_wamit(const fs::path& first_file, const WamitOptions& o) {
     db.froude_krylov.push_back(Eigen::MatrixXcd::Zero(headings.size(), modes));
     db.diffraction.push_back(fd);
   }
+  for (const auto& [limit, entries] : limits) {
+    Eigen::MatrixXd& a = limit == Limit::zero_frequency ? db.zero_frequency_added_mass : db.infinite_frequency_added_mass;
+    a = Eigen::MatrixXd::Zero(modes, modes);
+    for (const auto& [ij, value] : entries) a(ij.first, ij.second) = value * rho * length_power(L, 3, ij.first, ij.second);
+  }
   const fs::path hst = fs::path(stem.string() + ".hst");
   if (fs::exists(hst)) {
     db.hydrostatic_stiffness = Eigen::MatrixXd::Zero(modes, modes);
@@ -255,8 +278,14 @@ void write_wamit(const fs::path& stem, const HydroDatabase& db, Real L) {
       body(os);
     });
   };
-  // Rows by decreasing period (increasing omega), as WAMIT writes them.
+  // The limits first (PER = -1: omega -> 0, PER = 0: omega -> infinity), then rows by decreasing
+  // period (increasing omega), as WAMIT writes them.
   file(".1", [&](std::ostream& os) {
+    for (const auto& [period, a] : {std::pair{-1.0, &db.zero_frequency_added_mass}, std::pair{0.0, &db.infinite_frequency_added_mass}})
+      if (a->size())
+        for (size_t i = 0; i < D; ++i)
+          for (size_t j = 0; j < D; ++j)
+            os << period << " " << i + 1 << " " << j + 1 << " " << (*a)(i, j) / (rho * length_power(L, 3, static_cast<int>(i), static_cast<int>(j))) << "\n";
     for (size_t f = 0; f < db.omega.size(); ++f)
       for (size_t i = 0; i < D; ++i)
         for (size_t j = 0; j < D; ++j) {

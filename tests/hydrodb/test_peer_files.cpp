@@ -113,6 +113,16 @@ TEST(PeerFiles, WamitWithHeaderLinesAndItsLog) {
   EXPECT_FALSE(db.hydrostatic_stiffness.size() == 0);
   // C33 = rho g pi r^2 (r = 5 m), from the .hst's non-dimensional 78.488.
   EXPECT_NEAR(db.hydrostatic_stiffness(2, 2) / (1000 * 9.81 * pi * 25), 1.0, 1e-3);
+  // The limit rows (PER = -1: omega -> 0, PER = 0: omega -> infinity) against Hulme (1982) for the
+  // floating hemisphere, in units of its displaced mass rho 2/3 pi r^3: surge 0.5 at omega -> 0
+  // (the double body: a sphere in unbounded fluid), heave 0.5 and surge 0.2732 at infinity. (Heave
+  // at omega -> 0 grows without bound in finite depth: WAMIT's 50 m value is not Hulme's deep 0.831.)
+  const Real mass = 1000 * 2.0 / 3.0 * pi * 125;
+  ASSERT_EQ(db.zero_frequency_added_mass.rows(), 6);
+  ASSERT_EQ(db.infinite_frequency_added_mass.rows(), 6);
+  EXPECT_NEAR(db.zero_frequency_added_mass(0, 0) / mass, 0.5, 5e-4);
+  EXPECT_NEAR(db.infinite_frequency_added_mass(2, 2) / mass, 0.5, 5e-4);
+  EXPECT_NEAR(db.infinite_frequency_added_mass(0, 0) / mass, 0.2732, 2e-3);
 }
 
 TEST(PeerFiles, HamsFrequencyColumnFromItsControlFile) {
@@ -127,6 +137,12 @@ TEST(PeerFiles, HamsFrequencyColumnFromItsControlFile) {
   EXPECT_NEAR(db.omega[0], std::sqrt(9.81 * 0.75), 1e-12);
   EXPECT_NEAR(db.omega[1], std::sqrt(9.81 * 1.5), 1e-12);
   EXPECT_EQ(db.wave_direction.size(), 2u);
+  // HAMS writes its limits first, omega -> 0 as 0 and infinity as -1 in a wavenumber column: the
+  // rigid lid of omega -> 0 holds more water to the spar than the phi = 0 surface of infinity.
+  ASSERT_EQ(db.zero_frequency_added_mass.rows(), 6);
+  EXPECT_NEAR(db.zero_frequency_added_mass(2, 2), 0.1892553 * 1025, 1e-9 * 1025);
+  EXPECT_NEAR(db.infinite_frequency_added_mass(2, 2), 0.1818400 * 1025, 1e-9 * 1025);
+  for (int k : {0, 2}) EXPECT_GT(db.zero_frequency_added_mass(k, k), db.infinite_frequency_added_mass(k, k)) << k;
 }
 
 TEST(PeerFiles, DofsAreMatchedByNameNotPosition) {
@@ -170,6 +186,8 @@ TEST(PeerFiles, SeveralBodiesAreRefusedNotReadAsGeneralisedModes) {
 TEST(PeerFiles, WamitExportReadsBackIdentically) {
   HydroDatabase db = sample(rigid);
   db.froude_krylov_known = true;
+  db.zero_frequency_added_mass = 2 * db.added_mass[0];
+  db.infinite_frequency_added_mass = 0.5 * db.added_mass[1];
   test::TempDir dir;
   for (Real ulen : {1.0, 2.5}) {
     write_wamit(dir / "x", db, ulen);
@@ -185,7 +203,14 @@ TEST(PeerFiles, WamitExportReadsBackIdentically) {
       EXPECT_LT((x - db.excitation(f)).norm(), 1e-12 * db.excitation(f).norm());
     }
     EXPECT_LT((back.hydrostatic_stiffness - db.hydrostatic_stiffness).norm(), 1e-12 * db.hydrostatic_stiffness.norm());
+    EXPECT_LT((back.zero_frequency_added_mass - db.zero_frequency_added_mass).norm(), 1e-12 * db.zero_frequency_added_mass.norm());
+    EXPECT_LT((back.infinite_frequency_added_mass - db.infinite_frequency_added_mass).norm(), 1e-12 * db.infinite_frequency_added_mass.norm());
   }
+  // And through our NetCDF.
+  write_hydrodb_netcdf(dir / "x.nc", db);
+  const HydroDatabase nc = read_hydrodb_netcdf(dir / "x.nc");
+  EXPECT_EQ(nc.zero_frequency_added_mass, db.zero_frequency_added_mass);
+  EXPECT_EQ(nc.infinite_frequency_added_mass, db.infinite_frequency_added_mass);
 }
 
 TEST(PeerFiles, ATotalExcitingForceStaysATotal) {

@@ -43,6 +43,9 @@ struct HydroDatabase {
   std::vector<Eigen::MatrixXcd> froude_krylov, diffraction;
   // dofs x dofs when known (empty otherwise).
   Eigen::MatrixXd hydrostatic_stiffness, inertia_matrix;
+  // The added mass in the limits omega -> 0 and omega -> infinity (dofs x dofs) when a file gives
+  // them (WAMIT's and HAMS's limit rows), empty otherwise.
+  Eigen::MatrixXd zero_frequency_added_mass, infinite_frequency_added_mass;
   PanelPotentials panels;  // when the database keeps them
 
 
@@ -138,8 +141,8 @@ WamitRunSettings read_wamit_run_settings(const std::filesystem::path& numeric_fi
 HydroDatabase read_wamit(const std::filesystem::path& file, const WamitOptions& options = {});
 
 // Writes STEM.1, STEM.3 and STEM.hst (when the restoring is known) in WAMIT's layout and
-// non-dimensionalisation with ULEN `length` (a header line, periods, PER = -1/0 rows left out),
-// which read_wamit reads back.
+// non-dimensionalisation with ULEN `length` (a header line, periods, the PER = -1/0 rows of the
+// limit added masses when known), which read_wamit reads back.
 void write_wamit(const std::filesystem::path& stem, const HydroDatabase& db, Real length = 1.0);
 
 // The same database as CSV tables (atomically): radiation.csv with columns
