@@ -151,6 +151,30 @@ WamitRunSettings read_wamit_run_settings(const fs::path& numeric_file) {
       ++out.bodies;
       out.origin = Vec3(*number_after(line, "XBODY ="), *number_after(line, "YBODY ="), *number_after(line, "ZBODY ="));
     }
+    // "Volumes (VOLX,VOLY,VOLZ):  ...", "Center of Gravity  (Xg,Yg,Zg):  ...", "Radii of
+    // gyration:" and its matrix's rows on that line and the next two.
+    auto three_after = [&](const std::string& text, const std::string& key) -> std::optional<Vec3> {
+      const size_t at = text.find(key);
+      if (at == std::string::npos) return std::nullopt;
+      std::istringstream s(text.substr(at + key.size()));
+      Vec3 v;
+      if (s >> v.x() >> v.y() >> v.z()) return v;
+      return std::nullopt;
+    };
+    if (auto v = three_after(line, "(VOLX,VOLY,VOLZ):")) out.volume = v->z();
+    if (auto c = three_after(line, "(Xg,Yg,Zg):")) out.centre_of_gravity = c;
+    if (auto r0 = three_after(line, "Radii of gyration:")) {
+      Mat3 r;
+      r.row(0) = r0->transpose();
+      for (int k = 1; k < 3; ++k) {
+        std::string next;
+        std::getline(in, next);
+        const auto row = three_after(" :" + next, ":");
+        if (!row) throw InputError("the radii of gyration's row " + std::to_string(k + 1) + " is not three numbers", {log.string()});
+        r.row(k) = row->transpose();
+      }
+      out.radii_of_gyration = r;
+    }
   }
   out.bodies = std::max(out.bodies, 1);
   return out;
@@ -196,6 +220,19 @@ HydroDatabase read_wamit(const fs::path& first_file, const WamitOptions& o) {
     headings.insert(v[1]);
   }
   const WamitRunSettings run = read_wamit_run_settings(first_file);
+  if (run.volume && run.centre_of_gravity && run.radii_of_gyration && modes >= 6) {
+    // About the body's origin (the modes' reference): M = [m I, -m [c]x; m [c]x, I_r].
+    const Real m = rho * *run.volume * L * L * L;
+    const Vec3 c = *run.centre_of_gravity * L;
+    const Mat3 r = *run.radii_of_gyration * L;
+    Mat3 cross;
+    cross << 0, -c.z(), c.y(), c.z(), 0, -c.x(), -c.y(), c.x(), 0;
+    db.inertia_matrix = Eigen::MatrixXd::Zero(modes, modes);
+    db.inertia_matrix.topLeftCorner<3, 3>() = m * Mat3::Identity();
+    db.inertia_matrix.block<3, 3>(0, 3) = -m * cross;
+    db.inertia_matrix.block<3, 3>(3, 0) = m * cross;
+    db.inertia_matrix.block<3, 3>(3, 3) = m * r.cwiseProduct(r.cwiseAbs());
+  }
   if (run.bodies > 1)
     throw InputError(std::to_string(run.bodies) + " bodies in the run (its .out log); seaload's equations of motion are for one body",
                      {first_file.string()});

@@ -123,6 +123,73 @@ TEST(PeerFiles, WamitWithHeaderLinesAndItsLog) {
   EXPECT_NEAR(db.zero_frequency_added_mass(0, 0) / mass, 0.5, 5e-4);
   EXPECT_NEAR(db.infinite_frequency_added_mass(2, 2) / mass, 0.5, 5e-4);
   EXPECT_NEAR(db.infinite_frequency_added_mass(0, 0) / mass, 0.2732, 2e-3);
+  // The log's mass properties: the displaced volume 261.363 (VOLZ), centre of gravity at the body's
+  // origin, radii of gyration zero (as the run was given them).
+  ASSERT_EQ(db.inertia_matrix.rows(), 6);
+  EXPECT_NEAR(db.inertia_matrix(2, 2), 1000 * 261.363, 1e-9);
+  EXPECT_EQ(db.inertia_matrix(0, 4), 0.0);
+  EXPECT_EQ(db.inertia_matrix(4, 4), 0.0);
+}
+
+TEST(PeerFiles, WamitLogsMassPropertiesMakeTheInertiaMatrixAboutTheBodysOrigin) {
+  // ULEN 2: volume 3 -> 24 m^3, centre of gravity (0, 0, -0.5) -> -1 m, radii (1, 1.5, 2) -> 2, 3, 4 m.
+  HydroDatabase db = sample(rigid);
+  test::TempDir dir;
+  write_wamit(dir / "b", db, 2.0);
+  test::write_text(dir / "b.out", " Gravity:     9.81000                Length scale:        2.00000\n"
+                                  " XBODY =    0.0000 YBODY =    0.0000 ZBODY =   0.0000 PHIBODY =   0.0\n"
+                                  " Volumes (VOLX,VOLY,VOLZ):           3.0000      3.0000      3.0000\n"
+                                  " Center of Gravity  (Xg,Yg,Zg):     0.000000     0.000000    -0.500000\n"
+                                  " Radii of gyration:     1.000000     0.000000     0.000000\n"
+                                  "                        0.000000     1.500000     0.000000\n"
+                                  "                        0.000000     0.000000     2.000000\n");
+  const HydroDatabase back = read_wamit(dir / "b.1", {2.0, db.water});
+  const Real m = 1000 * 24.0;
+  EXPECT_NEAR(back.inertia_matrix(0, 0), m, 1e-9 * m);
+  // Pitch acceleration about the origin drags the centre of gravity below it backwards:
+  // F_x = m (theta'' e_y x c)_x = m theta'' z_g.
+  EXPECT_NEAR(back.inertia_matrix(0, 4), m * -1.0, 1e-9 * m);
+  EXPECT_NEAR(back.inertia_matrix(4, 0), m * -1.0, 1e-9 * m);
+  EXPECT_NEAR(back.inertia_matrix(1, 3), m * 1.0, 1e-9 * m);
+  EXPECT_NEAR(back.inertia_matrix(3, 3), m * 4.0, 1e-9 * m);
+  EXPECT_NEAR(back.inertia_matrix(4, 4), m * 9.0, 1e-9 * m);
+  EXPECT_NEAR(back.inertia_matrix(5, 5), m * 16.0, 1e-9 * m);
+  // A log whose radii matrix is cut short is refused, naming it.
+  test::write_text(dir / "b.out", " Radii of gyration:     1.0 0.0 0.0\n  0.0 1.5\n");
+  test::expect_input_error([&] { read_wamit(dir / "b.1", {2.0, db.water}); }, {"b.out", "radii of gyration"});
+}
+
+TEST(PeerFiles, TheTwoSpheresAgainstHulme) {
+  // Why the two files' pitch RAOs part by 2.2 % at the pitch resonance: against Hulme (1982) for
+  // the floating hemisphere (radius 5 m; 50 m is deep water for these waves), the WAMIT run's surge
+  // coefficients are within half a percent (0.33 % measured, Hulme's four digits and the linear
+  // interpolation between the files' frequencies included) while the Capytaine run's are 2.6 % off
+  // (its mesh); about
+  // (0, 0, -2) the sphere's pitch coefficients are its surge ones times 2^2, so the pitch damping
+  // that sets the resonance's height carries that difference.
+  const HydroDatabase c = read_hydrodb_netcdf(peer + "capytaine_wecsim_sphere/sphere.nc");
+  const HydroDatabase w = read_wamit(peer + "wamit_wecsim_sphere/sphere.1", {1.0, {1000, 9.81, 50}});
+  const Real scale = 1000 * 2.0 / 3.0 * pi * 125;
+  // Hulme's surge table at ka = 0.6, 1.0, 1.4 (tests/data/hulme1982_hemisphere_surge.csv).
+  const std::vector<std::array<Real, 3>> hulme = {{0.6, 0.6586, 0.1516}, {1.0, 0.5740, 0.3535}, {1.4, 0.4038, 0.4060}};
+  auto at = [](const HydroDatabase& db, Real omega, bool damping) {
+    const size_t i = static_cast<size_t>(std::upper_bound(db.omega.begin(), db.omega.end(), omega) - db.omega.begin());
+    const Real t = (omega - db.omega[i - 1]) / (db.omega[i] - db.omega[i - 1]);
+    const auto& m = damping ? db.radiation_damping : db.added_mass;
+    return ((1 - t) * m[i - 1](0, 0) + t * m[i](0, 0)) / (damping ? omega : 1.0);
+  };
+  Real worst_wamit = 0, worst_capytaine = 0;
+  for (const auto& [ka, a11, b11] : hulme) {
+    const Real omega = std::sqrt(ka / 5 * 9.81);
+    for (const bool damping : {false, true}) {
+      const Real reference = damping ? b11 : a11;
+      worst_wamit = std::max(worst_wamit, std::abs(at(w, omega, damping) / scale / reference - 1));
+      worst_capytaine = std::max(worst_capytaine, std::abs(at(c, omega, damping) / scale / reference - 1));
+    }
+  }
+  std::printf("surge against Hulme: WAMIT's file %.2f %%, Capytaine's %.2f %%\n", 100 * worst_wamit, 100 * worst_capytaine);
+  EXPECT_LT(worst_wamit, 0.005);
+  EXPECT_GT(worst_capytaine, 0.02);
 }
 
 TEST(PeerFiles, HamsFrequencyColumnFromItsControlFile) {

@@ -39,7 +39,8 @@ TEST(PeerStudies, WamitAndCapytaineSphereGiveTheSameRaos) {
   const std::string capytaine = sphere_study(peer + "capytaine_wecsim_sphere/sphere.nc", "depth = 50.0\nrotation_center = [0.0, 0.0, -2.0]\n");
   // Within 2 % of each response's peak; for pitch away from its lightly damped resonance (1.37 rad/s
   // with the assumed radius of gyration), where the two codes' pitch and surge coefficients, 2-2.5 %
-  // apart (test_peer_files), move the peak: 2.2 % there, printed.
+  // apart (test_peer_files: the Capytaine file's are 2.6 % off Hulme's, the WAMIT file's within
+  // 0.33 %), move the peak: 2.2 % there, printed.
   for (const char* response : {"heave", "surge", "pitch"}) {  // the same names whatever the file called them
     const TransferFunction w = run(dir, std::string("w_") + response, wamit, response), c = run(dir, std::string("c_") + response, capytaine, response);
     const std::vector<Real>& a = w.amplitude_grid()[0][0];

@@ -127,17 +127,22 @@ struct WamitOptions {
   FrequencyColumn frequency_column = FrequencyColumn::period;
 };
 // What WAMIT's log STEM.out says of the run (when it is beside the numeric files) or HAMS's
-// ControlFile.in: gravity, ULEN, depth, the body's origin, the number of bodies; unset when not said.
+// ControlFile.in: gravity, ULEN, depth, the body's origin, the number of bodies, and the body's
+// mass properties as the log lists them (non-dimensional: volume / ULEN^3, centre of gravity and
+// radii of gyration about the body's axes / ULEN); unset when not said.
 struct WamitRunSettings {
-  std::optional<Real> gravity, length, depth;
-  std::optional<Vec3> origin;
+  std::optional<Real> gravity, length, depth, volume;
+  std::optional<Vec3> origin, centre_of_gravity;
+  std::optional<Mat3> radii_of_gyration;
   int bodies = 1;
   std::optional<FrequencyColumn> frequency_column;
 };
 WamitRunSettings read_wamit_run_settings(const std::filesystem::path& numeric_file);
 // Several bodies (NBODY > 1 in the log) are refused, as are more than six modes without a log
 // to tell bodies from generalised modes. The exciting force is the total one
-// (froude_krylov_known false).
+// (froude_krylov_known false). With the log's mass properties, the inertia matrix WAMIT used
+// about the body's origin: mass rho V, the centre of gravity's couplings and I_ij = m r_ij |r_ij|
+// (WAMIT's radii of gyration XPRDCT).
 HydroDatabase read_wamit(const std::filesystem::path& file, const WamitOptions& options = {});
 
 // Writes STEM.1, STEM.3 and STEM.hst (when the restoring is known) in WAMIT's layout and
