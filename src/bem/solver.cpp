@@ -680,10 +680,6 @@ HydroDatabase solve_database(const BemSolver& solver, const std::vector<Real>& o
   }
   progress.finish();
   HydroDatabase db = make_hydro_database(solver, o, results);
-  // The added mass's limits, as WAMIT and Capytaine give them (Cummins's time-domain equation
-  // needs A(infinity)); omega -> 0 in deep water only (in a layer the heave limit is infinite).
-  db.infinite_frequency_added_mass = solver.infinite_frequency_added_mass();
-  if (std::isinf(o.water.depth)) db.zero_frequency_added_mass = solver.zero_frequency_added_mass();
   if (results_out) *results_out = std::move(results);
   return db;
 }

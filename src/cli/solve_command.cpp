@@ -99,8 +99,9 @@ void add_solve_command(CLI::App& app) {
     if (o->limits) {
       // In finite depth the zero-frequency limit is not finite (heave): the infinite one only.
       const bool deep = !std::isfinite(b.water.depth);
-      const Eigen::MatrixXd a0 = deep ? solver.zero_frequency_added_mass() : Eigen::MatrixXd(),
-                            ainf = solver.infinite_frequency_added_mass();
+      db.zero_frequency_added_mass = deep ? solver.zero_frequency_added_mass() : Eigen::MatrixXd();
+      db.infinite_frequency_added_mass = solver.infinite_frequency_added_mass();
+      const Eigen::MatrixXd &a0 = db.zero_frequency_added_mass, &ainf = db.infinite_frequency_added_mass;
       write_file_atomically(fs::path(o->out) / "limits.csv", [&](std::ostream& os) {
         os << "limit,radiating_dof,influenced_dof,added_mass\n" << std::setprecision(10);
         for (const auto& [name, a] : {std::pair{"zero_frequency", &a0}, std::pair{"infinite_frequency", &ainf}})

@@ -286,13 +286,6 @@ TEST(BemFiniteDepth, InfiniteFrequencyAddedMassWithTheSeaBedsImages) {
   for (int k : {0, 2}) EXPECT_NEAR(b(k, k) / a(k, k), 1.0, 0.005) << k;
   // The zero-frequency limit is not finite in a layer.
   test::expect_input_error([&] { solver.zero_frequency_added_mass(); }, {"zero-frequency", "finite depth"});
-  // A solved database carries the limits it has: both in deep water, A(inf) alone in a layer.
-  const BemSolver in_deep(hemi, deep), in_layer(hemi, ten);
-  const HydroDatabase from_deep = solve_database(in_deep, {1.0}), from_layer = solve_database(in_layer, {1.0});
-  EXPECT_EQ(from_deep.infinite_frequency_added_mass, a);
-  EXPECT_EQ(from_deep.zero_frequency_added_mass, in_deep.zero_frequency_added_mass());
-  EXPECT_EQ(from_layer.infinite_frequency_added_mass, b);
-  EXPECT_EQ(from_layer.zero_frequency_added_mass.size(), 0);
 }
 
 TEST(BemFiniteDepth, BottomMountedCylinderMatchesMcCamyFuchs) {

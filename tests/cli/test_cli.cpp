@@ -232,6 +232,16 @@ TEST(Cli, SolveWritesRadiationAndExcitationTables) {
   const std::string finite = read_file(dir / "solved" / "limits.csv");
   EXPECT_EQ(std::count(finite.begin(), finite.end(), '\n'), 1 + 36);
   EXPECT_EQ(finite.find("zero_frequency"), std::string::npos);
+  // hydrodb.nc keeps the limit: exported to WAMIT's .1 it is the PER = 0 rows (36), no PER = -1.
+  EXPECT_EQ(run_seaload("export " + (dir / "solved" / "hydrodb.nc").string() + " --wamit -o " + (dir / "solved" / "box").string()).status, 0);
+  std::ifstream wamit(dir / "solved" / "box.1");
+  int infinite_rows = 0, zero_rows = 0;
+  for (std::string line; std::getline(wamit, line);) {
+    infinite_rows += line.rfind("0.0000000000000000e+00 ", 0) == 0;
+    zero_rows += line.rfind("-1.0000000000000000e+00 ", 0) == 0;
+  }
+  EXPECT_EQ(infinite_rows, 36);
+  EXPECT_EQ(zero_rows, 0);
   EXPECT_EQ(run_seaload("solve " + (dir / "box.gdf").string() + " --omega 1 --depth -3 -o " + out).status, 2);
 }
 

@@ -190,8 +190,7 @@ double bem_memory_estimate(long long base_unknowns, int subproblems);
 HydroDatabase make_hydro_database(const BemSolver& solver, const BemOptions& options, const std::vector<FrequencyResult>& results);
 
 // The database of the solver at the increasing frequencies `omega` (rad/s), one solve each, the
-// frequencies solved shown as progress, with the added mass at omega -> infinity (and -> 0 in deep
-// water): what `seaload solve` and a study's [hydrodynamics] run.
+// frequencies solved shown as progress: what `seaload solve` and a study's [hydrodynamics] run.
 // With `results`, it receives every solve, with the diffraction_adjoint of `functionals` when
 // given (e.g. the encounter-frequency grid's nodes at the database's frequencies) and the field
 // values of `field_points`.
