@@ -84,6 +84,16 @@ std::optional<Real> number_after(const std::string& line, const std::string& key
   return std::nullopt;
 }
 
+// The three numbers after `key` on a line of the log, if any (the whole line for an empty key).
+std::optional<Vec3> three_numbers_after(const std::string& line, const std::string& key) {
+  const size_t at = line.find(key);
+  if (at == std::string::npos) return std::nullopt;
+  std::istringstream s(line.substr(at + key.size()));
+  Vec3 v;
+  if (s >> v.x() >> v.y() >> v.z()) return v;
+  return std::nullopt;
+}
+
 // HAMS's ControlFile.in beside its WAMIT-format files.
 void read_hams_control(const fs::path& control, WamitRunSettings& out) {
   std::ifstream in(control);
@@ -153,23 +163,15 @@ WamitRunSettings read_wamit_run_settings(const fs::path& numeric_file) {
     }
     // "Volumes (VOLX,VOLY,VOLZ):  ...", "Center of Gravity  (Xg,Yg,Zg):  ...", "Radii of
     // gyration:" and its matrix's rows on that line and the next two.
-    auto three_after = [&](const std::string& text, const std::string& key) -> std::optional<Vec3> {
-      const size_t at = text.find(key);
-      if (at == std::string::npos) return std::nullopt;
-      std::istringstream s(text.substr(at + key.size()));
-      Vec3 v;
-      if (s >> v.x() >> v.y() >> v.z()) return v;
-      return std::nullopt;
-    };
-    if (auto v = three_after(line, "(VOLX,VOLY,VOLZ):")) out.volume = v->z();
-    if (auto c = three_after(line, "(Xg,Yg,Zg):")) out.centre_of_gravity = c;
-    if (auto r0 = three_after(line, "Radii of gyration:")) {
+    if (auto v = three_numbers_after(line, "(VOLX,VOLY,VOLZ):")) out.volume = v->z();
+    if (auto c = three_numbers_after(line, "(Xg,Yg,Zg):")) out.centre_of_gravity = c;
+    if (auto r0 = three_numbers_after(line, "Radii of gyration:")) {
       Mat3 r;
       r.row(0) = r0->transpose();
       for (int k = 1; k < 3; ++k) {
         std::string next;
         std::getline(in, next);
-        const auto row = three_after(" :" + next, ":");
+        const auto row = three_numbers_after(next, "");
         if (!row) throw InputError("the radii of gyration's row " + std::to_string(k + 1) + " is not three numbers", {log.string()});
         r.row(k) = row->transpose();
       }

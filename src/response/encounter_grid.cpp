@@ -233,8 +233,8 @@ struct Grid {
 
 // What every node's adjoint problems evaluate on the scattered wave.
 struct Probes {
-  Eigen::MatrixXd functionals;
-  std::vector<Vec3> field_points;
+  const Eigen::MatrixXd& functionals;
+  const std::vector<Vec3>& field_points;
 };
 
 // Solves every node not solved yet (its radiation and the probes' adjoint).
@@ -485,6 +485,7 @@ struct EncounterGrid::Impl {
   std::shared_ptr<const Eigen::MatrixXd> functionals;
   std::vector<Vec3> field_points;
   std::shared_ptr<const std::vector<Vec3>> surface_points;
+  Real surface_spacing = 0;  // of the field points' x-derivative
   EncounterGridReport report;
 };
 
@@ -492,7 +493,7 @@ EncounterGrid::EncounterGrid(const BemSolver& solver, const std::vector<Real>& o
                              const std::vector<Real>& speeds, const MotionModel& model, const EncounterGridOptions& options,
                              const std::vector<FrequencyResult>& seed, const std::vector<Cut>& cuts,
                              const std::vector<Vec3>& surface_points)
-    : impl_(std::make_unique<Impl>(Impl{solver, model, {}, {}, {}, {}, {}})) {
+    : impl_(std::make_unique<Impl>(Impl{solver, model, {}, {}, {}, {}, 0, {}})) {
   const BemOptions& o = solver.options();
   const long D = static_cast<long>(solver.dof_names().size());
   if (model.mass.rows() != D || model.stiffness.rows() != D || (model.damping.size() && model.damping.rows() != D))
@@ -502,6 +503,7 @@ EncounterGrid::EncounterGrid(const BemSolver& solver, const std::vector<Real>& o
   Impl& m = *impl_;
   m.functionals = std::make_shared<const Eigen::MatrixXd>(encounter_grid_functionals(solver, cuts));
   m.field_points = encounter_grid_field_points(solver, surface_points);
+  m.surface_spacing = surface_spacing(solver);
   m.surface_points = std::make_shared<const std::vector<Vec3>>(surface_points);
   const Probes probes{*m.functionals, m.field_points};
   for (const FrequencyResult& r : seed) {
@@ -564,7 +566,7 @@ MotionRaos EncounterGrid::motions(const std::vector<Real>& omega0, const std::ve
   std::vector<Eigen::VectorXcd> diffraction(waves.size()), values(waves.size()), scattered(waves.size());
   const long L = m.functionals->rows();
   const bool surface = !m.surface_points->empty();
-  const Real spacing = surface_spacing(m.solver), g0 = o.water.gravity;
+  const Real spacing = m.surface_spacing, g0 = o.water.gravity;
 #pragma omp parallel for schedule(dynamic)
   for (size_t g = 0; g < groups.size(); ++g) {
     const auto& [w, members] = groups[g];
