@@ -11,6 +11,7 @@ packages=(
   libnetcdf-dev libnetcdf-c++4-dev libopenblas-openmp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-xarray python3-netcdf4
+  calculix-ccx
 )
 
 missing=()

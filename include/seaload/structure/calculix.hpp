@@ -1,0 +1,69 @@
+// The dry structure's natural modes from CalculiX (ccx, Debian package calculix-ccx): seaload
+// appends a *FREQUENCY step to the user's deck (beams, shells, solids, point masses; SI units),
+// runs ccx in a run folder and reads its .dat (eigenvalues, total mass) and .frd (mode shapes
+// and nodal stresses). ccx normalises the eigenvectors to unit generalised mass (phi^T M phi = 1),
+// so each mode's generalised mass is 1 and its stiffness omega^2 (Bishop & Price, "Hydroelasticity
+// of Ships", 1979, ch. 4).
+//
+// ccx expands beam and shell elements into 3D bricks and writes its results at the bricks' nodes.
+// At the deck's own nodes seaload takes: for a beam node, the rigid motion of its cross-section
+// (translation and rotation, least squares over the section's brick nodes); for a shell node, the
+// mean over its brick nodes through the thickness (the mid-surface); for solids and point masses
+// the node's own result.
+#pragma once
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "seaload/core/types.hpp"
+
+namespace seaload {
+
+struct ModeRequest {
+  int distortion_modes = 4;                // after the six rigid-body modes
+  std::optional<Real> max_frequency_rad_s;  // modes above it are not computed
+  bool free_free = true;                   // false: a supported structure, no rigid-body modes expected
+};
+
+struct DryMode {
+  Real natural_frequency = 0;  // rad/s; negative for ccx's slightly negative rigid-body eigenvalues
+  bool rigid = false;
+  std::vector<Vec3> translation;  // at the deck's nodes (DryModes::node_position), m per unit modal amplitude
+  std::vector<Vec3> rotation;     // rad per unit modal amplitude; zero where the node has none (shells, solids)
+  std::vector<Vec6> stress;       // at ccx's result nodes: sxx, syy, szz, txy, tyz, tzx in Pa per unit amplitude
+};
+
+enum class StructuralElementKind { beam, shell, solid, point };
+
+struct StructuralElement {
+  int id = 0;
+  std::string type;  // ccx's element type, e.g. B32, S8R, C3D20, MASS
+  StructuralElementKind kind = StructuralElementKind::solid;
+  std::vector<size_t> nodes;  // indices into DryModes::node_position
+};
+
+struct DryModes {
+  std::vector<int> node_id;  // the deck's node numbers
+  std::vector<Vec3> node_position;
+  std::vector<StructuralElement> elements;
+  std::vector<Vec3> result_position;  // ccx's result nodes (the expanded 3D model), where stresses are
+  Real total_mass = 0;                // kg, ccx's total effective mass
+  std::vector<DryMode> modes;         // by increasing frequency: the rigid-body ones first
+  std::filesystem::path run_folder;   // deck.inp, deck.dat, deck.frd, ccx.log
+};
+
+// Runs ccx on `deck` in `run_folder` (created; its deck.inp is the user's deck with the step
+// appended). InputError with ccx's message (and the deck's line where ccx names a card) when ccx
+// fails, when ccx is not installed (naming the package), when a free-free structure does not give
+// exactly six rigid-body modes, or when no distortion mode lies in range.
+DryModes run_calculix_modes(const std::filesystem::path& deck, const ModeRequest& request, const std::filesystem::path& run_folder);
+
+// The displacement of mode `mode` at each point (panel centroids): a point moves with the nearest
+// element. Next to a beam it moves rigidly with the cross-section there (the nodes' translation and
+// rotation interpolated along the beam axis, u + theta x (p - axis point)); next to a shell, with the
+// shell's translation interpolated linearly over the nearest element. InputError naming the first
+// point farther than `max_distance` from every beam and shell element.
+std::vector<Vec3> mode_displacement_at(const DryModes& modes, size_t mode, const std::vector<Vec3>& points, Real max_distance);
+
+}  // namespace seaload

@@ -1,0 +1,234 @@
+// Running ccx for the dry modes and taking its results back to the deck's nodes (calculix.hpp).
+#include "seaload/structure/calculix.hpp"
+
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <fcntl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "seaload/core/errors.hpp"
+#include "seaload/core/files.hpp"
+#include "structure/calculix_files.hpp"
+
+extern char** environ;
+
+namespace seaload {
+
+namespace fs = std::filesystem;
+using detail::DeckLine;
+
+namespace {
+
+fs::path find_ccx() {
+  const char* path = std::getenv("PATH");
+  std::stringstream dirs(path ? path : "");
+  for (std::string dir; std::getline(dirs, dir, ':');) {
+    const fs::path candidate = fs::path(dir.empty() ? "." : dir) / "ccx";
+    if (::access(candidate.c_str(), X_OK) == 0) return candidate;
+  }
+  throw InputError("CalculiX's solver 'ccx' is not on PATH: install Debian's package calculix-ccx (bash scripts/setup.sh does)");
+}
+
+// Runs `ccx -i deck` in `folder`, its output into ccx.log; the exit status.
+int run_ccx(const fs::path& folder) {
+  const fs::path ccx = find_ccx();
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addchdir_np(&actions, folder.c_str());
+  posix_spawn_file_actions_addopen(&actions, 1, "ccx.log", O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  std::string program = ccx.string(), flag = "-i", job = "deck";
+  char* argv[] = {program.data(), flag.data(), job.data(), nullptr};
+  pid_t pid = 0;
+  const int spawned = posix_spawn(&pid, program.c_str(), &actions, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawned != 0) throw Error("could not start " + program + ": " + std::strerror(spawned));
+  int status = 0;
+  if (waitpid(pid, &status, 0) < 0) throw Error("waiting for ccx failed");
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+// ccx's *ERROR messages from its log, each with the deck's line when ccx quotes a card image.
+std::string ccx_errors(const fs::path& log, const std::vector<DeckLine>& deck) {
+  std::ifstream in(log);
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  std::string out;
+  for (size_t i = 0; i < lines.size(); ++i) {
+    if (lines[i].find("*ERROR") == std::string::npos || lines[i].find("at least one fatal") != std::string::npos) continue;
+    std::string message = lines[i].substr(lines[i].find("*ERROR"));
+    size_t j = i + 1;
+    for (; j < lines.size() && !lines[j].empty() && lines[j].find("*ERROR") == std::string::npos && lines[j].rfind(" STEP", 0) != 0; ++j)
+      message += " " + lines[j].substr(lines[j].find_first_not_of(' ') == std::string::npos ? 0 : lines[j].find_first_not_of(' '));
+    if (message.find("Card image:") != std::string::npos && i + 1 < lines.size())
+      if (const DeckLine* card = detail::find_card(deck, lines[i + 1])) message = card->origin.str() + ": " + message;
+    out += (out.empty() ? "" : "\n") + message;
+    i = j - 1;
+  }
+  return out;
+}
+
+Mat3 cross_matrix(const Vec3& r) {
+  Mat3 m;
+  m << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
+  return m;
+}
+
+// Which of an element's deck nodes each of its result nodes was expanded from: for a beam, the node
+// nearest along the axis; for a shell, the node nearest in the element's plane.
+std::map<int, size_t> expanded_from(const StructuralElement& e, const std::vector<int>& result_nodes, const detail::FrdResults& frd,
+                                    const std::vector<Vec3>& x) {
+  std::map<int, size_t> owner;
+  const Vec3 a = x[e.nodes.front()];
+  Vec3 axis = Vec3::Zero(), normal = Vec3::Zero();
+  if (e.kind == StructuralElementKind::beam) {
+    for (size_t n : e.nodes) axis = (x[n] - a).norm() > axis.norm() ? Vec3(x[n] - a) : axis;
+    axis.normalize();
+  } else {
+    const size_t corners = e.nodes.size() == 3 || e.nodes.size() == 6 ? 3 : 4;
+    for (size_t k = 0; k < corners; ++k) normal += x[e.nodes[k]].cross(x[e.nodes[(k + 1) % corners]]);  // Newell
+    normal.normalize();
+  }
+  for (int q : result_nodes) {
+    const Vec3& p = frd.node.at(q);
+    Real best = std::numeric_limits<Real>::infinity();
+    for (size_t n : e.nodes) {
+      const Vec3 d = p - x[n];
+      const Real distance = e.kind == StructuralElementKind::beam ? std::abs(d.dot(axis)) : (d - d.dot(normal) * normal).norm();
+      if (distance < best) best = distance, owner[q] = n;
+    }
+  }
+  return owner;
+}
+
+// The modes at the deck's nodes from ccx's result nodes (see the header).
+void modes_at_deck_nodes(DryModes& out, const detail::FrdResults& frd) {
+  const size_t N = out.node_position.size();
+  std::vector<std::set<int>> sources(N);
+  std::vector<bool> beam_node(N, false);
+  for (const StructuralElement& e : out.elements) {
+    if (e.kind == StructuralElementKind::beam || e.kind == StructuralElementKind::shell) {
+      const auto expanded = frd.element.find(e.id);
+      if (expanded == frd.element.end()) continue;
+      for (const auto& [q, n] : expanded_from(e, expanded->second, frd, out.node_position)) sources[n].insert(q);
+      if (e.kind == StructuralElementKind::beam)
+        for (size_t n : e.nodes) beam_node[n] = true;
+    }
+  }
+  for (size_t n = 0; n < N; ++n) {
+    const auto own = frd.node.find(out.node_id[n]);
+    if (sources[n].empty() && own != frd.node.end() && (own->second - out.node_position[n]).norm() <= 1e-9 * (1 + out.node_position[n].norm()))
+      sources[n].insert(out.node_id[n]);
+  }
+  for (size_t m = 0; m < out.modes.size(); ++m) {
+    DryMode& mode = out.modes[m];
+    mode.translation.assign(N, Vec3::Zero());
+    mode.rotation.assign(N, Vec3::Zero());
+    const std::map<int, Vec3>& u = frd.displacement[m];
+    for (size_t n = 0; n < N; ++n) {
+      if (sources[n].empty()) continue;
+      if (!beam_node[n]) {
+        for (int q : sources[n]) mode.translation[n] += u.at(q);
+        mode.translation[n] /= static_cast<Real>(sources[n].size());
+        continue;
+      }
+      // The cross-section's rigid motion: least squares of u_q = u + theta x r_q, r_q = x_q - x_n.
+      Eigen::MatrixXd a(3 * sources[n].size(), 6);
+      Eigen::VectorXd b(3 * sources[n].size());
+      long row = 0;
+      for (int q : sources[n]) {
+        a.block<3, 3>(row, 0) = Mat3::Identity();
+        a.block<3, 3>(row, 3) = -cross_matrix(frd.node.at(q) - out.node_position[n]);
+        b.segment<3>(row) = u.at(q);
+        row += 3;
+      }
+      const Vec6 fit = a.completeOrthogonalDecomposition().solve(b);
+      mode.translation[n] = fit.head<3>();
+      mode.rotation[n] = fit.tail<3>();
+    }
+    mode.stress.assign(frd.node.size(), Vec6::Zero());
+    if (m < frd.stress.size()) {
+      size_t k = 0;
+      for (const auto& [q, x] : frd.node) {
+        const auto s = frd.stress[m].find(q);
+        if (s != frd.stress[m].end()) mode.stress[k] = s->second;
+        ++k;
+      }
+    }
+  }
+}
+
+// Rigid-body modes: the six lowest of a free-free structure, their frequencies zero to ccx's
+// precision: below 0.05 rad/s (a period of two minutes: no ship structure's distortion mode) and
+// below 1e-3 of the highest computed.
+void classify(DryModes& out, const ModeRequest& request, const fs::path& deck) {
+  const size_t rigid = request.free_free ? 6 : 0;
+  if (out.modes.size() <= rigid)
+    throw InputError("ccx found " + std::to_string(out.modes.size()) + " modes" + (request.free_free ? ", no distortion mode beyond the six rigid-body ones" : "") +
+                         (request.max_frequency_rad_s ? " below " + std::to_string(*request.max_frequency_rad_s) + " rad/s" : std::string()) +
+                         ": raise the frequency range or the number of modes",
+                     {deck.string()});
+  const Real highest = std::abs(out.modes.back().natural_frequency);
+  size_t zero = 0;
+  for (const DryMode& m : out.modes) zero += std::abs(m.natural_frequency) < std::max(0.05, 1e-3 * highest);
+  if (zero < rigid)
+    throw InputError("ccx found " + std::to_string(zero) + " rigid-body modes, not six: a free-free model is needed (no *BOUNDARY supports)", {deck.string()});
+  if (zero > rigid)
+    throw InputError("ccx found " + std::to_string(zero) + " zero-frequency modes where " + std::to_string(rigid) +
+                         " are expected: parts of the model are not connected, or it is a mechanism",
+                     {deck.string()});
+  for (size_t m = 0; m < rigid; ++m) out.modes[m].rigid = true;
+}
+
+}  // namespace
+
+DryModes run_calculix_modes(const fs::path& deck, const ModeRequest& request, const fs::path& run_folder) {
+  if (request.distortion_modes < 1) throw InputError("the number of distortion modes must be at least 1");
+  const std::vector<DeckLine> lines = detail::expand_deck(deck);
+  const detail::DeckModel model = detail::read_deck_model(lines);
+  if (model.node_id.empty()) throw InputError("the deck defines no nodes (*NODE)", {deck.string()});
+  fs::create_directories(run_folder);
+  write_file_atomically(run_folder / "deck.inp", [&](std::ostream& o) {
+    o << "** " << deck.string() << " with the *FREQUENCY step seaload runs\n";
+    for (const DeckLine& l : lines) o << l.text << "\n";
+    o << "*STEP\n*FREQUENCY\n" << request.distortion_modes + (request.free_free ? 6 : 0);
+    if (request.max_frequency_rad_s) o << ", , " << *request.max_frequency_rad_s / (2 * pi);
+    o << "\n*NODE FILE\nU\n*EL FILE\nS\n*END STEP\n";
+  });
+  for (const char* stale : {"deck.dat", "deck.frd"}) fs::remove(run_folder / stale);
+  const int status = run_ccx(run_folder);
+  const std::string errors = ccx_errors(run_folder / "ccx.log", lines);
+  if (status != 0 || !errors.empty())
+    throw InputError("ccx failed on the deck (exit status " + std::to_string(status) + ", its log " + (run_folder / "ccx.log").string() + ")" +
+                         (errors.empty() ? std::string() : ":\n" + errors),
+                     {deck.string()});
+  const detail::DatResults dat = detail::read_dat(run_folder / "deck.dat");
+  const detail::FrdResults frd = detail::read_frd(run_folder / "deck.frd");
+  if (frd.displacement.size() != dat.eigenvalue.size())
+    throw Error("ccx's results disagree: " + std::to_string(dat.eigenvalue.size()) + " eigenvalues but " + std::to_string(frd.displacement.size()) +
+                " mode shapes in " + (run_folder / "deck.frd").string());
+  DryModes out;
+  out.node_id = model.node_id;
+  out.node_position = model.node_position;
+  out.elements = model.elements;
+  out.total_mass = dat.total_mass;
+  out.run_folder = run_folder;
+  for (const auto& [q, x] : frd.node) out.result_position.push_back(x);
+  for (Real lambda : dat.eigenvalue) out.modes.push_back({lambda >= 0 ? std::sqrt(lambda) : -std::sqrt(-lambda), false, {}, {}, {}});
+  classify(out, request, deck);
+  modes_at_deck_nodes(out, frd);
+  return out;
+}
+
+}  // namespace seaload

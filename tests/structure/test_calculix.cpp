@@ -1,0 +1,165 @@
+// The dry structure's modes from CalculiX (ccx in the loop): a free-free and a cantilevered uniform
+// beam against Euler-Bernoulli theory (frequencies, unit generalised mass, modal stress), their
+// cross-sections' rigid motion at the deck's nodes, and bad decks refused with the reason.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+
+#include "beam_decks.hpp"
+#include "seaload/core/errors.hpp"
+#include "seaload/core/files.hpp"
+#include "seaload/structure/calculix.hpp"
+#include "test_util.hpp"
+
+using namespace seaload;
+
+namespace {
+
+// Index of the deck node at x on the axis.
+size_t node_at(const DryModes& s, Real x) {
+  for (size_t n = 0; n < s.node_position.size(); ++n)
+    if (std::abs(s.node_position[n].x() - x) < 1e-9) return n;
+  throw std::runtime_error("no node at x = " + std::to_string(x));
+}
+
+// The modes bending in the x-z plane (vertical translation dominant), in order.
+std::vector<size_t> vertical_bending(const DryModes& s) {
+  std::vector<size_t> out;
+  for (size_t m = 0; m < s.modes.size(); ++m) {
+    if (s.modes[m].rigid) continue;
+    Real uy = 0, uz = 0;
+    for (const Vec3& u : s.modes[m].translation) uy = std::max(uy, std::abs(u.y())), uz = std::max(uz, std::abs(u.z()));
+    if (uz > 10 * uy) out.push_back(m);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(Calculix, FreeFreeBeamAgainstEulerBernoulli) {
+  test::TempDir dir;
+  const test::BeamDeck d;
+  test::write_beam_deck(dir / "beam.inp", d);
+  ModeRequest request;
+  request.distortion_modes = 6;
+  const DryModes s = run_calculix_modes(dir / "beam.inp", request, dir / "run");
+  ASSERT_EQ(s.modes.size(), 12u);
+  for (size_t m = 0; m < 12; ++m) EXPECT_EQ(s.modes[m].rigid, m < 6) << m;
+  EXPECT_NEAR(s.total_mass / (d.mass_per_length() * d.length), 1.0, 1e-6);
+  for (const char* file : {"deck.inp", "deck.dat", "deck.frd", "ccx.log"}) EXPECT_TRUE(std::filesystem::exists(dir / "run" / file)) << file;
+  // omega_n = (beta_n L)^2 sqrt(E I / (m L^4)), beta_n L = 4.730, 7.853, 10.996 (Blevins 1979, table 8-1).
+  const std::vector<size_t> bending = vertical_bending(s);
+  ASSERT_GE(bending.size(), 3u);
+  const Real scale = std::sqrt(d.youngs_modulus * d.second_moment_z() / (d.mass_per_length() * std::pow(d.length, 4)));
+  const Real beta_l[] = {4.730041, 7.853205, 10.995608};
+  for (size_t n = 0; n < 3; ++n) {
+    const Real omega = s.modes[bending[n]].natural_frequency, expected = beta_l[n] * beta_l[n] * scale;
+    std::printf("free-free bending mode %zu: ccx %.4f rad/s, Euler-Bernoulli %.4f (%+.3f %%)\n", n + 1, omega, expected, 100 * (omega / expected - 1));
+    EXPECT_NEAR(omega / expected, 1.0, 0.01) << n;
+  }
+  // Unit generalised mass: the mean-square-one free-free shape has 2 at its ends, so the
+  // mass-normalised one has 2 / sqrt(m L) there.
+  const DryMode& first = s.modes[bending[0]];
+  EXPECT_NEAR(std::abs(first.translation[node_at(s, 0)].z()) * std::sqrt(d.mass_per_length() * d.length) / 2, 1.0, 0.005);
+  // The section's rotation is the slope of the deflection (Euler-Bernoulli: plane sections stay
+  // normal to the axis): theta_y = -dw/dx, by central differences at mid-span's neighbour nodes.
+  const Real x = 0.3 * d.length, h = d.length / (2 * d.elements);
+  const Real slope = (first.translation[node_at(s, x + h)].z() - first.translation[node_at(s, x - h)].z()) / (2 * h);
+  EXPECT_NEAR(first.rotation[node_at(s, x)].y() / -slope, 1.0, 0.01);
+}
+
+TEST(Calculix, CantileverModalStressAgainstBeamTheory) {
+  // Clamped at x = 0: the first mode's bending moment M = E I w'' gives sigma = M c / I = E c w''
+  // at the outer fibre c = h / 2; w the mass-normalised cantilever mode, beta L = 1.875104,
+  // w = (cosh bx - cos bx - s (sinh bx - sin bx)) / sqrt(m L), s = (cosh bL + cos bL) / (sinh bL + sin bL).
+  test::TempDir dir;
+  test::BeamDeck d;
+  d.extra = "*BOUNDARY\n1, 1, 6\n";
+  test::write_beam_deck(dir / "cantilever.inp", d);
+  ModeRequest request;
+  request.free_free = false;
+  request.distortion_modes = 2;
+  const DryModes s = run_calculix_modes(dir / "cantilever.inp", request, dir / "run");
+  const Real bl = 1.875104069, b = bl / d.length, sigma = (std::cosh(bl) + std::cos(bl)) / (std::sinh(bl) + std::sin(bl));
+  const Real scale = std::sqrt(d.youngs_modulus * d.second_moment_z() / (d.mass_per_length() * std::pow(d.length, 4)));
+  const DryMode& mode = s.modes[0];
+  EXPECT_FALSE(mode.rigid);
+  EXPECT_NEAR(mode.natural_frequency / (bl * bl * scale), 1.0, 0.01);
+  for (const Real x : {0.25 * d.length, 0.5 * d.length}) {
+    const Real curvature = b * b * (std::cosh(b * x) + std::cos(b * x) - sigma * (std::sinh(b * x) + std::sin(b * x))) / std::sqrt(d.mass_per_length() * d.length);
+    const Real expected = d.youngs_modulus * d.height / 2 * curvature;
+    int found = 0;
+    for (size_t q = 0; q < s.result_position.size(); ++q) {
+      const Vec3& p = s.result_position[q];
+      if (std::abs(p.x() - x) > 1e-9 || std::abs(std::abs(p.z()) - d.height / 2) > 1e-9 || std::abs(std::abs(p.y()) - d.width / 2) > 1e-9) continue;
+      ++found;
+      const Real sxx = mode.stress[q][0];
+      std::printf("cantilever mode 1 at x = %.2f m, z = %+.3f m: sigma_xx %.5g Pa, beam theory %.5g (%+.3f %%)\n", x, p.z(), std::abs(sxx), expected,
+                  100 * (std::abs(sxx) / expected - 1));
+      EXPECT_NEAR(std::abs(sxx) / expected, 1.0, 0.01);
+      EXPECT_LT(std::abs(mode.stress[q][1]) + std::abs(mode.stress[q][2]), 0.02 * std::abs(sxx));
+    }
+    EXPECT_EQ(found, 4) << x;  // the section's four corners
+  }
+}
+
+TEST(Calculix, BadDecksAreRefusedWithTheReason) {
+  test::TempDir dir;
+  test::BeamDeck d;
+  d.elements = 10;
+  ModeRequest request;
+  // ccx's own error, at the deck's line it quotes.
+  test::write_beam_deck(dir / "beam.inp", d);
+  std::string text = read_file(dir / "beam.inp");
+  const size_t elastic = text.find("*ELASTIC\n") + 9;
+  text.replace(elastic, text.find('\n', elastic) - elastic, "2.1e11, stiff");
+  test::write_text(dir / "bad_material.inp", text);
+  int line = 1;
+  for (size_t i = 0; i < elastic; ++i) line += text[i] == '\n';
+  test::expect_input_error([&] { run_calculix_modes(dir / "bad_material.inp", request, dir / "run1"); },
+                           {"bad_material.inp:" + std::to_string(line), "*ERROR reading *ELASTIC", "ccx.log"});
+  // Supported, where a free-free model is asked for.
+  d.extra = "*BOUNDARY\n1, 1, 6\n";
+  test::write_beam_deck(dir / "supported.inp", d);
+  test::expect_input_error([&] { run_calculix_modes(dir / "supported.inp", request, dir / "run2"); }, {"supported.inp", "rigid-body modes, not six", "*BOUNDARY"});
+  // No distortion mode in range.
+  d.extra.clear();
+  test::write_beam_deck(dir / "beam.inp", d);
+  request.max_frequency_rad_s = 1.0;
+  test::expect_input_error([&] { run_calculix_modes(dir / "beam.inp", request, dir / "run3"); }, {"no distortion mode", "below 1"});
+  // Two unconnected beams: twelve zero-frequency modes.
+  request.max_frequency_rad_s.reset();
+  test::write_text(dir / "two.inp", "*NODE\n1, 0, 0, 0\n2, 1, 0, 0\n3, 2, 0, 0\n4, 0, 1, 0\n5, 1, 1, 0\n6, 2, 1, 0\n"
+                                    "*ELEMENT, TYPE=B32, ELSET=E\n1, 1, 2, 3\n2, 4, 5, 6\n"
+                                    "*MATERIAL, NAME=M\n*ELASTIC\n2.1e11, 0.3\n*DENSITY\n7850\n"
+                                    "*BEAM SECTION, ELSET=E, MATERIAL=M, SECTION=RECT\n0.1, 0.1\n0, 1, 0\n");
+  test::expect_input_error([&] { run_calculix_modes(dir / "two.inp", request, dir / "run4"); }, {"zero-frequency modes", "not connected"});
+  // The deck holds the model; the step is seaload's.
+  test::write_text(dir / "step.inp", read_file(dir / "beam.inp") + "*STEP\n*STATIC\n*END STEP\n");
+  test::expect_input_error([&] { run_calculix_modes(dir / "step.inp", request, dir / "run5"); }, {"step.inp:", "*STEP"});
+  // An element naming a node the deck does not define.
+  test::write_text(dir / "node.inp", "*NODE\n1, 0, 0, 0\n2, 1, 0, 0\n*ELEMENT, TYPE=B31, ELSET=E\n1, 1, 7\n");
+  test::expect_input_error([&] { run_calculix_modes(dir / "node.inp", request, dir / "run6"); }, {"node.inp:5", "node 7"});
+  // Without ccx on PATH: the package to install.
+  const std::string path = std::getenv("PATH");
+  setenv("PATH", dir.path().c_str(), 1);
+  test::expect_input_error([&] { run_calculix_modes(dir / "beam.inp", request, dir / "run7"); }, {"ccx", "calculix-ccx"});
+  setenv("PATH", path.c_str(), 1);
+}
+
+TEST(Calculix, PointsFarFromTheStructureAreNotMapped) {
+  test::TempDir dir;
+  test::BeamDeck d;
+  d.elements = 10;
+  test::write_beam_deck(dir / "beam.inp", d);
+  const DryModes s = run_calculix_modes(dir / "beam.inp", {}, dir / "run");
+  // A point beside the beam's middle moves with the section there: u + theta x r.
+  const size_t mode = 6, middle = node_at(s, d.length / 2);
+  const Vec3 p(d.length / 2, 0.3, -0.4);
+  const Vec3 u = mode_displacement_at(s, mode, {p}, 1.0)[0];
+  const Vec3 expected = s.modes[mode].translation[middle] + s.modes[mode].rotation[middle].cross(p - s.node_position[middle]);
+  EXPECT_LT((u - expected).norm(), 1e-12 * expected.norm());
+  test::expect_input_error([&] { mode_displacement_at(s, mode, {p, Vec3(5, 40, 0)}, 1.0); }, {"(5, 40, 0)", "40", "farther than 1 m"});
+}
