@@ -40,4 +40,4 @@ seaload_test(test_study SOURCES study/test_study.cpp study/test_run.cpp study/te
 add_dependencies(test_study seaload)
 seaload_test(test_cli SOURCES cli/test_cli.cpp DEPS seaload_core)
 add_dependencies(test_cli seaload)
-seaload_test(test_structure SOURCES structure/test_calculix.cpp DEPS seaload_structure)
+seaload_test(test_structure SOURCES structure/test_calculix.cpp structure/test_hydroelastic.cpp DEPS seaload_structure seaload_response seaload_bem)
