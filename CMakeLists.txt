@@ -76,7 +76,7 @@ seaload_module(bem
   SOURCES src/bem/solver.cpp src/bem/influence.cpp src/bem/dense_lu.cpp src/bem/mode_shapes.cpp
   DEPS seaload_green seaload_mesh seaload_hydrodb OpenMP::OpenMP_CXX PkgConfig::OPENBLAS)
 seaload_module(structure
-  SOURCES src/structure/calculix.cpp src/structure/calculix_files.cpp src/structure/mapping.cpp
+  SOURCES src/structure/calculix.cpp src/structure/calculix_files.cpp src/structure/mapping.cpp src/structure/modes_files.cpp
   DEPS seaload_core)
 seaload_module(hydrostatics
   SOURCES src/hydrostatics/hydrostatics.cpp src/hydrostatics/mass.cpp
@@ -108,10 +108,10 @@ seaload_module(study
 
 add_executable(seaload src/cli/main.cpp src/cli/mesh_commands.cpp src/cli/hydrostatics_command.cpp src/cli/run_command.cpp
                        src/cli/environment_commands.cpp src/cli/longterm_command.cpp src/cli/solve_command.cpp
-                       src/cli/export_command.cpp)
+                       src/cli/export_command.cpp src/cli/modes_command.cpp)
 target_include_directories(seaload PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_compile_options(seaload PRIVATE ${SEALOAD_WARNINGS})
-target_link_libraries(seaload PRIVATE seaload_study seaload_bem seaload_hydrodb nlohmann_json::nlohmann_json)
+target_link_libraries(seaload PRIVATE seaload_study seaload_bem seaload_hydrodb seaload_structure nlohmann_json::nlohmann_json)
 target_link_libraries(seaload PRIVATE CLI11::CLI11)
 
 if(SEALOAD_BUILD_TESTS)

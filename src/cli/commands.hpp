@@ -18,4 +18,6 @@ void add_environment_commands(CLI::App& app);  // spectrum, contour, fit
 void add_longterm_command(CLI::App& app);
 void add_solve_command(CLI::App& app);
 void add_export_command(CLI::App& app);  // databases in other programs' formats
+void add_modes_command(CLI::App& app);   // the dry structure's modes by CalculiX
+void add_modes_command(CLI::App& app);   // the dry structure's modes by CalculiX
 }  // namespace seaload::cli

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   seaload::cli::add_longterm_command(app);
   seaload::cli::add_solve_command(app);
   seaload::cli::add_export_command(app);
+  seaload::cli::add_modes_command(app);
   seaload::cli::add_run_command(app);
   try {
     app.parse(argc, argv);

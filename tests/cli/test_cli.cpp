@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "seaload/core/files.hpp"
+#include "structure/beam_decks.hpp"
 #include "seaload/core/types.hpp"
 #include "test_util.hpp"
 
@@ -41,7 +42,7 @@ TEST(Cli, VersionAndHelpOnEverySubcommand) {
   EXPECT_NE(run_seaload("--version").out.find("seaload 0."), std::string::npos);
   for (const char* sub : {"", "mesh", "mesh generate", "mesh generate sphere", "mesh generate cylinder", "mesh generate box",
                           "mesh generate swath", "mesh info", "mesh convert", "hydrostatics", "run", "spectrum", "contour",
-                          "fit", "longterm", "solve", "export"}) {
+                          "fit", "longterm", "solve", "export", "modes"}) {
     const Result r = run_seaload(std::string(sub) + " --help");
     EXPECT_EQ(r.status, 0) << sub;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub;
@@ -278,4 +279,25 @@ TEST(Cli, ExportWritesWamitFilesFromCapytainesDatabase) {
   EXPECT_NE(seaload::test::read_first_line(dir / "s.1").find("WAMIT Numeric Output"), std::string::npos);
   EXPECT_EQ(run_seaload("export " + (dir / "none.nc").string() + " --wamit -o " + (dir / "t").string()).status, 2);
   EXPECT_FALSE(std::filesystem::exists(dir / "t.1"));
+}
+
+TEST(Cli, ModesRunsCalculixAndWritesTheModesTable) {
+  seaload::test::TempDir dir;
+  seaload::test::BeamDeck d;
+  d.elements = 10;
+  seaload::test::write_beam_deck(dir / "beam.inp", d);
+  const Result r = run_seaload("modes " + (dir / "beam.inp").string() + " --count 2 -o " + (dir / "out").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(seaload::test::read_first_line(dir / "out" / "modes.csv"), "mode,natural_frequency_rad_s,generalized_mass,generalized_stiffness,rigid");
+  std::ifstream table(dir / "out" / "modes.csv");
+  int rows = 0, rigid = 0;
+  for (std::string line; std::getline(table, line);) rows += 1, rigid += line.find(",true") != std::string::npos;
+  EXPECT_EQ(rows, 1 + 8);
+  EXPECT_EQ(rigid, 6);
+  for (const char* file : {"mode_shapes.csv", "modes.vtk", "ccx/deck.frd", "ccx/ccx.log"}) EXPECT_TRUE(std::filesystem::exists(dir / "out" / file)) << file;
+  // A supported beam is not a free-free model: refused, exit status 2.
+  d.extra = "*BOUNDARY\n1, 1, 6\n";
+  seaload::test::write_beam_deck(dir / "supported.inp", d);
+  EXPECT_EQ(run_seaload("modes " + (dir / "supported.inp").string() + " -o " + (dir / "out2").string()).status, 2);
+  EXPECT_FALSE(std::filesystem::exists(dir / "out2" / "modes.csv"));
 }
