@@ -101,9 +101,9 @@ seaload_module(report
   DEPS seaload_core PkgConfig::PLPLOT PkgConfig::PNG)
 seaload_module(study
   SOURCES src/study/study.cpp src/study/schema.cpp src/study/settings.cpp src/study/runner.cpp src/study/results_json.cpp
-          src/study/vessel_stage.cpp src/study/environment_stage.cpp src/study/hydrodynamics_stage.cpp src/study/response_stage.cpp
+          src/study/vessel_stage.cpp src/study/environment_stage.cpp src/study/structure_stage.cpp src/study/hydrodynamics_stage.cpp src/study/response_stage.cpp
           src/study/statistics_stage.cpp src/study/design_stage.cpp src/study/operability_stage.cpp src/study/search_stage.cpp src/study/checks_stage.cpp src/study/sweep_stage.cpp src/study/front_page.cpp src/study/result_path.cpp
-  DEPS seaload_hydrostatics seaload_mesh seaload_bem seaload_hydrodb seaload_response seaload_stats seaload_design seaload_report PkgConfig::TOMLPP
+  DEPS seaload_hydrostatics seaload_mesh seaload_bem seaload_hydrodb seaload_response seaload_stats seaload_design seaload_report seaload_structure PkgConfig::TOMLPP
        nlohmann_json::nlohmann_json)
 
 add_executable(seaload src/cli/main.cpp src/cli/mesh_commands.cpp src/cli/hydrostatics_command.cpp src/cli/run_command.cpp

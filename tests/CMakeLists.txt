@@ -35,7 +35,7 @@ seaload_test(test_stats SOURCES stats/test_short_term.cpp stats/test_response.cp
              DEPS seaload_stats)
 seaload_test(test_study SOURCES study/test_study.cpp study/test_run.cpp study/test_environment_study.cpp study/test_hydrodynamics_study.cpp
                                study/test_response_study.cpp study/test_cache_key.cpp study/test_peer_studies.cpp study/test_checks.cpp
-                               study/test_search_study.cpp study/test_operability_study.cpp study/test_design_wave_study.cpp study/test_sweep_study.cpp
+                               study/test_search_study.cpp study/test_operability_study.cpp study/test_design_wave_study.cpp study/test_sweep_study.cpp study/test_structure_study.cpp
              DEPS seaload_study PkgConfig::NETCDF)
 add_dependencies(test_study seaload)
 seaload_test(test_cli SOURCES cli/test_cli.cpp DEPS seaload_core)

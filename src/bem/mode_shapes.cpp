@@ -63,6 +63,7 @@ std::vector<GeneralizedMode> read_mode_shapes_csv(const std::filesystem::path& f
 }
 
 std::vector<Vec3> displacement_at_panels(const GeneralizedMode& mode, const std::vector<Vec3>& centroids) {
+  if (mode.field) return mode.field(centroids);
   if (mode.points.size() != mode.displacement.size())
     throw InputError("generalised mode '" + mode.name + "': " + std::to_string(mode.points.size()) + " points but " +
                      std::to_string(mode.displacement.size()) + " displacements");

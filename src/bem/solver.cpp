@@ -350,7 +350,7 @@ BemSolver::BemSolver(const Mesh& wetted, const BemOptions& options, std::vector<
     m.dof_normals.block<1, 3>(i, 3) = (m.centroids[i] - options.reference_point).cross(m.normals[i]).transpose();
   }
   for (size_t k = 0; k < modes.size(); ++k) {
-    if (!modes[k].points.empty()) modes[k].displacement = displacement_at_panels(modes[k], m.centroids);
+    if (!modes[k].points.empty() || modes[k].field) modes[k].displacement = displacement_at_panels(modes[k], m.centroids);
     if (static_cast<int>(modes[k].displacement.size()) != F)
       throw InputError("generalised mode '" + modes[k].name + "' has " + std::to_string(modes[k].displacement.size()) +
                        " panel displacements, the body has " + std::to_string(F) + " panels");

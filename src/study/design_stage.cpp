@@ -355,7 +355,7 @@ void design_waves_part(StudyContext& ctx, const std::map<std::string, std::strin
     // panels from one panel solve at the wave's encounter frequency.
     std::string load_case;
     if (w.years == largest_years && largest_years > 0 && !db.panels.empty() && db.dofs.size() == 6) {
-      if (w.speed_kn > 0 && !ctx.solver) ctx.solver = std::make_unique<BemSolver>(*ctx.mesh, bem_options(ctx.study), study_modes(ctx.study));
+      if (w.speed_kn > 0 && !ctx.solver) ctx.solver = std::make_unique<BemSolver>(*ctx.mesh, bem_options(ctx.study), ctx.modes);
       const Eigen::VectorXcd p =
           wave.amplitude_m * at_maximum * panel_pressures(db, ctx.motions_by_speed[v], wave.frequency_index, h, ctx.solver.get());
       const std::string stem = "design_wave_" + std::to_string(k + 1) + "_" + w.response;

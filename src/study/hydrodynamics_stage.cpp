@@ -15,18 +15,30 @@
 #include "seaload/core/version.hpp"
 #include "seaload/response/forward_speed.hpp"
 #include "seaload/stats/transfer_function.hpp"
+#include "seaload/mesh/operations.hpp"
 #include "study/stages.hpp"
 
 namespace fs = std::filesystem;
 
 namespace seaload::detail {
 
-std::string hydrodynamics_cache_key(const Study& st, const Mesh& mesh) {
+std::string hydrodynamics_cache_key(const Study& st, const Mesh& mesh, const std::vector<GeneralizedMode>& modes) {
   std::ostringstream s;
   s << std::setprecision(17) << version() << " " << git_commit() << "\n"
     << st.settings["hydrodynamics"].dump() << "\n" << st.settings["hydrostatics"].dump() << "\n"
-    << (st.modes ? sha256_of_file(st.modes->shapes) : std::string("no modes")) << "\n"
     << mesh.symmetry.about_x0 << mesh.symmetry.about_y0 << "\n";
+  if (!modes.empty()) {
+    const Mesh full = expand_symmetry(mesh);
+    std::vector<Vec3> centroids;
+    for (const PanelGeometry& p : panel_geometries(full, full.faces)) centroids.push_back(p.centroid);
+    for (const GeneralizedMode& m : modes) {
+      s << "mode " << m.name << "\n";
+      for (const auto* points : {&m.points, &m.displacement})
+        for (const Vec3& v : *points) s << v.x() << " " << v.y() << " " << v.z() << "\n";
+      if (m.field)
+        for (const Vec3& v : m.field(centroids)) s << v.x() << " " << v.y() << " " << v.z() << "\n";
+    }
+  }
   for (const Vec3& v : mesh.vertices) s << v.x() << " " << v.y() << " " << v.z() << "\n";
   for (const auto* faces : {&mesh.faces, &mesh.lid_faces}) {
     s << "faces\n";
@@ -79,10 +91,6 @@ BemOptions bem_options(const Study& st) {
   b.max_memory_bytes = hs.max_memory_gib * 1024.0 * 1024 * 1024;
   for (Real h : hs.headings_deg) b.headings_rad.push_back(h * pi / 180);
   return b;
-}
-
-std::vector<GeneralizedMode> study_modes(const Study& st) {
-  return st.modes ? read_mode_shapes_csv(st.modes->shapes) : std::vector<GeneralizedMode>{};
 }
 
 namespace {
@@ -143,7 +151,7 @@ std::optional<HydroDatabase> read_cached(const fs::path& cached, const std::vect
 
 HydroDatabase solve(StudyContext& ctx, const fs::path& cached, nlohmann::json& r) {
   const auto t0 = std::chrono::steady_clock::now();
-  ctx.solver = std::make_unique<BemSolver>(*ctx.mesh, bem_options(ctx.study), study_modes(ctx.study));
+  ctx.solver = std::make_unique<BemSolver>(*ctx.mesh, bem_options(ctx.study), ctx.modes);
   const BemSolver& solver = *ctx.solver;
   // At speed the database's solves are the encounter-frequency grid's first nodes: each also
   // solves the adjoint problems of the grid's functionals.
@@ -151,6 +159,9 @@ HydroDatabase solve(StudyContext& ctx, const fs::path& cached, nlohmann::json& r
   const bool at_speed = uses_encounter_grid(ctx.study);
   HydroDatabase db = solve_database(solver, omega, at_speed ? grid_functionals(ctx.study, solver) : Eigen::MatrixXd(),
                                     at_speed ? &ctx.grid_seed : nullptr, at_speed ? grid_field_points(ctx.study, solver) : std::vector<Vec3>());
+  // With generalised modes the added mass at omega -> infinity too: their wet natural frequencies
+  // may lie far above the waves' (structural modes), where A(omega) is A(infinity).
+  if (!ctx.modes.empty()) db.infinite_frequency_added_mass = solver.infinite_frequency_added_mass();
   r["solve_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r["lid_panels"] = solver.lid_panel_count();
   r["symmetry_subproblems"] = solver.symmetry_subproblems();
@@ -235,7 +246,7 @@ void run_hydrodynamics_stage(StudyContext& ctx) {
   const Study& st = ctx.study;
   nlohmann::json& r = ctx.results["hydrodynamics"];
   const bool from_file = !st.hydrodynamics->database.empty();
-  const std::string key = from_file ? "" : hydrodynamics_cache_key(st, *ctx.mesh);
+  const std::string key = from_file ? "" : hydrodynamics_cache_key(st, *ctx.mesh, ctx.modes);
   const fs::path cached = from_file || ctx.options.cache_dir.empty() ? fs::path() : ctx.options.cache_dir / ("hydrodb-" + key.substr(0, 32) + ".nc");
   std::optional<HydroDatabase> db = from_file ? database_from_file(ctx) : read_cached(cached, bem_options(st).headings_rad);
   const bool from_cache = db && !from_file;

@@ -40,10 +40,8 @@ MotionModelSettings motion_model_settings(const StudyContext& ctx) {
   const ResponsesSettings& rs = *st.responses;
   MotionModelSettings s;
   s.mass = *ctx.mass;
-  if (st.modes) {
-    s.structure = st.modes->structure;
-    s.mode_shapes = study_modes(st);
-  }
+  s.structure = ctx.structural_modes;
+  s.mode_shapes = ctx.modes;
   s.external_stiffness = rs.external_stiffness;
   s.external_damping = rs.external_damping;
   s.roll_damping_fraction = rs.roll_damping_fraction;
@@ -62,6 +60,39 @@ MotionModelSettings motion_model_settings(const StudyContext& ctx) {
   return s;
 }
 
+// The generalised modes' dry and wet natural frequencies: dry sqrt(c / a) of the structure, wet
+// where omega^2 (a + A(omega)) = c + C (the mode's own row: its couplings left out), above the
+// database's frequencies with A(infinity).
+void generalized_mode_frequencies(const StudyContext& ctx, nlohmann::json& r) {
+  const HydroDatabase& db = *ctx.database;
+  const MotionModel& model = *ctx.model;
+  if (db.dofs.size() <= 6) return;
+  Table table{{{"mode", ""}, {"dry", "rad/s"}, {"wet", "rad/s"}, {"wet / dry", ""}, {"added mass from", ""}}, {}};
+  for (size_t k = 6; k < db.dofs.size(); ++k) {
+    const StructuralMode& s = ctx.structural_modes.at(k - 6);
+    const Real dry = std::sqrt(s.stiffness / s.mass);
+    const long i = static_cast<long>(k);
+    Real wet = 0;
+    std::string basis = "A(ω)";
+    try {
+      wet = natural_frequency(db, model, static_cast<int>(k));
+    } catch (const NumericalError&) {
+      const bool above = model.stiffness(i, i) > db.omega.back() * db.omega.back() * (model.mass(i, i) + db.added_mass.back()(i, i));
+      if (!above || db.infinite_frequency_added_mass.rows() != static_cast<long>(db.dofs.size())) throw;
+      wet = std::sqrt(model.stiffness(i, i) / (model.mass(i, i) + db.infinite_frequency_added_mass(i, i)));
+      basis = "A(∞)";
+    }
+    r["generalized_modes"].push_back({{"mode", db.dofs[k]}, {"dry_natural_frequency_rad_s", dry}, {"wet_natural_frequency_rad_s", wet},
+                                      {"added_mass_from", basis == "A(ω)" ? "database" : "infinite_frequency"}});
+    table.rows.push_back({db.dofs[k], format_number(dry, 4), format_number(wet, 4), format_number(wet / dry, 3), basis});
+  }
+  ctx.page.heading("Generalised modes: dry and wet natural frequencies", 3);
+  ctx.page.paragraph(HtmlText("Wet: ω² (a + A(ω)) = c + C of each mode's own row (structural a, c; A, C of the water, Newman's restoring), "
+                              "with the added mass at infinite frequency where that root lies above the database's ")
+                     << format_number(db.omega.back(), 3) << " rad/s.");
+  ctx.page.table(table);
+}
+
 void model_results(const StudyContext& ctx, nlohmann::json& r) {
   const HydroDatabase& db = *ctx.database;
   if (!ctx.model->drag.empty()) r["drag_strips"] = ctx.model->drag.size();
@@ -73,6 +104,7 @@ void model_results(const StudyContext& ctx, nlohmann::json& r) {
     }
   }
   if (ctx.study.responses->roll_damping_fraction > 0) r["added_roll_damping"] = ctx.model->damping(3, 3);
+  generalized_mode_frequencies(ctx, r);
 }
 
 // The headings (rad) and speeds (m/s) the encounter-frequency grid covers: the study's (0 to 180
@@ -102,7 +134,7 @@ void solve_motions_over_speeds(StudyContext& ctx, nlohmann::json& r) {
   const std::vector<Real> moving = moving_speeds(ctx.study);
   std::vector<MotionRaos> at_speed;
   if (uses_encounter_grid(ctx.study)) {
-    if (!ctx.solver) ctx.solver = std::make_unique<BemSolver>(*ctx.mesh, bem_options(ctx.study), study_modes(ctx.study));
+    if (!ctx.solver) ctx.solver = std::make_unique<BemSolver>(*ctx.mesh, bem_options(ctx.study), ctx.modes);
     // The grid's seed comes from the hydrodynamics stage when it solved; a cached database (or one
     // read from a file) has no factorisations, so its frequencies are solved here the same way:
     // the grid, and so the results, do not depend on the cache.
@@ -163,7 +195,7 @@ void von_mises_part(StudyContext& ctx, nlohmann::json& r) {
   const std::vector<Real>& directions = ctx.database->wave_direction;
   Table table{{{"point", ""}, {"sea state", ""}, {"speed", "kn"}, {"heading", "deg"}, {"RMS von Mises", "MPa"}}, {}};
   for (size_t v = 0; v < ctx.motions_by_speed.size(); ++v)
-    for (const StressRequest& p : rs.requests.stresses)
+    for (const StressRequest& p : ctx.responses->requests().stresses)
       for (const auto& [name, sea_state] : rs.stress_sea_states) {
         if (name != p.name) continue;
         const SpectrumPtr sea = make_spectrum(sea_state);
@@ -333,22 +365,56 @@ int speed_line_style(size_t k) {
   return styles[k % 4];
 }
 
+// With [structure]: the stress points' modal stresses at the ccx result node nearest each one's
+// position, and the points' modal displacements where the study gives none, from the structural
+// model (rigidly with the nearest beam section, or on the nearest shell element).
+void modal_values_from_structure(const StudyContext& ctx, ResponseRequests& requests, nlohmann::json& r) {
+  const DryModes& dry = *ctx.dry_modes;
+  std::vector<size_t> distortion;
+  for (size_t m = 0; m < dry.modes.size(); ++m)
+    if (!dry.modes[m].rigid) distortion.push_back(m);
+  for (const auto& [name, position] : ctx.study.responses->stress_positions) {
+    size_t best = 0;
+    for (size_t q = 1; q < dry.result_position.size(); ++q)
+      if ((dry.result_position[q] - position).squaredNorm() < (dry.result_position[best] - position).squaredNorm()) best = q;
+    const Real distance = (dry.result_position[best] - position).norm();
+    if (!(distance <= ctx.mapping_distance))
+      throw InputError("[[responses.stresses]] '" + name + "': its position is " + format_number(distance, 4) +
+                       " m from the nearest node of the structural model, farther than the mapping distance " + format_number(ctx.mapping_distance, 4) + " m");
+    auto request = std::find_if(requests.stresses.begin(), requests.stresses.end(), [&](const StressRequest& s) { return s.name == name; });
+    for (size_t k = 0; k < distortion.size(); ++k) request->modal_stress.push_back({ctx.modes[k].name, dry.modes[distortion[k]].stress[best]});
+    const Vec3& at = dry.result_position[best];
+    r["stress_points"].push_back({{"name", name}, {"node_position", {at.x(), at.y(), at.z()}}, {"distance_m", distance}});
+  }
+  for (ResponsePoint& p : requests.points) {
+    if (!p.modal_displacement.empty()) continue;
+    for (size_t k = 0; k < distortion.size(); ++k) {
+      try {
+        p.modal_displacement.push_back({ctx.modes[k].name, mode_displacement_at(dry, distortion[k], {p.position}, ctx.mapping_distance)[0]});
+      } catch (const InputError& e) {
+        throw InputError("[[responses.points]] '" + p.name + "': " + e.message() + " (give its modal_displacement)");
+      }
+    }
+  }
+}
+
 void run_response_stage(StudyContext& ctx) {
   const Study& st = ctx.study;
   check_database(st, *ctx.database);
   ctx.model = build_motion_model(*ctx.database, *ctx.mesh, motion_model_settings(ctx));
   ResponseRequests requests = st.responses->requests;
+  nlohmann::json& r = ctx.results["responses"];
+  if (ctx.dry_modes) modal_values_from_structure(ctx, requests, r);
   // Points measured against the disturbed surface: its scattered and radiated waves there, from
   // the panel solver (the database's own, or made again for a cached one).
   for (ResponsePoint& p : requests.points)
     if (std::any_of(p.quantities.begin(), p.quantities.end(), [](const std::string& q) { return q.rfind("disturbed_", 0) == 0; })) {
-      if (!ctx.solver) ctx.solver = std::make_unique<BemSolver>(*ctx.mesh, bem_options(st), study_modes(st));
+      if (!ctx.solver) ctx.solver = std::make_unique<BemSolver>(*ctx.mesh, bem_options(st), ctx.modes);
       p.disturbed = disturbed_surface(*ctx.solver, *ctx.database, p.position);
     }
   requests.displaced_volume = ctx.hydrostatics->volume;
   requests.vessel_length = waterline_length(*ctx.mesh);
   ctx.responses = std::make_unique<ResponseSet>(*ctx.database, *ctx.model, st.vessel->mass->items, requests);
-  nlohmann::json& r = ctx.results["responses"];
   model_results(ctx, r);
   solve_motions_over_speeds(ctx, r);
   write_responses(ctx, r);

@@ -62,6 +62,7 @@ std::vector<Stage> stages_of(const Study& st) {
   std::vector<Stage> stages;
   if (st.vessel) stages.push_back({"vessel", detail::run_vessel_stage});
   if (st.environment) stages.push_back({"environment", detail::run_environment_stage});
+  if (st.modes || st.structure) stages.push_back({"structure", detail::run_structure_stage});
   if (st.vessel && st.hydrodynamics) stages.push_back({"hydrodynamics", detail::run_hydrodynamics_stage});
   if (st.vessel && st.hydrodynamics && st.responses) stages.push_back({"responses", detail::run_response_stage});
   if (st.statistics) stages.push_back({"statistics", detail::run_statistics_stage});

@@ -141,9 +141,12 @@ nlohmann::json responses_json(const ResponsesSettings& r) {
     out["cuts"].back()["non_dimensional"] = c.non_dimensional;
   }
   for (const StressRequest& s : r.requests.stresses) {
-    nlohmann::json entry{{"name", s.name}, {"modal_stress", modal_json(s.modal_stress)}};
+    nlohmann::json entry{{"name", s.name}};
+    if (!s.modal_stress.empty()) entry["modal_stress"] = modal_json(s.modal_stress);
     for (const auto& [name, sea] : r.stress_sea_states)
       if (name == s.name) entry["sea_state"] = spectrum_json(sea);
+    for (const auto& [name, position] : r.stress_positions)
+      if (name == s.name) entry["position"] = vec_json(position);
     out["stresses"].push_back(entry);
   }
   return out;
@@ -161,6 +164,13 @@ nlohmann::json modes_json(const ModesSettings& m, const Paths& rel) {
   std::vector<Real> a, c, b;
   for (const StructuralMode& s : m.structure) a.push_back(s.mass), c.push_back(s.stiffness), b.push_back(s.damping);
   return {{"shapes", rel(m.shapes)}, {"generalized_mass", a}, {"generalized_stiffness", c}, {"generalized_damping", b}};
+}
+
+nlohmann::json structure_json(const StructureSettings& m, const Paths& rel) {
+  nlohmann::json out = {{"deck", rel(m.deck)}, {"modes", m.modes.distortion_modes}, {"damping_ratio", m.damping_ratio}};
+  out["max_frequency"] = m.modes.max_frequency_rad_s ? nlohmann::json(*m.modes.max_frequency_rad_s) : nlohmann::json("none");
+  out["mapping_distance"] = m.mapping_distance ? nlohmann::json(*m.mapping_distance) : nlohmann::json("a tenth of the hull's length");
+  return out;
 }
 
 nlohmann::json fin_json(const Fin& f) {
@@ -188,6 +198,7 @@ nlohmann::json settings_json(const Study& st) {
                    {"encounter_grid_tolerance", st.encounter_grid.tolerance}};
   if (st.viscous) out["viscous"] = viscous_json(*st.viscous);
   if (st.modes) out["modes"] = modes_json(*st.modes, rel);
+  if (st.structure) out["structure"] = structure_json(*st.structure, rel);
   for (const Fin& f : st.fins) out["fins"].push_back(fin_json(f));
   for (const CheckSettings& c : st.checks) {
     out["checks"].push_back({{"name", c.name}, {"result", c.result}});

@@ -23,6 +23,7 @@
 #include "seaload/response/named_responses.hpp"
 #include "seaload/response/sea_state.hpp"
 #include "seaload/stats/long_term.hpp"
+#include "seaload/structure/calculix.hpp"
 #include "seaload/study/runner.hpp"
 
 namespace seaload::detail {
@@ -48,6 +49,12 @@ struct StudyContext {
   Real sea_state_hours = 3;
   std::optional<JointModel> joint_model;
   std::vector<Curve> contours;  // x = period (s), y = Hs (m)
+  // structure: the generalised modes ([modes]' shapes, or the [structure]'s ccx modes as fields
+  // over the surface) and their structural mass, stiffness and damping
+  std::vector<GeneralizedMode> modes;
+  std::vector<StructuralMode> structural_modes;
+  std::shared_ptr<const DryModes> dry_modes;  // with [structure]: ccx's modes and stresses
+  Real mapping_distance = 0;                  // m, the farthest a panel or point may be from it
   // hydrodynamics
   std::optional<HydroDatabase> database;
   // From the hydrodynamics stage to the response stage's encounter-frequency grid (released there):
@@ -65,6 +72,7 @@ struct StudyContext {
 
 void run_vessel_stage(StudyContext& ctx);
 void run_environment_stage(StudyContext& ctx);
+void run_structure_stage(StudyContext& ctx);
 void run_hydrodynamics_stage(StudyContext& ctx);
 void run_response_stage(StudyContext& ctx);
 void run_statistics_stage(StudyContext& ctx);
@@ -134,10 +142,11 @@ Eigen::MatrixXd grid_functionals(const Study& study, const BemSolver& solver);
 std::vector<Vec3> grid_field_points(const Study& study, const BemSolver& solver);
 std::vector<Cut> study_cuts(const Study& study);
 std::vector<Vec3> study_surface_points(const Study& study);
-// The study's generalised modes (none without [modes]).
-std::vector<GeneralizedMode> study_modes(const Study& study);
+// The panels of `faces` as polygons (the mesh plots).
+std::vector<Polygon3> mesh_polygons(const Mesh& mesh, const std::vector<Face>& faces);
 // Everything a solved database depends on, hashed: the build, the study's settings of the solve
-// (settings_json's hydrodynamics and hydrostatics parts), the mode shapes and the mesh.
-std::string hydrodynamics_cache_key(const Study& study, const Mesh& mesh);
+// (settings_json's hydrodynamics and hydrostatics parts), the generalised modes (their names and
+// displacements at the panels) and the mesh.
+std::string hydrodynamics_cache_key(const Study& study, const Mesh& mesh, const std::vector<GeneralizedMode>& modes = {});
 
 }  // namespace seaload::detail

@@ -343,7 +343,11 @@ ResponsesSettings read_responses(Section& s, const std::optional<MassModel>& mas
     request.name = t.string_or("name", "");
     names.add(t, request.name);
     request.modal_stress = read_modal_values<6>(t, "modal_stress", "stress components (sxx, syy, szz, txy, tyz, tzx in Pa per unit modal amplitude)");
-    if (request.modal_stress.empty()) t.fail("modal_stress", "is required: MODE = [sxx, syy, szz, txy, tyz, tzx] per generalised mode");
+    const auto position = t.optional_vec3("position");
+    if (position && !request.modal_stress.empty()) t.fail("position", "and 'modal_stress' both give the stresses: give one");
+    if (position) r.stress_positions.push_back({request.name, *position});
+    if (request.modal_stress.empty() && !position)
+      t.fail("modal_stress", "is required: MODE = [sxx, syy, szz, txy, tyz, tzx] per generalised mode, or 'position' = [x, y, z] in the [structure]'s model");
     if (auto sea = t.optional_table("sea_state")) r.stress_sea_states.push_back({request.name, read_spectrum_request(*sea)});
     t.finish();
     r.requests.stresses.push_back(request);
@@ -390,6 +394,19 @@ ModesSettings read_modes(Section& s, const fs::path& base) {
       s.fail(key, "must give one value per mode of " + *file + " (" + std::to_string(shapes.size()) + "), found " + std::to_string(v->size()));
   if (!b.empty() && b.size() != shapes.size()) s.fail("generalized_damping", "must give one value per mode (or be left out: none)");
   for (size_t k = 0; k < shapes.size(); ++k) m.structure.push_back({shapes[k].name, a[k], c[k], b.empty() ? 0.0 : b[k]});
+  s.finish();
+  return m;
+}
+
+StructureSettings read_structure(Section& s, const fs::path& base) {
+  StructureSettings m;
+  const auto deck = s.optional_string("deck");
+  if (!deck) throw InputError("[structure] needs 'deck = \"FILE.inp\"' (a CalculiX deck of the dry structure: nodes, elements, materials, sections in SI)", s.where());
+  m.deck = existing_file(s, "deck", *deck, base);
+  m.modes.distortion_modes = s.integer_or("modes", m.modes.distortion_modes, Range::between(1, 200));
+  m.modes.max_frequency_rad_s = s.optional_number("max_frequency", Range::positive());
+  m.damping_ratio = s.number_or("damping_ratio", m.damping_ratio, Range::between(0, 1));
+  m.mapping_distance = s.optional_number("mapping_distance", Range::positive());
   s.finish();
   return m;
 }
@@ -650,13 +667,17 @@ CheckSettings read_check(Section& s) {
   return c;
 }
 
-// What needs generalised modes needs a [modes] section.
+// What needs generalised modes needs a [modes] or [structure] section; stress positions need the
+// [structure]'s model.
 void check_modal_requests(const Study& st) {
   if (st.statistics && !st.statistics->responses.empty() && !st.responses)
     throw InputError("[statistics] responses = [...] names the study's own responses: it needs a [responses] section");
-  if (!st.responses || st.modes) return;
+  if (st.responses && !st.structure && !st.responses->stress_positions.empty())
+    throw InputError("[[responses.stresses]] '" + st.responses->stress_positions.front().first +
+                     "' gives a 'position' in the structural model, but the study has no [structure] (else give 'modal_stress')");
+  if (!st.responses || st.modes || st.structure) return;
   const ResponseRequests& r = st.responses->requests;
-  if (!r.stresses.empty()) throw InputError("[[responses.stresses]] '" + r.stresses.front().name + "' needs generalised modes: a [modes] section");
+  if (!r.stresses.empty()) throw InputError("[[responses.stresses]] '" + r.stresses.front().name + "' needs generalised modes: a [modes] or [structure] section");
   for (const CutRequest& c : r.cuts)
     if (!c.modal_loads.empty()) throw InputError("[[responses.cuts]] '" + c.cut.name + "' gives modal_loads but the study has no [modes]");
   for (const ResponsePoint& p : r.points)
@@ -674,10 +695,17 @@ void read_vessel_sections(Section& top, Section& vessel, Study& st, const fs::pa
     st.responses = read_responses(*rs, st.vessel->mass);
   }
   read_response_options(top, st);
+  if (top.has("modes") && top.has("structure"))
+    throw InputError("[structure] and [modes] both give generalised modes: give one", top.where("structure"));
   if (auto md = top.optional_table("modes")) {
     if (!st.hydrodynamics || !st.hydrodynamics->database.empty())
       throw InputError("[modes] needs a [hydrodynamics] section that solves (the modes' radiation)", md->where());
     st.modes = read_modes(*md, base);
+  }
+  if (auto sd = top.optional_table("structure")) {
+    if (!st.hydrodynamics || !st.hydrodynamics->database.empty())
+      throw InputError("[structure] needs a [hydrodynamics] section that solves (its modes' radiation)", sd->where());
+    st.structure = read_structure(*sd, base);
   }
   check_modal_requests(st);
   if (auto d = top.optional_table("design")) {
@@ -800,7 +828,7 @@ Study study_from_table(const toml::table& root, const fs::path& file, const std:
     read_vessel_sections(top, *vessel, st, base);
   } else {
     if (!st.environment) throw InputError("a study needs a [vessel] or an [environment] section", {source, 1, 1});
-    for (const char* section : {"hydrostatics", "hydrodynamics", "responses", "speeds", "viscous", "fins", "modes", "design", "operability", "search"}) {
+    for (const char* section : {"hydrostatics", "hydrodynamics", "responses", "speeds", "viscous", "fins", "modes", "structure", "design", "operability", "search"}) {
       if (top.has(section)) throw InputError("[" + std::string(section) + "] needs a [vessel] to apply to", top.where(section));
       top.accept(section);
     }

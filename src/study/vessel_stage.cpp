@@ -8,9 +8,7 @@
 
 namespace seaload::detail {
 
-namespace {
-
-std::vector<Polygon3> polygons(const Mesh& m, const std::vector<Face>& faces) {
+std::vector<Polygon3> mesh_polygons(const Mesh& m, const std::vector<Face>& faces) {
   std::vector<Polygon3> out;
   for (const Face& f : faces) {
     Polygon3 p;
@@ -19,6 +17,8 @@ std::vector<Polygon3> polygons(const Mesh& m, const std::vector<Face>& faces) {
   }
   return out;
 }
+
+namespace {
 
 struct Row {
   std::string quantity;
@@ -101,7 +101,7 @@ void run_vessel_stage(StudyContext& ctx) {
   if (ctx.stability) ctx.results["stability"] = stability_json(*ctx.stability, *ctx.mass);
 
   write_mesh_file(mesh, ctx.report.file("mesh.vtk"));
-  plot_mesh_views(polygons(mesh, mesh.faces), polygons(mesh, mesh.lid_faces), vessel.name + ": " + std::to_string(q.panels) + " panels",
+  plot_mesh_views(mesh_polygons(mesh, mesh.faces), mesh_polygons(mesh, mesh.lid_faces), vessel.name + ": " + std::to_string(q.panels) + " panels",
                   ctx.report.file("mesh.png"));
   ctx.page.heading("Panel mesh");
   ctx.page.paragraph(HtmlText(std::to_string(q.panels) + " panels (" + std::to_string(q.quads) + " quadrilaterals, " +

@@ -4,6 +4,7 @@
 #pragma once
 #include <complex>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <string>
@@ -48,12 +49,14 @@ struct BemOptions {
 };
 
 // A generalised (flexible) mode: the displacement per unit modal amplitude at the body panel
-// centroids, either in the order of BemSolver::panel_centroids() (points empty) or at the given
-// points, each panel taking the displacement of the point at its centroid.
+// centroids, either in the order of BemSolver::panel_centroids() (points and field empty), at the
+// given points, each panel taking the displacement of the point at its centroid, or as a field
+// evaluated at any points (a structural model's mode mapped onto the surface).
 struct GeneralizedMode {
   std::string name;
   std::vector<Vec3> points;
   std::vector<Vec3> displacement;
+  std::function<std::vector<Vec3>(const std::vector<Vec3>&)> field = nullptr;
 };
 
 // Mode shapes from a CSV file: a header x,y,z,NAME_ux,NAME_uy,NAME_uz[,NAME2_ux,...] and one row
@@ -61,8 +64,8 @@ struct GeneralizedMode {
 // the file and line for anything else.
 std::vector<GeneralizedMode> read_mode_shapes_csv(const std::filesystem::path& file);
 
-// A mode given at points, taken at the panel centroids (the point at each centroid, within 1e-6 of
-// the body's size). InputError naming the mode and the centroid without a point.
+// A mode given at points or as a field, taken at the panel centroids (the point at each centroid,
+// within 1e-6 of the body's size). InputError naming the mode and the centroid without a point.
 std::vector<Vec3> displacement_at_panels(const GeneralizedMode& mode, const std::vector<Vec3>& centroids);
 
 // Where the time of one frequency went (seconds).

@@ -23,6 +23,7 @@
 #include "seaload/response/forward_speed.hpp"
 #include "seaload/response/named_responses.hpp"
 #include "seaload/response/sectional_loads.hpp"
+#include "seaload/structure/calculix.hpp"
 
 namespace seaload {
 
@@ -102,6 +103,9 @@ struct ResponsesSettings {
   // A stress point's sea state ([responses.stresses.sea_state]), by its name: the report gives the
   // RMS von Mises stress there.
   std::vector<std::pair<std::string, SpectrumRequest>> stress_sea_states;
+  // A stress point of the [structure]'s model ('position'), by its name: its modal stresses are
+  // those of the ccx result node nearest to it.
+  std::vector<std::pair<std::string, Vec3>> stress_positions;
 };
 
 // [viscous]: cross-flow drag by components, linearized in regular waves of an amplitude or in a
@@ -119,6 +123,15 @@ struct ViscousSettings {
 struct ModesSettings {
   std::filesystem::path shapes;  // absolute
   std::vector<StructuralMode> structure;  // in the order of the file's modes
+};
+
+// [structure]: the dry structure's modes from a CalculiX deck (ccx run by the study), mapped onto
+// the panels as generalised modes 7, 8, ...: mass-normalised, a = 1, c = omega^2, b = 2 zeta omega.
+struct StructureSettings {
+  std::filesystem::path deck;           // absolute
+  ModeRequest modes;                    // distortion modes, frequency range
+  Real damping_ratio = 0.02;            // fraction of critical, every distortion mode
+  std::optional<Real> mapping_distance; // m; default a tenth of the hull's length
 };
 
 // [design]: design-load tables of the study's own responses (their RAOs solved in each sea state).
@@ -223,6 +236,7 @@ struct Study {
   std::optional<ViscousSettings> viscous;
   std::vector<Fin> fins;                     // [[fins]]
   std::optional<ModesSettings> modes;
+  std::optional<StructureSettings> structure;
   std::optional<DesignSettings> design;
   std::optional<OperabilitySettings> operability;
   std::vector<SearchSettings> searches;  // [[search]]
