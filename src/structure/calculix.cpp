@@ -191,6 +191,29 @@ void classify(DryModes& out, const ModeRequest& request, const fs::path& deck) {
   for (size_t m = 0; m < rigid; ++m) out.modes[m].rigid = true;
 }
 
+// The structure's mass from its mass-normalised rigid-body modes Phi (Phi^T M Phi = I): a unit
+// translation r = Phi c has the mass r^T M r = c^T c, c fitted to r at the deck's nodes, their
+// translations and (beam nodes) rotations. (ccx's own total effective mass counts the rotation
+// nodes of its beam and shell knots as translating.)
+Real mass_from_rigid_modes(const DryModes& s) {
+  const long N = static_cast<long>(s.node_position.size());
+  Eigen::MatrixXd phi(6 * N, 6);
+  for (long k = 0; k < 6; ++k)
+    for (long n = 0; n < N; ++n) {
+      const DryMode& mode = s.modes[static_cast<size_t>(k)];
+      phi.block<3, 1>(6 * n, k) = mode.translation[static_cast<size_t>(n)];
+      phi.block<3, 1>(6 * n + 3, k) = mode.rotation[static_cast<size_t>(n)];
+    }
+  const auto fit = phi.completeOrthogonalDecomposition();
+  Real mass = 0;
+  for (long axis = 0; axis < 3; ++axis) {
+    Eigen::VectorXd r = Eigen::VectorXd::Zero(6 * N);
+    for (long n = 0; n < N; ++n) r(6 * n + axis) = 1;
+    mass += fit.solve(r).squaredNorm() / 3;
+  }
+  return mass;
+}
+
 }  // namespace
 
 DryModes run_calculix_modes(const fs::path& deck, const ModeRequest& request, const fs::path& run_folder) {
@@ -228,6 +251,7 @@ DryModes run_calculix_modes(const fs::path& deck, const ModeRequest& request, co
   for (Real lambda : dat.eigenvalue) out.modes.push_back({lambda >= 0 ? std::sqrt(lambda) : -std::sqrt(-lambda), false, {}, {}, {}});
   classify(out, request, deck);
   modes_at_deck_nodes(out, frd);
+  if (request.free_free) out.total_mass = mass_from_rigid_modes(out);
   return out;
 }
 

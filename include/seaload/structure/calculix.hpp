@@ -48,7 +48,7 @@ struct DryModes {
   std::vector<Vec3> node_position;
   std::vector<StructuralElement> elements;
   std::vector<Vec3> result_position;  // ccx's result nodes (the expanded 3D model), where stresses are
-  Real total_mass = 0;                // kg, ccx's total effective mass
+  Real total_mass = 0;                // kg: free-free, from the rigid-body modes; else ccx's total effective mass
   std::vector<DryMode> modes;         // by increasing frequency: the rigid-body ones first
   std::filesystem::path run_folder;   // deck.inp, deck.dat, deck.frd, ccx.log
 };
