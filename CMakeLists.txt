@@ -76,7 +76,7 @@ seaload_module(bem
   SOURCES src/bem/solver.cpp src/bem/influence.cpp src/bem/dense_lu.cpp src/bem/mode_shapes.cpp
   DEPS seaload_green seaload_mesh seaload_hydrodb OpenMP::OpenMP_CXX PkgConfig::OPENBLAS)
 seaload_module(structure
-  SOURCES src/structure/calculix.cpp src/structure/calculix_files.cpp src/structure/mapping.cpp src/structure/modes_files.cpp
+  SOURCES src/structure/calculix.cpp src/structure/calculix_files.cpp src/structure/mapping.cpp src/structure/modes_files.cpp src/structure/section_loads.cpp
   DEPS seaload_core)
 seaload_module(hydrostatics
   SOURCES src/hydrostatics/hydrostatics.cpp src/hydrostatics/mass.cpp

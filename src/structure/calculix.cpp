@@ -117,11 +117,18 @@ void modes_at_deck_nodes(DryModes& out, const detail::FrdResults& frd) {
   const size_t N = out.node_position.size();
   std::vector<std::set<int>> sources(N);
   std::vector<bool> beam_node(N, false);
-  for (const StructuralElement& e : out.elements) {
+  std::map<int, size_t> result_index;
+  for (const auto& [q, x] : frd.node) result_index.emplace(q, result_index.size());
+  for (StructuralElement& e : out.elements) {
     if (e.kind == StructuralElementKind::beam || e.kind == StructuralElementKind::shell) {
       const auto expanded = frd.element.find(e.id);
       if (expanded == frd.element.end()) continue;
-      for (const auto& [q, n] : expanded_from(e, expanded->second, frd, out.node_position)) sources[n].insert(q);
+      e.result_nodes.assign(e.nodes.size(), {});
+      for (const auto& [q, n] : expanded_from(e, expanded->second, frd, out.node_position)) {
+        sources[n].insert(q);
+        const size_t k = static_cast<size_t>(std::find(e.nodes.begin(), e.nodes.end(), n) - e.nodes.begin());
+        e.result_nodes[k].push_back(result_index.at(q));
+      }
       if (e.kind == StructuralElementKind::beam)
         for (size_t n : e.nodes) beam_node[n] = true;
     }

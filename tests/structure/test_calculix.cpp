@@ -163,3 +163,78 @@ TEST(Calculix, PointsFarFromTheStructureAreNotMapped) {
   EXPECT_LT((u - expected).norm(), 1e-12 * expected.norm());
   test::expect_input_error([&] { mode_displacement_at(s, mode, {p, Vec3(5, 40, 0)}, 1.0); }, {"(5, 40, 0)", "40", "farther than 1 m"});
 }
+
+namespace {
+
+// A free-free plate strip of S8R shells along x (length 10 m, width 0.5 m along y, 50 mm thick,
+// Poisson 0 so that its bending stiffness is E b t^3 / 12), 20 elements.
+void write_strip_deck(const std::filesystem::path& file) {
+  std::ofstream o(file);
+  const int n = 20;
+  const double L = 10, b = 0.5;
+  o << "*NODE\n";
+  // Node numbers: corners 1000 + i (y = -b/2), 2000 + i (y = +b/2); midsides 3000 + i along the
+  // edges (x between corners), 4000 + i across (y = 0 at corner x), 5000 + i along y = +b/2.
+  for (int i = 0; i <= n; ++i) {
+    const double x = L * i / n;
+    o << 1000 + i << ", " << x << ", " << -b / 2 << ", 0\n" << 2000 + i << ", " << x << ", " << b / 2 << ", 0\n" << 4000 + i << ", " << x << ", 0, 0\n";
+    if (i < n) o << 3000 + i << ", " << x + L / (2 * n) << ", " << -b / 2 << ", 0\n" << 5000 + i << ", " << x + L / (2 * n) << ", " << b / 2 << ", 0\n";
+  }
+  o << "*ELEMENT, TYPE=S8R, ELSET=STRIP\n";
+  for (int i = 0; i < n; ++i)
+    o << i + 1 << ", " << 1000 + i << ", " << 1001 + i << ", " << 2001 + i << ", " << 2000 + i << ", " << 3000 + i << ", " << 4001 + i << ", " << 5000 + i
+      << ", " << 4000 + i << "\n";
+  o << "*MATERIAL, NAME=STEEL\n*ELASTIC\n2.1e11, 0.0\n*DENSITY\n7850\n*SHELL SECTION, ELSET=STRIP, MATERIAL=STEEL\n0.05\n";
+}
+
+}  // namespace
+
+TEST(Calculix, ShellSectionLoadsBalanceThePartsInertiaAndMatchBeamTheory) {
+  // Cut at x_c, the part x > x_c: in vacuo the section load is all that accelerates it, so per unit
+  // modal amplitude F = -omega^2 Int_part m phi dx and M = -omega^2 Int_part (x - x_c) e_x x m phi dx
+  // (Newton for the part, with ccx's own mode shape); and the bending moment is E I w'' of the
+  // mass-normalised Euler-Bernoulli mode (Blevins 1979), beta L = 4.730.
+  test::TempDir dir;
+  write_strip_deck(dir / "strip.inp");
+  ModeRequest request;
+  request.distortion_modes = 1;
+  const DryModes s = run_calculix_modes(dir / "strip.inp", request, dir / "run");
+  const DryMode& mode = s.modes[6];
+  const Real L = 10, b = 0.5, t = 0.05, m = 7850 * b * t, EI = 2.1e11 * b * t * t * t / 12, omega = mode.natural_frequency;
+  // The strip's deflection along its edge y = -b/2 (the mode bends it about y only).
+  std::vector<std::pair<Real, Real>> edge;
+  for (size_t k = 0; k < s.node_position.size(); ++k)
+    if (std::abs(s.node_position[k].y() + b / 2) < 1e-9) edge.push_back({s.node_position[k].x(), mode.translation[k].z()});
+  std::sort(edge.begin(), edge.end());
+  ASSERT_EQ(edge.size(), 41u);
+  // At element edges (5.0, 3.5 m) and inside one (3.3 m: the resultants linear between corners).
+  for (const Real xc : {5.0, 3.5, 3.3}) {
+    const Real tolerance = xc == 3.3 ? 0.02 : 0.01;
+    const Vec6 load = modal_section_loads(s, {Vec3(xc, 0, 0), Vec3::UnitX()}, {}, Vec3(xc, 0, 0))[6];
+    Real fz = 0, my = 0;
+    for (size_t k = 0; k + 1 < edge.size(); ++k) {
+      // Trapezoids of the part's share of each interval.
+      const Real x0 = std::max(edge[k].first, xc), x1 = edge[k + 1].first;
+      if (x1 <= x0) continue;
+      auto w = [&](Real x) { return edge[k].second + (edge[k + 1].second - edge[k].second) * (x - edge[k].first) / (edge[k + 1].first - edge[k].first); };
+      const Real f0 = -omega * omega * m * w(x0), f1 = -omega * omega * m * w(x1);
+      fz += 0.5 * (f0 + f1) * (x1 - x0);
+      my += -0.5 * ((x0 - xc) * f0 + (x1 - xc) * f1) * (x1 - x0);  // (x e_x) x (f e_z) = -x f e_y
+    }
+    const Real bl = 4.730040745, beta = bl / L, sigma = (std::cosh(bl) - std::cos(bl)) / (std::sinh(bl) - std::sin(bl));
+    const Real curvature = beta * beta * (std::cosh(beta * xc) - std::cos(beta * xc) - sigma * (std::sinh(beta * xc) - std::sin(beta * xc))) / std::sqrt(m * L);
+    std::printf("strip cut at x = %.1f m: Fz %.5g N (Newton %.5g), My %.5g N m (Newton %.5g, E I w'' %.5g)\n", xc, load[2], fz, load[4], my, EI * curvature);
+    EXPECT_NEAR(load[4] / my, 1.0, tolerance) << xc;
+    EXPECT_NEAR(std::abs(load[4]) / (EI * std::abs(curvature)), 1.0, tolerance) << xc;
+    if (xc == 5.0) {
+      EXPECT_LT(std::abs(load[2]), 1e-6 * std::abs(load[4]));  // the symmetric mode's shear vanishes at mid-length
+    } else {
+      // The transverse shear, from one brick through the thickness, is the least accurate
+      // resultant: 1.1 % at 3.5 m, 0.1 % at 3.3 m.
+      EXPECT_NEAR(load[2] / fz, 1.0, 0.02) << xc;
+    }
+    // Nothing in the other directions (the mode bends about y only).
+    for (int c : {0, 1, 3, 5}) EXPECT_LT(std::abs(load[c]) * (c >= 3 ? 1.0 : L), 1e-3 * std::abs(load[4])) << c;
+  }
+  test::expect_input_error([&] { modal_section_loads(s, {Vec3(20, 0, 0), Vec3::UnitX()}, {}, Vec3::Zero()); }, {"none of the structural model's shell"});
+}

@@ -22,7 +22,7 @@
 
 #include "seaload/hydrostatics/mass.hpp"
 #include "seaload/response/motions.hpp"
-#include "seaload/response/region.hpp"
+#include "seaload/core/region.hpp"
 
 namespace seaload {
 

@@ -23,7 +23,7 @@
 
 #include "seaload/core/names.hpp"
 #include "seaload/hydrodb/hydrodb.hpp"
-#include "seaload/response/region.hpp"
+#include "seaload/core/region.hpp"
 
 namespace seaload {
 

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "seaload/core/region.hpp"
 #include "seaload/core/types.hpp"
 
 namespace seaload {
@@ -41,6 +42,9 @@ struct StructuralElement {
   std::string type;  // ccx's element type, e.g. B32, S8R, C3D20, MASS
   StructuralElementKind kind = StructuralElementKind::solid;
   std::vector<size_t> nodes;  // indices into DryModes::node_position
+  // Beams and shells: per node, the brick nodes ccx expanded it into for this element (indices
+  // into DryModes::result_position).
+  std::vector<std::vector<size_t>> result_nodes;
 };
 
 struct DryModes {
@@ -65,5 +69,14 @@ DryModes run_calculix_modes(const std::filesystem::path& deck, const ModeRequest
 // shell's translation interpolated linearly over the nearest element. InputError naming the first
 // point farther than `max_distance` from every beam and shell element.
 std::vector<Vec3> mode_displacement_at(const DryModes& modes, size_t mode, const std::vector<Vec3>& points, Real max_distance);
+
+// The load each mode carries across `plane` through the structure's shells (Bishop & Price's modal
+// section loads: the cut loads are sum_r p_r of them): on the part the plane's normal points to,
+// within `bounds`, from the rest, about `moment_point`: F = -Int sigma n dA, M = -Int (x - point)
+// x sigma n dA over the plane's section of the shells. Through each shell's thickness the stress is
+// membrane plus bending (linear, fitted to its brick nodes), linear along the elements' edges
+// between their corners, and Simpson's rule along the section. Per mode (the rigid-body ones
+// carry none). InputError when the plane crosses a beam element (not yet) or no shell.
+std::vector<Vec6> modal_section_loads(const DryModes& modes, const HalfSpace& plane, const std::vector<HalfSpace>& bounds, const Vec3& moment_point);
 
 }  // namespace seaload
