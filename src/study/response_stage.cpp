@@ -215,6 +215,56 @@ void von_mises_part(StudyContext& ctx, nlohmann::json& r) {
   ctx.page.table(table);
 }
 
+// Keane et al.'s Fig. 13 (seed 001): the spatial mean of the stress points' RMS von Mises stress
+// against heading, a curve per sea state ([[responses.von_mises_sea_states]]) and speed.
+void von_mises_polar(StudyContext& ctx, nlohmann::json& r) {
+  const ResponsesSettings& rs = *ctx.study.responses;
+  if (rs.von_mises_sea_states.empty()) return;
+  const std::vector<StressRequest>& points = ctx.responses->requests().stresses;
+  std::vector<size_t> order(ctx.database->wave_direction.size());
+  for (size_t h = 0; h < order.size(); ++h) order[h] = h;
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return ctx.database->wave_direction[a] < ctx.database->wave_direction[b]; });
+  Table table{{{"sea state", ""}, {"speed", "kn"}, {"heading", "deg"}, {"spatial mean", "MPa"}, {"largest", "MPa"}, {"at", ""}}, {}};
+  std::vector<Curve> curves;
+  for (size_t s = 0; s < rs.von_mises_sea_states.size(); ++s) {
+    const SpectrumPtr sea = make_spectrum(rs.von_mises_sea_states[s]);
+    std::vector<Real> ordinates;
+    for (Real w : ctx.database->omega) ordinates.push_back(sea->density(w));
+    for (size_t v = 0; v < ctx.motions_by_speed.size(); ++v) {
+      const Real speed_kn = ctx.study.speeds_kn[v];
+      std::vector<Real> mean(order.size(), 0.0), largest(order.size(), 0.0);
+      std::vector<std::string> at(order.size());
+      for (const StressRequest& p : points) {
+        const std::vector<Real> rms = von_mises_rms_by_direction(ctx.motions_by_speed[v], p, ordinates);
+        for (size_t h = 0; h < rms.size(); ++h) {
+          mean[h] += rms[h] / static_cast<Real>(points.size());
+          if (rms[h] > largest[h]) largest[h] = rms[h], at[h] = p.name;
+        }
+      }
+      Curve c{format_number(speed_kn, 4) + " kn, " + sea->description(), {}, {}, static_cast<int>(s), speed_line_style(v)};
+      for (size_t h : order) {
+        const Real heading_deg = ctx.database->wave_direction[h] * 180 / pi;
+        c.x.push_back(heading_deg);
+        c.y.push_back(1e-6 * mean[h]);
+        r["von_mises_spatial_mean"].push_back({{"sea_state", sea->description()}, {"speed_kn", speed_kn}, {"heading_deg", heading_deg},
+                                               {"mean_rms_pa", mean[h]}, {"largest_rms_pa", largest[h]}, {"largest_at", at[h]}});
+        table.rows.push_back({sea->description(), format_number(speed_kn, 4), format_number(heading_deg, 4), format_number(1e-6 * mean[h], 4),
+                              format_number(1e-6 * largest[h], 4), at[h]});
+      }
+      curves.push_back(c);
+    }
+  }
+  const bool mirror = mirrored_about_centreplane(ctx);
+  plot_polar(curves, "Spatial mean RMS von Mises stress over " + std::to_string(points.size()) + " points", "RMS von Mises (MPa)", mirror,
+             ctx.report.file("von_mises_polar.png"));
+  ctx.page.heading("Von Mises stress against heading", 3);
+  ctx.page.paragraph("The mean over the " + std::to_string(points.size()) +
+                     " stress points of their RMS von Mises stress (as Keane et al., Fig. 13), a curve per sea state (colour) and speed "
+                     "(line style)" + std::string(mirror ? ", mirrored to the port side." : "."));
+  ctx.page.figure("von_mises_polar.png", "spatial mean RMS von Mises stress against heading");
+  ctx.page.table(table);
+}
+
 // The headings a plot shows: all of up to 7, else those nearest 0, 45, 90, 135 and 180 deg (the
 // CSV has every heading; 13 curves per speed are no longer told apart).
 std::vector<size_t> plotted_headings(const std::vector<Real>& heading_deg) {
@@ -352,6 +402,7 @@ void write_responses(StudyContext& ctx, nlohmann::json& r) {
   write_rao_netcdf(ctx.report.file("raos/raos.nc"), db.omega, heading_deg, ctx.study.speeds_kn, series);
   ctx.page.table(table);
   von_mises_part(ctx, r);
+  von_mises_polar(ctx, r);
   for (const char* dof : {"heave", "pitch", "roll"}) ctx.page.figure(std::string("raos/") + dof + ".png", std::string(dof) + " RAO");
   for (const CutRequest& c : ctx.study.responses->requests.cuts)
     if (std::find(c.components.begin(), c.components.end(), "Mx") != c.components.end())
@@ -366,8 +417,9 @@ int speed_line_style(size_t k) {
 }
 
 // With [structure]: the stress points' modal stresses at the ccx result node nearest each one's
-// position, and the points' modal displacements where the study gives none, from the structural
-// model (rigidly with the nearest beam section, or on the nearest shell element).
+// position, and where the study gives none, the cuts' modal loads (the section through the model's
+// shells) and the points' modal displacements (rigidly with the nearest beam section, or on the
+// nearest shell element).
 void modal_values_from_structure(const StudyContext& ctx, ResponseRequests& requests, nlohmann::json& r) {
   const DryModes& dry = *ctx.dry_modes;
   std::vector<size_t> distortion;
@@ -385,6 +437,17 @@ void modal_values_from_structure(const StudyContext& ctx, ResponseRequests& requ
     for (size_t k = 0; k < distortion.size(); ++k) request->modal_stress.push_back({ctx.modes[k].name, dry.modes[distortion[k]].stress[best]});
     const Vec3& at = dry.result_position[best];
     r["stress_points"].push_back({{"name", name}, {"node_position", {at.x(), at.y(), at.z()}}, {"distance_m", distance}});
+  }
+  // Cuts: each mode's section load from the model's stresses (about the cut's point).
+  for (CutRequest& c : requests.cuts) {
+    if (!c.modal_loads.empty()) continue;
+    std::vector<Vec6> loads;
+    try {
+      loads = modal_section_loads(dry, c.cut.plane, c.cut.bounds, c.cut.plane.point);
+    } catch (const InputError& e) {
+      throw InputError("[[responses.cuts]] '" + c.cut.name + "': " + e.message());
+    }
+    for (size_t k = 0; k < distortion.size(); ++k) c.modal_loads.push_back({ctx.modes[k].name, loads[distortion[k]]});
   }
   for (ResponsePoint& p : requests.points) {
     if (!p.modal_displacement.empty()) continue;

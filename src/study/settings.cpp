@@ -149,6 +149,7 @@ nlohmann::json responses_json(const ResponsesSettings& r) {
       if (name == s.name) entry["position"] = vec_json(position);
     out["stresses"].push_back(entry);
   }
+  for (const SpectrumRequest& sea : r.von_mises_sea_states) out["von_mises_sea_states"].push_back(spectrum_json(sea));
   return out;
 }
 

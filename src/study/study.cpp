@@ -310,7 +310,9 @@ ResponsePoint read_point(Section& p, ResponseNames& names) {
   return pt;
 }
 
-CutRequest read_cut(Section& c, ResponseNames& names, const std::optional<MassModel>& mass) {
+// A cut on a rigid body needs the parts' masses; with [structure] (`from_structure`) its loads are
+// modal summations of the structural model's section loads.
+CutRequest read_cut(Section& c, ResponseNames& names, const std::optional<MassModel>& mass, bool from_structure) {
   CutRequest request;
   Cut& cut = request.cut;
   cut.name = c.string_or("name", "");
@@ -325,19 +327,19 @@ CutRequest read_cut(Section& c, ResponseNames& names, const std::optional<MassMo
   request.non_dimensional = c.boolean_or("non_dimensional", false);
   request.modal_loads = read_modal_values<6>(c, "modal_loads", "load components (Fx, Fy, Fz in N, Mx, My, Mz in N m per unit modal amplitude)");
   c.finish();
-  if (request.modal_loads.empty() && (!mass || mass->items.empty()))
+  if (request.modal_loads.empty() && !from_structure && (!mass || mass->items.empty()))
     throw InputError("[" + c.name() + "] needs the mass distribution: give the mass model as [[vessel.mass.items]]", c.where());
   return request;
 }
 
-ResponsesSettings read_responses(Section& s, const std::optional<MassModel>& mass) {
+ResponsesSettings read_responses(Section& s, const std::optional<MassModel>& mass, bool structure) {
   ResponsesSettings r;
   r.roll_damping_fraction = s.number_or("roll_damping_fraction", 0.0, Range::between(0, 1));
   if (auto k = s.optional_matrix("external_stiffness", 6)) r.external_stiffness = *k;
   if (auto b = s.optional_matrix("external_damping", 6)) r.external_damping = *b;
   ResponseNames names;
   for (Section& p : s.array_of_tables("points")) r.requests.points.push_back(read_point(p, names));
-  for (Section& c : s.array_of_tables("cuts")) r.requests.cuts.push_back(read_cut(c, names, mass));
+  for (Section& c : s.array_of_tables("cuts")) r.requests.cuts.push_back(read_cut(c, names, mass, structure));
   for (Section& t : s.array_of_tables("stresses")) {
     StressRequest request;
     request.name = t.string_or("name", "");
@@ -351,6 +353,10 @@ ResponsesSettings read_responses(Section& s, const std::optional<MassModel>& mas
     if (auto sea = t.optional_table("sea_state")) r.stress_sea_states.push_back({request.name, read_spectrum_request(*sea)});
     t.finish();
     r.requests.stresses.push_back(request);
+  }
+  for (Section& sea : s.array_of_tables("von_mises_sea_states")) {
+    if (r.requests.stresses.empty()) s.fail("von_mises_sea_states", "needs [[responses.stresses]] points to take the spatial mean over");
+    r.von_mises_sea_states.push_back(read_spectrum_request(sea));
   }
   s.finish();
   return r;
@@ -692,7 +698,7 @@ void read_vessel_sections(Section& top, Section& vessel, Study& st, const fs::pa
   if (auto rs = top.optional_table("responses")) {
     if (!st.hydrodynamics) throw InputError("[responses] needs a [hydrodynamics] section (the database they come from)", rs->where());
     if (!st.vessel->mass) throw InputError("[responses] needs the vessel's mass model: [vessel.mass]", rs->where());
-    st.responses = read_responses(*rs, st.vessel->mass);
+    st.responses = read_responses(*rs, st.vessel->mass, top.has("structure"));
   }
   read_response_options(top, st);
   if (top.has("modes") && top.has("structure"))

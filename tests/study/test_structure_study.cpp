@@ -68,7 +68,8 @@ TEST(StructureStudy, CcxModesReachTheResponsesAndTheReport) {
   test::TempDir dir;
   const test::BeamDeck d = barge_beam();
   test::write_beam_deck(dir / "barge.inp", d);
-  test::write_text(dir / "s.toml", barge_study("damping_ratio = 0.01\n"));
+  const std::string sea = "type = \"issc\"\nhs = 2.0\ntz = 5.0\n";
+  test::write_text(dir / "s.toml", barge_study("damping_ratio = 0.01\n", "[responses.stresses.sea_state]\n" + sea + "[[responses.von_mises_sea_states]]\n" + sea));
   run_study(load_study(dir / "s.toml"), {dir / "out", {}});
   for (const char* file : {"structure/ccx/deck.frd", "structure/ccx/ccx.log", "structure/modes.csv", "structure/modes.vtk", "structure/mode7.vtk",
                            "structure/mode7.png", "raos/mode7.csv", "raos/keel_sxx.csv"})
@@ -114,6 +115,19 @@ TEST(StructureStudy, CcxModesReachTheResponsesAndTheReport) {
       const Complex expected = rao("mode7", h, f) * ccx.modes[6].stress[node][0] + rao("mode8", h, f) * ccx.modes[7].stress[node][0];
       EXPECT_LT(std::abs(rao("keel_sxx", h, f) - expected), 1e-6 * std::abs(expected) + 1e-9) << f << " " << h;
     }
+  // With one stress point, the spatial mean RMS von Mises stress is that point's, in the same sea.
+  ASSERT_EQ(results["responses"]["von_mises_spatial_mean"].size(), 2u);
+  for (const nlohmann::json& mean : results["responses"]["von_mises_spatial_mean"]) {
+    bool found = false;
+    for (const nlohmann::json& point : results["responses"]["von_mises_rms"]["keel"])
+      if (point["heading_deg"] == mean["heading_deg"]) {
+        EXPECT_NEAR(mean["mean_rms_pa"].get<Real>(), point["rms_pa"].get<Real>(), 1e-9 * point["rms_pa"].get<Real>());
+        found = true;
+      }
+    EXPECT_TRUE(found);
+    EXPECT_GT(mean["mean_rms_pa"].get<Real>(), 0);
+  }
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "von_mises_polar.png"));
   // The page has the dry and wet frequencies and the mode pictures.
   const std::string page = read_file(dir / "out" / "index.html");
   EXPECT_NE(page.find("dry and wet natural frequencies"), std::string::npos);
@@ -147,6 +161,9 @@ TEST(StructureStudy, DecksInOtherUnitsOrNotCoveringTheHullAreRefused) {
   // A stress point far from the model.
   test::write_beam_deck(dir / "barge.inp", d);
   refused("stress", barge_study("", "[[responses.stresses]]\nname = \"mast\"\nposition = [0.0, 0.0, 8.0]\n"), {"'mast'", "nearest node"});
+  // A cut through the beam: its section loads are not taken from ccx yet.
+  refused("cut", barge_study("", "[[responses.cuts]]\nname = \"midship\"\npoint = [0.0, 0.0, 0.0]\nnormal = [1.0, 0.0, 0.0]\n"),
+          {"'midship'", "beam element", "modal_loads"});
   // Keys that need the structure, and two sources of modes.
   const std::string no_structure = barge_study();
   std::string without = no_structure;

@@ -106,6 +106,9 @@ struct ResponsesSettings {
   // A stress point of the [structure]'s model ('position'), by its name: its modal stresses are
   // those of the ccx result node nearest to it.
   std::vector<std::pair<std::string, Vec3>> stress_positions;
+  // [[responses.von_mises_sea_states]]: the spatial mean of the stress points' RMS von Mises stress
+  // against heading in each of these sea states, at every speed (a polar plot, Keane et al. Fig. 13).
+  std::vector<SpectrumRequest> von_mises_sea_states;
 };
 
 // [viscous]: cross-flow drag by components, linearized in regular waves of an amplitude or in a
