@@ -7,3 +7,5 @@ bash scripts/setup.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j"$(nproc)" --target seaload
 ./build/seaload run studies/swath_b.toml
+# SWATH-B as a flexible body: its CalculiX frame's modes, principal coordinates and stresses.
+./build/seaload run studies/swath_b_hydroelastic.toml

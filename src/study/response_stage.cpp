@@ -68,6 +68,8 @@ void generalized_mode_frequencies(const StudyContext& ctx, nlohmann::json& r) {
   const MotionModel& model = *ctx.model;
   if (db.dofs.size() <= 6) return;
   Table table{{{"mode", ""}, {"dry", "rad/s"}, {"wet", "rad/s"}, {"wet / dry", ""}, {"added mass from", ""}}, {}};
+  const StructureSettings* reference = ctx.study.structure && !ctx.study.structure->reference_source.empty() ? &*ctx.study.structure : nullptr;
+  if (reference) table.columns.insert(table.columns.end(), {{"reference dry", "rad/s"}, {"reference wet", "rad/s"}});
   for (size_t k = 6; k < db.dofs.size(); ++k) {
     const StructuralMode& s = ctx.structural_modes.at(k - 6);
     const Real dry = std::sqrt(s.stiffness / s.mass);
@@ -85,11 +87,15 @@ void generalized_mode_frequencies(const StudyContext& ctx, nlohmann::json& r) {
     r["generalized_modes"].push_back({{"mode", db.dofs[k]}, {"dry_natural_frequency_rad_s", dry}, {"wet_natural_frequency_rad_s", wet},
                                       {"added_mass_from", basis == "A(ω)" ? "database" : "infinite_frequency"}});
     table.rows.push_back({db.dofs[k], format_number(dry, 4), format_number(wet, 4), format_number(wet / dry, 3), basis});
+    if (reference)
+      for (const std::vector<Real>* values : {&reference->reference_dry, &reference->reference_wet})
+        table.rows.back().push_back(k - 6 < values->size() ? format_number((*values)[k - 6], 4) : std::string("–"));
   }
   ctx.page.heading("Generalised modes: dry and wet natural frequencies", 3);
   ctx.page.paragraph(HtmlText("Wet: ω² (a + A(ω)) = c + C of each mode's own row (structural a, c; A, C of the water, Newman's restoring), "
                               "with the added mass at infinite frequency where that root lies above the database's ")
-                     << format_number(db.omega.back(), 3) << " rad/s.");
+                     << format_number(db.omega.back(), 3) << " rad/s."
+                     << (reference ? " Reference: " + reference->reference_source + " (a comparison)." : std::string()));
   ctx.page.table(table);
 }
 

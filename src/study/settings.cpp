@@ -171,6 +171,8 @@ nlohmann::json structure_json(const StructureSettings& m, const Paths& rel) {
   nlohmann::json out = {{"deck", rel(m.deck)}, {"modes", m.modes.distortion_modes}, {"damping_ratio", m.damping_ratio}};
   out["max_frequency"] = m.modes.max_frequency_rad_s ? nlohmann::json(*m.modes.max_frequency_rad_s) : nlohmann::json("none");
   out["mapping_distance"] = m.mapping_distance ? nlohmann::json(*m.mapping_distance) : nlohmann::json("a tenth of the hull's length");
+  if (!m.reference_source.empty())
+    out["reference"] = {{"source", m.reference_source}, {"dry_natural_frequency", m.reference_dry}, {"wet_natural_frequency", m.reference_wet}};
   return out;
 }
 

@@ -413,6 +413,13 @@ StructureSettings read_structure(Section& s, const fs::path& base) {
   m.modes.max_frequency_rad_s = s.optional_number("max_frequency", Range::positive());
   m.damping_ratio = s.number_or("damping_ratio", m.damping_ratio, Range::between(0, 1));
   m.mapping_distance = s.optional_number("mapping_distance", Range::positive());
+  if (auto r = s.optional_table("reference")) {
+    m.reference_source = r->string_or("source", "");
+    if (m.reference_source.empty()) r->fail("source", "must name where the reference frequencies come from");
+    m.reference_dry = r->number_array("dry_natural_frequency", Range::positive());
+    m.reference_wet = r->number_array("wet_natural_frequency", Range::positive());
+    r->finish();
+  }
   s.finish();
   return m;
 }

@@ -135,6 +135,10 @@ struct StructureSettings {
   ModeRequest modes;                    // distortion modes, frequency range
   Real damping_ratio = 0.02;            // fraction of critical, every distortion mode
   std::optional<Real> mapping_distance; // m; default a tenth of the hull's length
+  // [structure.reference]: published dry and wet natural frequencies (rad/s, modes 7, 8, ... in
+  // order) shown beside the study's, a comparison.
+  std::string reference_source;
+  std::vector<Real> reference_dry, reference_wet;
 };
 
 // [design]: design-load tables of the study's own responses (their RAOs solved in each sea state).
