@@ -89,4 +89,21 @@ std::vector<Vec3> displacement_at_panels(const GeneralizedMode& mode, const std:
   return out;
 }
 
+std::vector<Mat3> displacement_gradient_at_panels(const GeneralizedMode& mode, const std::vector<Vec3>& centroids) {
+  if (!mode.field || centroids.empty()) return {};
+  Vec3 lo = centroids.front(), hi = lo;
+  for (const Vec3& c : centroids) lo = lo.cwiseMin(c), hi = hi.cwiseMax(c);
+  const Real step = 1e-5 * std::max((hi - lo).maxCoeff(), 1e-12);
+  std::vector<Vec3> probes;
+  probes.reserve(6 * centroids.size());
+  for (const Vec3& c : centroids)
+    for (int b = 0; b < 3; ++b)
+      for (const Real sign : {1.0, -1.0}) probes.push_back(c + sign * step * Vec3::Unit(b));
+  const std::vector<Vec3> u = mode.field(probes);
+  std::vector<Mat3> out(centroids.size());
+  for (size_t i = 0; i < centroids.size(); ++i)
+    for (int b = 0; b < 3; ++b) out[i].col(b) = (u[6 * i + 2 * b] - u[6 * i + 2 * b + 1]) / (2 * step);
+  return out;
+}
+
 }  // namespace seaload

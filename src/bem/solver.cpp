@@ -71,6 +71,9 @@ struct BemSolver::Impl {
   std::vector<Vec3> centroids, normals;
   std::vector<Real> areas;
   Eigen::MatrixXd dof_normals;  // full body panels x dofs: the normal velocity of each mode
+  // Generalised modes given as fields: (grad u)^T n at each panel (panels x 3 per mode, zero for
+  // the others), the variation of u . n over the panel for the Froude-Krylov force.
+  Eigen::MatrixXd mode_gradient_normal;
   std::vector<std::string> names;
   // Per-frequency source and system matrices, reused (one solve at a time).
   mutable std::mutex workspace_mutex;
@@ -357,6 +360,12 @@ BemSolver::BemSolver(const Mesh& wetted, const BemOptions& options, std::vector<
     for (int i = 0; i < F; ++i) m.dof_normals(i, 6 + k) = modes[k].displacement[i].dot(m.normals[i]);
     m.names.push_back(modes[k].name);
   }
+  m.mode_gradient_normal = Eigen::MatrixXd::Zero(F, 3 * static_cast<long>(modes.size()));
+  for (size_t k = 0; k < modes.size(); ++k) {
+    if (!modes[k].field) continue;
+    const std::vector<Mat3> gradient = displacement_gradient_at_panels(modes[k], m.centroids);
+    for (int i = 0; i < F; ++i) m.mode_gradient_normal.block<1, 3>(i, 3 * static_cast<long>(k)) = (gradient[i].transpose() * m.normals[i]).transpose();
+  }
   m.rankine_matrices(1.0, m.n, m.rankine_source, m.rankine_normal);
   wave_term(1.0, -1.0);  // builds the wave-term tables here, in parallel, not inside a parallel loop
 }
@@ -421,8 +430,11 @@ FrequencyResult BemSolver::incident_integrals(const std::vector<IncidentWave>& w
     const Complex iwr0(0, wave.omega0 * o.water.density);
     Eigen::VectorXcd& fk = out.froude_krylov[h];
     fk = iwr0 * (weighted * out.incident_potential.col(h));
-    for (int i = 0; i < F; ++i)  // the rigid rotations' moment arms vary over the panel
-      fk.segment<3>(3) += iwr0 * complex_cross(out.incident_moment.block<1, 3>(i, 3 * h).transpose(), m.normals[i].cast<Complex>());
+    for (int i = 0; i < F; ++i) {  // the rigid rotations' moment arms vary over the panel, and a field mode's u . n
+      const Eigen::Vector3cd first = out.incident_moment.block<1, 3>(i, 3 * h).transpose();
+      fk.segment<3>(3) += iwr0 * complex_cross(first, m.normals[i].cast<Complex>());
+      for (long k = 0; k + 6 < D; ++k) fk(6 + k) += iwr0 * (m.mode_gradient_normal.block<1, 3>(i, 3 * k).cast<Complex>() * first)(0);
+    }
   }
   return out;
 }

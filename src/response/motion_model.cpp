@@ -25,6 +25,17 @@ void add_generalized_modes(const HydroDatabase& db, const MotionModelSettings& s
   if (flexible == 0) return;
   ModeShapesAtPanels shapes;
   for (const GeneralizedMode& m : s.mode_shapes) shapes.displacement.push_back(displacement_at_panels(m, db.panels.centroid));
+  // Newman's z D term for modes given as fields (a structural model's: the divergence of its
+  // displacement field); modes given at the panels have none.
+  if (std::any_of(s.mode_shapes.begin(), s.mode_shapes.end(), [](const GeneralizedMode& m) { return bool(m.field); }))
+    for (const GeneralizedMode& m : s.mode_shapes) {
+      std::vector<Real> divergence(db.panels.centroid.size(), 0.0);
+      if (m.field) {
+        const std::vector<Mat3> g = displacement_gradient_at_panels(m, db.panels.centroid);
+        for (size_t i = 0; i < g.size(); ++i) divergence[i] = g[i].trace();
+      }
+      shapes.divergence.push_back(std::move(divergence));
+    }
   model.stiffness += generalized_restoring(db.panels, shapes, db.rotation_center, db.water.density, db.water.gravity);
   for (size_t k = 0; k < flexible; ++k) {
     const StructuralMode& sm = s.structure[k];

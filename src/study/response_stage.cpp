@@ -410,6 +410,9 @@ void write_responses(StudyContext& ctx, nlohmann::json& r) {
   von_mises_part(ctx, r);
   von_mises_polar(ctx, r);
   for (const char* dof : {"heave", "pitch", "roll"}) ctx.page.figure(std::string("raos/") + dof + ".png", std::string(dof) + " RAO");
+  // The first two generalised modes' principal coordinates (Keane et al. Fig. 6: |p7|, |p8|).
+  for (size_t k = 6; k < std::min<size_t>(8, db.dofs.size()); ++k)
+    ctx.page.figure("raos/" + db.dofs[k] + ".png", "principal coordinate of " + db.dofs[k]);
   for (const CutRequest& c : ctx.study.responses->requests.cuts)
     if (std::find(c.components.begin(), c.components.end(), "Mx") != c.components.end())
       ctx.page.figure("raos/" + c.cut.name + "_Mx.png", c.cut.name + " Mx RAO");

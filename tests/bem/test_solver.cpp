@@ -393,3 +393,30 @@ TEST(BemField, TheScatteredWaveAroundABottomMountedCylinderMatchesMcCamyFuchs) {
     EXPECT_NEAR(std::abs(eta - expected), 0.0, 0.01 * std::abs(expected)) << "theta " << theta[k] << ": " << eta << " against " << expected;
   }
 }
+
+TEST(GeneralizedModes, AFieldsGradientAndDivergenceAtThePanels) {
+  // Linear fields are differentiated exactly: a breathing u = (x - c) / a has G = I / a (divergence
+  // 3 / a, Newman's z D term), a rigid rotation u = theta x (x - r) has G = [theta]x (divergence 0).
+  const Vec3 c(0.5, -0.2, -3), theta(0.1, -0.3, 0.2);
+  const std::vector<Vec3> centroids = {Vec3(1, 2, -3), Vec3(-4, 0.5, -1), Vec3(0, 0, -8)};
+  const GeneralizedMode breathing{"breathing", {}, {}, [&](const std::vector<Vec3>& p) {
+                                    std::vector<Vec3> u;
+                                    for (const Vec3& x : p) u.push_back((x - c) / 2.0);
+                                    return u;
+                                  }};
+  const GeneralizedMode rotation{"rotation", {}, {}, [&](const std::vector<Vec3>& p) {
+                                   std::vector<Vec3> u;
+                                   for (const Vec3& x : p) u.push_back(theta.cross(x - c));
+                                   return u;
+                                 }};
+  Mat3 cross;
+  cross << 0, -theta.z(), theta.y(), theta.z(), 0, -theta.x(), -theta.y(), theta.x(), 0;
+  const std::vector<Mat3> gb = displacement_gradient_at_panels(breathing, centroids), gr = displacement_gradient_at_panels(rotation, centroids);
+  ASSERT_EQ(gb.size(), 3u);
+  for (size_t i = 0; i < 3; ++i) {
+    EXPECT_LT((gb[i] - Mat3::Identity() / 2.0).norm(), 1e-8);
+    EXPECT_NEAR(gb[i].trace(), 1.5, 1e-8);
+    EXPECT_LT((gr[i] - cross).norm(), 1e-8);
+  }
+  EXPECT_TRUE(displacement_gradient_at_panels(GeneralizedMode{"given", {}, {Vec3::Zero()}}, centroids).empty());
+}

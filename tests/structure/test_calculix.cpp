@@ -238,3 +238,26 @@ TEST(Calculix, ShellSectionLoadsBalanceThePartsInertiaAndMatchBeamTheory) {
   }
   test::expect_input_error([&] { modal_section_loads(s, {Vec3(20, 0, 0), Vec3::UnitX()}, {}, Vec3::Zero()); }, {"none of the structural model's shell"});
 }
+
+TEST(Calculix, APointNextToAShellMovesWithItsMidSurface) {
+  // Beside a shell the point takes the translation interpolated linearly over the nearest element's
+  // corners (no rotation): at a corner that node's, between two corners their mean.
+  test::TempDir dir;
+  write_strip_deck(dir / "strip.inp");
+  ModeRequest request;
+  request.distortion_modes = 1;
+  const DryModes s = run_calculix_modes(dir / "strip.inp", request, dir / "run");
+  auto node = [&](Real x, Real y) {
+    for (size_t k = 0; k < s.node_position.size(); ++k)
+      if ((s.node_position[k] - Vec3(x, y, 0)).norm() < 1e-9) return k;
+    throw std::runtime_error("no node");
+  };
+  const size_t mode = 6;
+  const Vec3 corner = mode_displacement_at(s, mode, {Vec3(3.0, -0.25, 0.3)}, 1.0)[0];
+  EXPECT_LT((corner - s.modes[mode].translation[node(3.0, -0.25)]).norm(), 1e-12);
+  const Vec3 between = mode_displacement_at(s, mode, {Vec3(3.25, 0.25, -0.2)}, 1.0)[0];
+  const Vec3 mean = 0.5 * (s.modes[mode].translation[node(3.0, 0.25)] + s.modes[mode].translation[node(3.5, 0.25)]);
+  EXPECT_LT((between - mean).norm(), 1e-12 * mean.norm());
+  // The mid-surface's translation: the mean of the shell's faces, so no in-plane motion in bending.
+  EXPECT_LT(std::abs(corner.x()), 1e-3 * std::abs(corner.z()));
+}

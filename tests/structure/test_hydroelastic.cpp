@@ -75,9 +75,11 @@ TEST(Hydroelastic, RigidBodyModesOfCcxReproduceTheRigidRows) {
   std::vector<Vec6> rigid;
   for (size_t m = 0; m < 6; ++m) {
     ASSERT_TRUE(s.modes[m].rigid);
-    GeneralizedMode g{"rigid" + std::to_string(m + 1), {}, mode_displacement_at(s, m, probe.panel_centroids(), 2.0)};
+    // As a field (the study's way): the solver takes it at its centroids, and its variation over
+    // each panel for the Froude-Krylov force.
+    GeneralizedMode g{"rigid" + std::to_string(m + 1), {}, {}, [&s, m](const std::vector<Vec3>& p) { return mode_displacement_at(s, m, p, 2.0); }};
     Real residual = 0;
-    rigid.push_back(rigid_fit(probe.panel_centroids(), g.displacement, o.reference_point, &residual));
+    rigid.push_back(rigid_fit(probe.panel_centroids(), g.field(probe.panel_centroids()), o.reference_point, &residual));
     // A rigid motion on every panel, to the half unit of the sixth digit ccx prints (5e-6).
     EXPECT_LT(residual, 5e-6) << m;
     modes.push_back(std::move(g));
@@ -93,13 +95,13 @@ TEST(Hydroelastic, RigidBodyModesOfCcxReproduceTheRigidRows) {
     const Real scale = (r.added_mass.topLeftCorner(6, 6) * c).norm(), damping_scale = (r.radiation_damping.topLeftCorner(6, 6) * c).norm();
     EXPECT_LT((a_row - a_expected).norm(), 1e-6 * scale) << m;
     EXPECT_LT((b_row - b_expected).norm(), 1e-6 * damping_scale) << m;
-    // The diffraction force likewise. (The Froude-Krylov force of a rigid rotation integrates its
-    // moment arm over each panel, a generalised mode takes one displacement per panel: they part
-    // at O(h^2), 2e-4 of the force here, as for any generalised mode.)
+    // The exciting forces likewise: diffraction, and Froude-Krylov with the rotations' moment arms
+    // over each panel, as the field's gradient gives them (with one displacement per panel the two
+    // part at O(h^2): 2e-4 of the force here).
     for (size_t h = 0; h < 2; ++h) {
       const Eigen::VectorXcd x = r.diffraction[h].head(6), fk = r.froude_krylov[h].head(6);
       EXPECT_LT(std::abs(r.diffraction[h](k) - (x.transpose() * c.cast<Complex>())(0)), 1e-6 * x.norm() * c.norm()) << m << " heading " << h;
-      EXPECT_LT(std::abs(r.froude_krylov[h](k) - (fk.transpose() * c.cast<Complex>())(0)), 1e-3 * fk.norm() * c.norm()) << m << " heading " << h;
+      EXPECT_LT(std::abs(r.froude_krylov[h](k) - (fk.transpose() * c.cast<Complex>())(0)), 1e-6 * fk.norm() * c.norm()) << m << " heading " << h;
     }
   }
 }

@@ -68,6 +68,11 @@ std::vector<GeneralizedMode> read_mode_shapes_csv(const std::filesystem::path& f
 // within 1e-6 of the body's size). InputError naming the mode and the centroid without a point.
 std::vector<Vec3> displacement_at_panels(const GeneralizedMode& mode, const std::vector<Vec3>& centroids);
 
+// A mode given as a field: its displacement gradient G_ab = d u_a / d x_b at the centroids (central
+// differences, a step of 1e-5 of their extent), whose trace is the divergence Newman's restoring
+// takes; empty for a mode given at points.
+std::vector<Mat3> displacement_gradient_at_panels(const GeneralizedMode& mode, const std::vector<Vec3>& centroids);
+
 // Where the time of one frequency went (seconds).
 struct SolveTiming {
   double wave_term = 0, assembly = 0, factorization = 0, post_processing = 0;
