@@ -168,7 +168,12 @@ nlohmann::json modes_json(const ModesSettings& m, const Paths& rel) {
 }
 
 nlohmann::json structure_json(const StructureSettings& m, const Paths& rel) {
-  nlohmann::json out = {{"deck", rel(m.deck)}, {"modes", m.modes.distortion_modes}, {"damping_ratio", m.damping_ratio}};
+  nlohmann::json out = {{"deck", rel(m.deck)}, {"modes", m.modes.distortion_modes}};
+  if (m.damping_ratio.size() == 1) {
+    out["damping_ratio"] = m.damping_ratio.front();
+  } else {
+    out["damping_ratios"] = m.damping_ratio;
+  }
   out["max_frequency"] = m.modes.max_frequency_rad_s ? nlohmann::json(*m.modes.max_frequency_rad_s) : nlohmann::json("none");
   out["mapping_distance"] = m.mapping_distance ? nlohmann::json(*m.mapping_distance) : nlohmann::json("a tenth of the hull's length");
   if (!m.reference_source.empty())

@@ -67,7 +67,8 @@ void structure_from_ccx(StudyContext& ctx) {
     GeneralizedMode g{name, {}, {}, [dry, m, distance](const std::vector<Vec3>& p) { return mode_displacement_at(*dry, m, p, distance); }};
     g.field(centroids);  // a mode the panels cannot take is refused now, before the solve
     const Real omega = dry->modes[m].natural_frequency;
-    ctx.structural_modes.push_back({name, 1.0, omega * omega, 2 * ss.damping_ratio * omega});
+    const Real zeta = ss.damping_ratio.size() == 1 ? ss.damping_ratio.front() : ss.damping_ratio.at(ctx.structural_modes.size());
+    ctx.structural_modes.push_back({name, 1.0, omega * omega, 2 * zeta * omega});
     const StructuralMode& s = ctx.structural_modes.back();
     table.rows.push_back({name, format_number(omega, 4), format_number(s.mass, 4), format_number(s.stiffness, 4), format_number(s.damping, 4)});
     r["dry_modes"].push_back({{"mode", name}, {"natural_frequency_rad_s", omega}, {"generalized_mass", s.mass},
@@ -95,7 +96,8 @@ void structure_from_ccx(StudyContext& ctx) {
                               std::to_string(dry->node_id.size()) + " nodes, " + std::to_string(dry->elements.size()) + " elements, " +
                               format_number(dry->total_mass, 4) + " kg (the mass model: " + format_number(ctx.mass->mass, 4) +
                               " kg). The six rigid-body modes are left to the rigid-body equations; the distortion modes are mass-normalised "
-                              "(generalised mass 1, stiffness ω², damping 2ζω with ζ = " + format_number(ss.damping_ratio, 3) +
+                              "(generalised mass 1, stiffness ω², damping 2ζω with ζ = " +
+                              (ss.damping_ratio.size() == 1 ? format_number(ss.damping_ratio.front(), 3) : std::string("each mode's")) +
                               ") and move each panel with the nearest beam section (rigidly) or shell element (within " +
                               format_number(distance, 3) + " m). ccx's deck, results and log are in ")
                      << html_link("structure/ccx/", "structure/ccx") << "; the shapes in " << html_link("structure/modes.vtk", "structure/modes.vtk")

@@ -411,7 +411,15 @@ StructureSettings read_structure(Section& s, const fs::path& base) {
   m.deck = existing_file(s, "deck", *deck, base);
   m.modes.distortion_modes = s.integer_or("modes", m.modes.distortion_modes, Range::between(1, 200));
   m.modes.max_frequency_rad_s = s.optional_number("max_frequency", Range::positive());
-  m.damping_ratio = s.number_or("damping_ratio", m.damping_ratio, Range::between(0, 1));
+  if (s.has("damping_ratios")) {
+    if (s.has("damping_ratio")) s.fail("damping_ratios", "and 'damping_ratio' both give the damping: give one");
+    m.damping_ratio = s.number_array("damping_ratios", Range::between(0, 1));
+    if (static_cast<int>(m.damping_ratio.size()) != m.modes.distortion_modes)
+      s.fail("damping_ratios", "must give one ratio per distortion mode (" + std::to_string(m.modes.distortion_modes) + "), found " +
+                                   std::to_string(m.damping_ratio.size()));
+  } else {
+    m.damping_ratio = {s.number_or("damping_ratio", m.damping_ratio.front(), Range::between(0, 1))};
+  }
   m.mapping_distance = s.optional_number("mapping_distance", Range::positive());
   if (auto r = s.optional_table("reference")) {
     m.reference_source = r->string_or("source", "");

@@ -69,7 +69,7 @@ TEST(StructureStudy, CcxModesReachTheResponsesAndTheReport) {
   const test::BeamDeck d = barge_beam();
   test::write_beam_deck(dir / "barge.inp", d);
   const std::string sea = "type = \"issc\"\nhs = 2.0\ntz = 5.0\n";
-  test::write_text(dir / "s.toml", barge_study("damping_ratio = 0.01\n", "[responses.stresses.sea_state]\n" + sea + "[[responses.von_mises_sea_states]]\n" + sea));
+  test::write_text(dir / "s.toml", barge_study("damping_ratios = [0.01, 0.03]\n", "[responses.stresses.sea_state]\n" + sea + "[[responses.von_mises_sea_states]]\n" + sea));
   run_study(load_study(dir / "s.toml"), {dir / "out", {}});
   for (const char* file : {"structure/ccx/deck.frd", "structure/ccx/ccx.log", "structure/modes.csv", "structure/modes.vtk", "structure/mode7.vtk",
                            "structure/mode7.png", "raos/mode7.csv", "raos/keel_sxx.csv"})
@@ -94,7 +94,9 @@ TEST(StructureStudy, CcxModesReachTheResponsesAndTheReport) {
   }
   // Its generalised damping: 2 zeta omega with unit generalised mass.
   const nlohmann::json& first = results["structure"]["dry_modes"][0];
+  const nlohmann::json& second = results["structure"]["dry_modes"][1];
   EXPECT_NEAR(first["generalized_damping"].get<Real>(), 2 * 0.01 * first["natural_frequency_rad_s"].get<Real>(), 1e-12);
+  EXPECT_NEAR(second["generalized_damping"].get<Real>(), 2 * 0.03 * second["natural_frequency_rad_s"].get<Real>(), 1e-12);
   EXPECT_EQ(first["generalized_mass"].get<Real>(), 1.0);
 
   // The keel stress is the modal summation of ccx's stresses at the model's node nearest to it.
@@ -161,6 +163,8 @@ TEST(StructureStudy, DecksInOtherUnitsOrNotCoveringTheHullAreRefused) {
   // A stress point far from the model.
   test::write_beam_deck(dir / "barge.inp", d);
   refused("stress", barge_study("", "[[responses.stresses]]\nname = \"mast\"\nposition = [0.0, 0.0, 8.0]\n"), {"'mast'", "nearest node"});
+  // A damping ratio per mode needs one for each.
+  refused("ratios", barge_study("damping_ratios = [0.01]\n"), {"damping_ratios", "one ratio per distortion mode (2), found 1"});
   // A cut through the beam: its section loads are not taken from ccx yet.
   refused("cut", barge_study("", "[[responses.cuts]]\nname = \"midship\"\npoint = [0.0, 0.0, 0.0]\nnormal = [1.0, 0.0, 0.0]\n"),
           {"'midship'", "beam element", "modal_loads"});

@@ -133,7 +133,7 @@ struct ModesSettings {
 struct StructureSettings {
   std::filesystem::path deck;           // absolute
   ModeRequest modes;                    // distortion modes, frequency range
-  Real damping_ratio = 0.02;            // fraction of critical, every distortion mode
+  std::vector<Real> damping_ratio = {0.02};  // fraction of critical: one for every distortion mode, or one each
   std::optional<Real> mapping_distance; // m; default a tenth of the hull's length
   // [structure.reference]: published dry and wet natural frequencies (rad/s, modes 7, 8, ... in
   // order) shown beside the study's, a comparison.
