@@ -21,6 +21,18 @@ struct Attachment {
   bool beam = false;
 };
 
+// Whether the point's orthogonal projection onto the triangle's plane falls inside it (a point
+// alongside the element, not beyond its edge).
+bool projects_inside(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 n = (b - a).cross(c - a);
+  const Real area2 = n.squaredNorm();
+  if (!(area2 > 0)) return false;
+  const Vec3 q = p - (p - a).dot(n) / area2 * n;
+  const Real wa = (b - q).cross(c - q).dot(n) / area2, wb = (c - q).cross(a - q).dot(n) / area2;
+  const Real tolerance = 1e-9;
+  return wa >= -tolerance && wb >= -tolerance && 1 - wa - wb >= -tolerance;
+}
+
 // Nearest point of triangle abc to p, as barycentric weights (Ericson, Real-Time Collision
 // Detection, 2005, section 5.1.5).
 Vec3 nearest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
@@ -52,13 +64,21 @@ Vec3 nearest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3
   return {1 - v - w, v, w};
 }
 
-void consider(Attachment& best, const Vec3& p, const Vec3& at, std::vector<std::pair<size_t, Real>> weights, bool beam) {
-  const Real d = (p - at).norm();
-  if (d < best.distance) best = {std::move(weights), at, d, beam};
-}
+// The nearest of all, and the nearest of the elements the point lies alongside.
+struct Candidates {
+  Attachment nearest, alongside;
+  void consider(const Vec3& p, const Vec3& at, const std::vector<std::pair<size_t, Real>>& weights, bool beam, bool inside) {
+    const Real d = (p - at).norm();
+    if (d < nearest.distance) nearest = {weights, at, d, beam};
+    if (inside && d < alongside.distance) alongside = {weights, at, d, beam};
+  }
+};
 
-Attachment attach(const DryModes& s, const Vec3& p) {
-  Attachment best;
+// A point moves with the nearest element it lies alongside (its foot inside the element, not
+// clamped to an end or a free edge) when that is within `max_distance`, else with the nearest: so
+// a hull panel beyond a strut's end follows the hull's beam, not the strut's edge.
+Attachment attach(const DryModes& s, const Vec3& p, Real max_distance) {
+  Candidates best;
   const auto& x = s.node_position;
   for (const StructuralElement& e : s.elements) {
     if (e.kind == StructuralElementKind::beam) {
@@ -68,8 +88,8 @@ Attachment attach(const DryModes& s, const Vec3& p) {
       std::sort(nodes.begin(), nodes.end(), [&](size_t i, size_t j) { return (x[i] - a).dot(axis) < (x[j] - a).dot(axis); });
       for (size_t k = 0; k + 1 < nodes.size(); ++k) {
         const Vec3 u = x[nodes[k]], v = x[nodes[k + 1]];
-        const Real t = std::clamp((p - u).dot(v - u) / std::max((v - u).squaredNorm(), 1e-300), 0.0, 1.0);
-        consider(best, p, u + t * (v - u), {{nodes[k], 1 - t}, {nodes[k + 1], t}}, true);
+        const Real raw = (p - u).dot(v - u) / std::max((v - u).squaredNorm(), 1e-300), t = std::clamp(raw, 0.0, 1.0);
+        best.consider(p, u + t * (v - u), {{nodes[k], 1 - t}, {nodes[k + 1], t}}, true, raw >= -1e-9 && raw <= 1 + 1e-9);
       }
     } else if (e.kind == StructuralElementKind::shell) {
       // Over the corner nodes, a quadrilateral as two triangles.
@@ -77,11 +97,11 @@ Attachment attach(const DryModes& s, const Vec3& p) {
       for (size_t t = 0; t + 2 < corners; ++t) {
         const size_t i = e.nodes[0], j = e.nodes[t + 1], k = e.nodes[t + 2];
         const Vec3 w = nearest_on_triangle(p, x[i], x[j], x[k]);
-        consider(best, p, w[0] * x[i] + w[1] * x[j] + w[2] * x[k], {{i, w[0]}, {j, w[1]}, {k, w[2]}}, false);
+        best.consider(p, w[0] * x[i] + w[1] * x[j] + w[2] * x[k], {{i, w[0]}, {j, w[1]}, {k, w[2]}}, false, projects_inside(p, x[i], x[j], x[k]));
       }
     }
   }
-  return best;
+  return best.alongside.distance <= max_distance ? best.alongside : best.nearest;
 }
 
 }  // namespace
@@ -92,7 +112,7 @@ std::vector<Vec3> mode_displacement_at(const DryModes& s, size_t mode, const std
   std::vector<Vec3> out;
   out.reserve(points.size());
   for (const Vec3& p : points) {
-    const Attachment a = attach(s, p);
+    const Attachment a = attach(s, p, max_distance);
     if (!(a.distance <= max_distance)) {
       std::ostringstream msg;
       msg << "the point (" << p.x() << ", " << p.y() << ", " << p.z() << ") is "

@@ -64,10 +64,12 @@ struct DryModes {
 DryModes run_calculix_modes(const std::filesystem::path& deck, const ModeRequest& request, const std::filesystem::path& run_folder);
 
 // The displacement of mode `mode` at each point (panel centroids): a point moves with the nearest
-// element. Next to a beam it moves rigidly with the cross-section there (the nodes' translation and
-// rotation interpolated along the beam axis, u + theta x (p - axis point)); next to a shell, with the
-// shell's translation interpolated linearly over the nearest element. InputError naming the first
-// point farther than `max_distance` from every beam and shell element.
+// element it lies alongside (its foot on the element, not beyond an end or a free edge) within
+// `max_distance`, else with the nearest. Next to a beam it moves rigidly with the cross-section
+// there (the nodes' translation and rotation interpolated along the beam axis,
+// u + theta x (p - axis point)); next to a shell, with the shell's translation interpolated
+// linearly over the element's corners. InputError naming the first point farther than
+// `max_distance` from every beam and shell element.
 std::vector<Vec3> mode_displacement_at(const DryModes& modes, size_t mode, const std::vector<Vec3>& points, Real max_distance);
 
 // The load each mode carries across `plane` through the structure's shells (Bishop & Price's modal
