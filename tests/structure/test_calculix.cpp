@@ -261,3 +261,43 @@ TEST(Calculix, APointNextToAShellMovesWithItsMidSurface) {
   // The mid-surface's translation: the mean of the shell's faces, so no in-plane motion in bending.
   EXPECT_LT(std::abs(corner.x()), 1e-3 * std::abs(corner.z()));
 }
+
+TEST(Calculix, APointBeyondAShellsEdgeFollowsTheBeamItLiesAlongside) {
+  // A beam along x (0 to 10 m) carrying a shell web above it (x 2 to 8 m, z 0 to 2 m, sharing the
+  // beam's nodes): a point 0.3 m beyond the web's end is nearer the web's edge than the beam's
+  // axis, but lies alongside the beam only, so it moves rigidly with the beam's section there.
+  test::TempDir dir;
+  std::ofstream o(dir / "web.inp");
+  o << "*NODE\n";
+  for (int i = 0; i <= 20; ++i) o << i + 1 << ", " << 0.5 * i << ", 0, 0\n";  // beam nodes every 0.5 m
+  for (int i = 4; i <= 16; ++i) o << 100 + i << ", " << 0.5 * i << ", 0, 1\n" << 200 + i << ", " << 0.5 * i << ", 0, 2\n";
+  o << "*ELEMENT, TYPE=B32, ELSET=BEAM\n";
+  for (int e = 0; e < 10; ++e) o << e + 1 << ", " << 2 * e + 1 << ", " << 2 * e + 2 << ", " << 2 * e + 3 << "\n";
+  o << "*ELEMENT, TYPE=S8R, ELSET=WEB\n";
+  for (int e = 0; e < 6; ++e) {
+    const int i = 4 + 2 * e;  // corner stations i, i + 2
+    o << 11 + e << ", " << i + 1 << ", " << i + 3 << ", " << 202 + i << ", " << 200 + i << ", " << i + 2 << ", " << 102 + i << ", " << 201 + i << ", "
+      << 100 + i << "\n";
+  }
+  o << "*MATERIAL, NAME=STEEL\n*ELASTIC\n2.1e11, 0.3\n*DENSITY\n7850\n*BEAM SECTION, ELSET=BEAM, MATERIAL=STEEL, SECTION=RECT\n0.3, 0.3\n0, 1, 0\n"
+       "*SHELL SECTION, ELSET=WEB, MATERIAL=STEEL\n0.02\n";
+  o.close();
+  ModeRequest request;
+  request.distortion_modes = 2;
+  const DryModes s = run_calculix_modes(dir / "web.inp", request, dir / "run");
+  size_t at = 0;
+  for (size_t k = 0; k < s.node_position.size(); ++k)
+    if ((s.node_position[k] - Vec3(8.5, 0, 0)).norm() < 1e-9) at = k;
+  for (size_t mode = 6; mode < s.modes.size(); ++mode) {
+    const Vec3 p(8.3, 0.1, 2.0), u = mode_displacement_at(s, mode, {p}, 3.0)[0];
+    // Between beam nodes 8.0 and 8.5 m: interpolated section motion, u + theta x (p - axis point).
+    size_t before = 0;
+    for (size_t k = 0; k < s.node_position.size(); ++k)
+      if ((s.node_position[k] - Vec3(8.0, 0, 0)).norm() < 1e-9) before = k;
+    const DryMode& m = s.modes[mode];
+    const Real t = 0.6;
+    const Vec3 axis(8.3, 0, 0), translation = (1 - t) * m.translation[before] + t * m.translation[at], rotation = (1 - t) * m.rotation[before] + t * m.rotation[at];
+    const Vec3 expected = translation + rotation.cross(p - axis);
+    EXPECT_LT((u - expected).norm(), 1e-9 * expected.norm()) << mode;
+  }
+}
