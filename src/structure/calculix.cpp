@@ -223,31 +223,78 @@ Real mass_from_rigid_modes(const DryModes& s) {
 
 }  // namespace
 
+// One ccx run of the deck with a *FREQUENCY step and these output requests, in `folder`: its .dat
+// and .frd, or InputError with ccx's messages.
+std::pair<detail::DatResults, detail::FrdResults> run_frequency_step(const fs::path& deck, const std::vector<DeckLine>& lines, const ModeRequest& request,
+                                                                     const fs::path& folder, const std::string& outputs) {
+  fs::create_directories(folder);
+  write_file_atomically(folder / "deck.inp", [&](std::ostream& o) {
+    o << "** " << deck.string() << " with the *FREQUENCY step seaload runs\n";
+    for (const DeckLine& l : lines) o << l.text << "\n";
+    o << "*STEP\n*FREQUENCY\n" << request.distortion_modes + (request.free_free ? 6 : 0);
+    if (request.max_frequency_rad_s) o << ", , " << *request.max_frequency_rad_s / (2 * pi);
+    o << "\n" << outputs << "*END STEP\n";
+  });
+  for (const char* stale : {"deck.dat", "deck.frd"}) fs::remove(folder / stale);
+  const int status = run_ccx(folder);
+  const std::string errors = ccx_errors(folder / "ccx.log", lines);
+  if (status != 0 || !errors.empty())
+    throw InputError("ccx failed on the deck (exit status " + std::to_string(status) + ", its log " + (folder / "ccx.log").string() + ")" +
+                         (errors.empty() ? std::string() : ":\n" + errors),
+                     {deck.string()});
+  auto results = std::make_pair(detail::read_dat(folder / "deck.dat"), detail::read_frd(folder / "deck.frd"));
+  if (results.second.displacement.size() != results.first.eigenvalue.size())
+    throw Error("ccx's results disagree: " + std::to_string(results.first.eigenvalue.size()) + " eigenvalues but " +
+                std::to_string(results.second.displacement.size()) + " mode shapes in " + (folder / "deck.frd").string());
+  return results;
+}
+
+// The beams' section forces (ccx's *EL FILE, SECTION FORCES, which needs 2D output: a second run
+// of the same deck in run_folder/section_forces): at each beam node, in the section's axes
+// (shear along n1, n2, normal force; moments about n1, n2, the axis). The run's mode shapes are
+// checked against the first's (a mode may come back with the opposite sign, which is undone).
+void beam_section_forces(DryModes& out, const fs::path& deck, const std::vector<DeckLine>& lines, const ModeRequest& request) {
+  std::vector<bool> beam(out.node_id.size(), false);
+  for (const StructuralElement& e : out.elements)
+    if (e.kind == StructuralElementKind::beam)
+      for (size_t n : e.nodes) beam[n] = true;
+  if (std::find(beam.begin(), beam.end(), true) == beam.end()) return;
+  const fs::path folder = out.run_folder / "section_forces";
+  const auto [dat, frd] = run_frequency_step(deck, lines, request, folder, "*NODE FILE, OUTPUT=2D\nU\n*EL FILE, SECTION FORCES\nS\n");
+  if (dat.eigenvalue.size() != out.modes.size())
+    throw Error("ccx's second run (" + folder.string() + ") found " + std::to_string(dat.eigenvalue.size()) + " modes, the first " +
+                std::to_string(out.modes.size()));
+  for (size_t m = 0; m < out.modes.size(); ++m) {
+    DryMode& mode = out.modes[m];
+    mode.beam_section.assign(out.node_id.size(), Vec6::Zero());
+    if (mode.rigid || m >= frd.stress.size()) continue;
+    // The same shape, or its opposite, at the beam nodes.
+    Real same = 0, opposite = 0, size = 0;
+    for (size_t n = 0; n < beam.size(); ++n) {
+      if (!beam[n]) continue;
+      const auto u = frd.displacement[m].find(out.node_id[n]);
+      if (u == frd.displacement[m].end()) continue;
+      same = std::max(same, (u->second - mode.translation[n]).norm());
+      opposite = std::max(opposite, (u->second + mode.translation[n]).norm());
+      size = std::max(size, mode.translation[n].norm());
+    }
+    const Real sign = same <= opposite ? 1.0 : -1.0;
+    if (!(std::min(same, opposite) <= 1e-3 * size))
+      throw InputError("ccx's second run (section forces, " + folder.string() + ") gave mode " + std::to_string(m + 1) +
+                       " another shape: modes at nearly equal frequencies? Give the cuts through beams their modal_loads");
+    for (size_t n = 0; n < beam.size(); ++n) {
+      const auto f = beam[n] ? frd.stress[m].find(out.node_id[n]) : frd.stress[m].end();
+      if (f != frd.stress[m].end()) mode.beam_section[n] = sign * f->second;
+    }
+  }
+}
+
 DryModes run_calculix_modes(const fs::path& deck, const ModeRequest& request, const fs::path& run_folder) {
   if (request.distortion_modes < 1) throw InputError("the number of distortion modes must be at least 1");
   const std::vector<DeckLine> lines = detail::expand_deck(deck);
   const detail::DeckModel model = detail::read_deck_model(lines);
   if (model.node_id.empty()) throw InputError("the deck defines no nodes (*NODE)", {deck.string()});
-  fs::create_directories(run_folder);
-  write_file_atomically(run_folder / "deck.inp", [&](std::ostream& o) {
-    o << "** " << deck.string() << " with the *FREQUENCY step seaload runs\n";
-    for (const DeckLine& l : lines) o << l.text << "\n";
-    o << "*STEP\n*FREQUENCY\n" << request.distortion_modes + (request.free_free ? 6 : 0);
-    if (request.max_frequency_rad_s) o << ", , " << *request.max_frequency_rad_s / (2 * pi);
-    o << "\n*NODE FILE\nU\n*EL FILE\nS\n*END STEP\n";
-  });
-  for (const char* stale : {"deck.dat", "deck.frd"}) fs::remove(run_folder / stale);
-  const int status = run_ccx(run_folder);
-  const std::string errors = ccx_errors(run_folder / "ccx.log", lines);
-  if (status != 0 || !errors.empty())
-    throw InputError("ccx failed on the deck (exit status " + std::to_string(status) + ", its log " + (run_folder / "ccx.log").string() + ")" +
-                         (errors.empty() ? std::string() : ":\n" + errors),
-                     {deck.string()});
-  const detail::DatResults dat = detail::read_dat(run_folder / "deck.dat");
-  const detail::FrdResults frd = detail::read_frd(run_folder / "deck.frd");
-  if (frd.displacement.size() != dat.eigenvalue.size())
-    throw Error("ccx's results disagree: " + std::to_string(dat.eigenvalue.size()) + " eigenvalues but " + std::to_string(frd.displacement.size()) +
-                " mode shapes in " + (run_folder / "deck.frd").string());
+  const auto [dat, frd] = run_frequency_step(deck, lines, request, run_folder, "*NODE FILE\nU\n*EL FILE\nS\n");
   DryModes out;
   out.node_id = model.node_id;
   out.node_position = model.node_position;
@@ -255,10 +302,11 @@ DryModes run_calculix_modes(const fs::path& deck, const ModeRequest& request, co
   out.total_mass = dat.total_mass;
   out.run_folder = run_folder;
   for (const auto& [q, x] : frd.node) out.result_position.push_back(x);
-  for (Real lambda : dat.eigenvalue) out.modes.push_back({lambda >= 0 ? std::sqrt(lambda) : -std::sqrt(-lambda), false, {}, {}, {}});
+  for (Real lambda : dat.eigenvalue) out.modes.push_back({lambda >= 0 ? std::sqrt(lambda) : -std::sqrt(-lambda), false, {}, {}, {}, {}});
   classify(out, request, deck);
   modes_at_deck_nodes(out, frd);
   if (request.free_free) out.total_mass = mass_from_rigid_modes(out);
+  beam_section_forces(out, deck, lines, request);
   return out;
 }
 

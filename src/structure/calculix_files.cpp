@@ -136,20 +136,68 @@ DeckModel read_deck_model(const std::vector<DeckLine>& deck) {
     SourceLocation where;
   };
   std::vector<Pending> pending;
-  enum class Block { other, node, element } block = Block::other;
+  enum class Block { other, node, element, element_set, beam_section } block = Block::other;
   const ElementType* type = nullptr;
-  std::string type_name;
+  std::string type_name, set_name;
+  bool generate = false;
+  int section_line = 0;
+  std::map<std::string, std::vector<int>> element_sets;  // upper-case name -> element numbers
+  std::vector<std::pair<std::string, Vec3>> beam_directions;  // *BEAM SECTION's ELSET and its n1
   for (size_t i = 0; i < deck.size(); ++i) {
     const DeckLine& line = deck[i];
     if (is_comment(line.text) || trimmed(line.text).empty()) continue;
     if (is_keyword(line.text)) {
       const Keyword k = keyword_of(line.text);
-      block = k.name == "NODE" ? Block::node : k.name == "ELEMENT" ? Block::element : Block::other;
+      block = k.name == "NODE"           ? Block::node
+              : k.name == "ELEMENT"      ? Block::element
+              : k.name == "ELSET"        ? Block::element_set
+              : k.name == "BEAM SECTION" ? Block::beam_section
+                                         : Block::other;
+      const auto elset = k.parameters.find("ELSET");
+      set_name = elset == k.parameters.end() ? "" : upper(elset->second);
       if (block == Block::element) {
         const auto t = k.parameters.find("TYPE");
         if (t == k.parameters.end() || t->second.empty()) throw InputError("*ELEMENT needs TYPE=...", line.origin);
         type_name = upper(t->second);
         type = element_type(type_name);
+      }
+      if ((block == Block::element_set || block == Block::beam_section) && set_name.empty())
+        throw InputError("*" + k.name + " needs ELSET=...", line.origin);
+      generate = k.parameters.count("GENERATE") > 0;
+      section_line = 0;
+      continue;
+    }
+    if (block == Block::element_set) {
+      // Element numbers or set names; with GENERATE, first, last[, step].
+      const std::vector<std::string> f = fields(trimmed(line.text));
+      std::vector<int>& set = element_sets[set_name];
+      if (generate) {
+        if (f.size() < 2) throw InputError("expected 'first, last[, step]' after *ELSET, GENERATE, found '" + line.text + "'", line.origin);
+        const int first = integer_field(f[0], line.origin, "element number"), last = integer_field(f[1], line.origin, "element number");
+        const int step = f.size() > 2 ? integer_field(f[2], line.origin, "step") : 1;
+        if (step < 1) throw InputError("the *ELSET, GENERATE step must be positive", line.origin);
+        for (int e = first; e <= last; e += step) set.push_back(e);
+        continue;
+      }
+      for (const std::string& entry : f) {
+        if (entry.empty()) continue;
+        const auto named = element_sets.find(upper(entry));
+        if (named != element_sets.end() && !std::isdigit(static_cast<unsigned char>(entry[0]))) {
+          set.insert(set.end(), named->second.begin(), named->second.end());
+        } else {
+          set.push_back(integer_field(entry, line.origin, "element number"));
+        }
+      }
+      continue;
+    }
+    if (block == Block::beam_section) {
+      // The dimensions, then the section's 1-direction n1 (ccx's default (0, 0, -1)).
+      if (++section_line == 2) {
+        const std::vector<std::string> f = fields(trimmed(line.text));
+        if (f.size() < 3) throw InputError("expected the beam section's 1-direction 'n1x, n1y, n1z', found '" + line.text + "'", line.origin);
+        Vec3 n1;
+        for (long c = 0; c < 3; ++c) n1[c] = parse_real(f[static_cast<size_t>(c)], "direction");
+        beam_directions.push_back({set_name, n1});
       }
       continue;
     }
@@ -191,10 +239,19 @@ DeckModel read_deck_model(const std::vector<DeckLine>& deck) {
       }
       p.element.type = type_name;
       p.element.kind = type ? type->kind : StructuralElementKind::solid;
+      if (!set_name.empty()) element_sets[set_name].push_back(p.element.id);
       pending.push_back(std::move(p));
     }
   }
+  // Each beam's section 1-direction, by the set its *BEAM SECTION names.
+  std::map<int, Vec3> direction;
+  for (const auto& [set, n1] : beam_directions)
+    for (int e : element_sets[set]) direction[e] = n1;
   for (Pending& p : pending) {
+    if (p.element.kind == StructuralElementKind::beam) {
+      const auto d = direction.find(p.element.id);
+      p.element.beam_direction = d == direction.end() ? Vec3(0, 0, -1) : d->second;
+    }
     for (int n : p.node_numbers) {
       const auto at = index.find(n);
       if (at == index.end()) throw InputError("element " + std::to_string(p.element.id) + " names node " + std::to_string(n) + ", which is not defined", p.where);

@@ -301,3 +301,44 @@ TEST(Calculix, APointBeyondAShellsEdgeFollowsTheBeamItLiesAlongside) {
     EXPECT_LT((u - expected).norm(), 1e-9 * expected.norm()) << mode;
   }
 }
+
+TEST(Calculix, BeamSectionLoadsBalanceThePartsInertia) {
+  // ccx's beam section forces (its second run, 2D output) where a plane cuts the free-free beam,
+  // against Newton for the part beyond the cut (F = -omega^2 Int m phi dx) and E I w'' of the
+  // Euler-Bernoulli mode; the cut's normal either way gives the two parts' equal and opposite loads.
+  test::TempDir dir;
+  const test::BeamDeck d;
+  test::write_beam_deck(dir / "beam.inp", d);
+  ModeRequest request;
+  request.distortion_modes = 2;
+  const DryModes s = run_calculix_modes(dir / "beam.inp", request, dir / "run");
+  EXPECT_TRUE(std::filesystem::exists(dir / "run" / "section_forces" / "deck.frd"));
+  const size_t mode = vertical_bending(s).at(0);
+  const Real m = d.mass_per_length(), L = d.length, omega = s.modes[mode].natural_frequency;
+  std::vector<std::pair<Real, Real>> axis;
+  for (size_t k = 0; k < s.node_position.size(); ++k) axis.push_back({s.node_position[k].x(), s.modes[mode].translation[k].z()});
+  std::sort(axis.begin(), axis.end());
+  for (const Real xc : {5.0, 3.3}) {
+    const Vec6 load = modal_section_loads(s, {Vec3(xc, 0, 0), Vec3::UnitX()}, {}, Vec3(xc, 0, 0))[mode];
+    const Vec6 other = modal_section_loads(s, {Vec3(xc, 0, 0), -Vec3::UnitX()}, {}, Vec3(xc, 0, 0))[mode];
+    Real fz = 0, my = 0;
+    for (size_t k = 0; k + 1 < axis.size(); ++k) {
+      const Real x0 = std::max(axis[k].first, xc), x1 = axis[k + 1].first;
+      if (x1 <= x0) continue;
+      auto w = [&](Real x) { return axis[k].second + (axis[k + 1].second - axis[k].second) * (x - axis[k].first) / (axis[k + 1].first - axis[k].first); };
+      const Real f0 = -omega * omega * m * w(x0), f1 = -omega * omega * m * w(x1);
+      fz += 0.5 * (f0 + f1) * (x1 - x0);
+      my += -0.5 * ((x0 - xc) * f0 + (x1 - xc) * f1) * (x1 - x0);
+    }
+    const Real bl = 4.730040745, beta = bl / L, sigma = (std::cosh(bl) - std::cos(bl)) / (std::sinh(bl) - std::sin(bl));
+    const Real curvature = beta * beta * (std::cosh(beta * xc) - std::cos(beta * xc) - sigma * (std::sinh(beta * xc) - std::sin(beta * xc))) / std::sqrt(m * L);
+    const Real ei = d.youngs_modulus * d.second_moment_z();
+    std::printf("beam cut at x = %.1f m: Fz %.5g N (Newton %.5g), My %.5g N m (Newton %.5g, E I w'' %.5g)\n", xc, load[2], fz, load[4], my, ei * curvature);
+    EXPECT_NEAR(load[4] / my, 1.0, 0.01) << xc;
+    EXPECT_NEAR(std::abs(load[4]) / (ei * std::abs(curvature)), 1.0, 0.01) << xc;
+    if (xc != 5.0) {
+      EXPECT_NEAR(load[2] / fz, 1.0, 0.02) << xc;
+    }
+    EXPECT_LT((load + other).norm(), 1e-9 * load.norm()) << xc;
+  }
+}

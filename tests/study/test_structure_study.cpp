@@ -69,7 +69,9 @@ TEST(StructureStudy, CcxModesReachTheResponsesAndTheReport) {
   const test::BeamDeck d = barge_beam();
   test::write_beam_deck(dir / "barge.inp", d);
   const std::string sea = "type = \"issc\"\nhs = 2.0\ntz = 5.0\n";
-  test::write_text(dir / "s.toml", barge_study("damping_ratios = [0.01, 0.03]\n", "[responses.stresses.sea_state]\n" + sea + "[[responses.von_mises_sea_states]]\n" + sea));
+  test::write_text(dir / "s.toml", barge_study("damping_ratios = [0.01, 0.03]\n", "[responses.stresses.sea_state]\n" + sea + "[[responses.von_mises_sea_states]]\n" + sea +
+                                                   "[[responses.cuts]]\nname = \"midship\"\npoint = [0.0, 0.0, 0.0]\nnormal = [1.0, 0.0, 0.0]\n"
+                                                   "components = [\"Fz\", \"My\"]\n"));
   run_study(load_study(dir / "s.toml"), {dir / "out", {}});
   for (const char* file : {"structure/ccx/deck.frd", "structure/ccx/ccx.log", "structure/modes.csv", "structure/modes.vtk", "structure/mode7.vtk",
                            "structure/mode7.png", "raos/mode7.csv", "raos/keel_sxx.csv"})
@@ -117,6 +119,14 @@ TEST(StructureStudy, CcxModesReachTheResponsesAndTheReport) {
       const Complex expected = rao("mode7", h, f) * ccx.modes[6].stress[node][0] + rao("mode8", h, f) * ccx.modes[7].stress[node][0];
       EXPECT_LT(std::abs(rao("keel_sxx", h, f) - expected), 1e-6 * std::abs(expected) + 1e-9) << f << " " << h;
     }
+  // The midship cut through the beam: the modal summation of ccx's section loads there.
+  const std::vector<Vec6> section = modal_section_loads(ccx, {Vec3::Zero(), Vec3::UnitX()}, {}, Vec3::Zero());
+  for (size_t f = 0; f < 6; ++f)
+    for (size_t h = 0; h < 2; ++h)
+      for (const auto& [component, c] : {std::pair{"Fz", 2}, std::pair{"My", 4}}) {
+        const Complex expected = rao("mode7", h, f) * section[6][c] + rao("mode8", h, f) * section[7][c];
+        EXPECT_LT(std::abs(rao(std::string("midship_") + component, h, f) - expected), 1e-6 * std::abs(expected) + 1e-6) << component << f << h;
+      }
   // With one stress point, the spatial mean RMS von Mises stress is that point's, in the same sea.
   ASSERT_EQ(results["responses"]["von_mises_spatial_mean"].size(), 2u);
   for (const nlohmann::json& mean : results["responses"]["von_mises_spatial_mean"]) {
@@ -165,9 +175,9 @@ TEST(StructureStudy, DecksInOtherUnitsOrNotCoveringTheHullAreRefused) {
   refused("stress", barge_study("", "[[responses.stresses]]\nname = \"mast\"\nposition = [0.0, 0.0, 8.0]\n"), {"'mast'", "nearest node"});
   // A damping ratio per mode needs one for each.
   refused("ratios", barge_study("damping_ratios = [0.01]\n"), {"damping_ratios", "one ratio per distortion mode (2), found 1"});
-  // A cut through the beam: its section loads are not taken from ccx yet.
-  refused("cut", barge_study("", "[[responses.cuts]]\nname = \"midship\"\npoint = [0.0, 0.0, 0.0]\nnormal = [1.0, 0.0, 0.0]\n"),
-          {"'midship'", "beam element", "modal_loads"});
+  // A cut that misses the model.
+  refused("cut", barge_study("", "[[responses.cuts]]\nname = \"beyond\"\npoint = [15.0, 0.0, 0.0]\nnormal = [1.0, 0.0, 0.0]\n"),
+          {"'beyond'", "crosses none"});
   // Keys that need the structure, and two sources of modes.
   const std::string no_structure = barge_study();
   std::string without = no_structure;

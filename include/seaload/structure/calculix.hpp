@@ -33,6 +33,9 @@ struct DryMode {
   std::vector<Vec3> translation;  // at the deck's nodes (DryModes::node_position), m per unit modal amplitude
   std::vector<Vec3> rotation;     // rad per unit modal amplitude; zero where the node has none (shells, solids)
   std::vector<Vec6> stress;       // at ccx's result nodes: sxx, syy, szz, txy, tyz, tzx in Pa per unit amplitude
+  // At the deck's beam nodes (zero elsewhere), ccx's section forces in the section's axes: shear
+  // along n1 and n2, the normal force, the moments about n1, n2 and the axis (N, N m per unit amplitude).
+  std::vector<Vec6> beam_section;
 };
 
 enum class StructuralElementKind { beam, shell, solid, point };
@@ -42,6 +45,7 @@ struct StructuralElement {
   std::string type;  // ccx's element type, e.g. B32, S8R, C3D20, MASS
   StructuralElementKind kind = StructuralElementKind::solid;
   std::vector<size_t> nodes;  // indices into DryModes::node_position
+  Vec3 beam_direction = Vec3::Zero();  // beams: their section's 1-direction n1 (*BEAM SECTION)
   // Beams and shells: per node, the brick nodes ccx expanded it into for this element (indices
   // into DryModes::result_position).
   std::vector<std::vector<size_t>> result_nodes;
@@ -54,7 +58,7 @@ struct DryModes {
   std::vector<Vec3> result_position;  // ccx's result nodes (the expanded 3D model), where stresses are
   Real total_mass = 0;                // kg: free-free, from the rigid-body modes; else ccx's total effective mass
   std::vector<DryMode> modes;         // by increasing frequency: the rigid-body ones first
-  std::filesystem::path run_folder;   // deck.inp, deck.dat, deck.frd, ccx.log
+  std::filesystem::path run_folder;   // deck.inp, deck.dat, deck.frd, ccx.log; section_forces/ with beams
 };
 
 // Runs ccx on `deck` in `run_folder` (created; its deck.inp is the user's deck with the step
@@ -72,13 +76,14 @@ DryModes run_calculix_modes(const std::filesystem::path& deck, const ModeRequest
 // `max_distance` from every beam and shell element.
 std::vector<Vec3> mode_displacement_at(const DryModes& modes, size_t mode, const std::vector<Vec3>& points, Real max_distance);
 
-// The load each mode carries across `plane` through the structure's shells (Bishop & Price's modal
-// section loads: the cut loads are sum_r p_r of them): on the part the plane's normal points to,
-// within `bounds`, from the rest, about `moment_point`: F = -Int sigma n dA, M = -Int (x - point)
-// x sigma n dA over the plane's section of the shells. Through each shell's thickness the stress is
-// membrane plus bending (linear, fitted to its brick nodes), linear along the elements' edges
-// between their corners, and Simpson's rule along the section. Per mode (the rigid-body ones
-// carry none). InputError when the plane crosses a beam element (not yet) or no shell.
+// The load each mode carries across `plane` through the structure's beams and shells (Bishop &
+// Price's modal section loads: the cut loads are sum_r p_r of them): on the part the plane's
+// normal points to, within `bounds`, from the rest, about `moment_point`. A beam's are ccx's
+// section forces where the plane crosses it. Over a shell's section F = -Int sigma n dA,
+// M = -Int (x - point) x sigma n dA: through each shell's thickness the stress is membrane plus
+// bending (linear, fitted to its brick nodes), linear along the elements' edges between their
+// corners, and Simpson's rule along the section. Per mode (the rigid-body ones carry none).
+// InputError when the plane crosses no beam or shell.
 std::vector<Vec6> modal_section_loads(const DryModes& modes, const HalfSpace& plane, const std::vector<HalfSpace>& bounds, const Vec3& moment_point);
 
 }  // namespace seaload
