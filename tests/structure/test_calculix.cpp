@@ -236,7 +236,7 @@ TEST(Calculix, ShellSectionLoadsBalanceThePartsInertiaAndMatchBeamTheory) {
     // Nothing in the other directions (the mode bends about y only).
     for (int c : {0, 1, 3, 5}) EXPECT_LT(std::abs(load[c]) * (c >= 3 ? 1.0 : L), 1e-3 * std::abs(load[4])) << c;
   }
-  test::expect_input_error([&] { modal_section_loads(s, {Vec3(20, 0, 0), Vec3::UnitX()}, {}, Vec3::Zero()); }, {"none of the structural model's shell"});
+  test::expect_input_error([&] { modal_section_loads(s, {Vec3(20, 0, 0), Vec3::UnitX()}, {}, Vec3::Zero()); }, {"crosses none of the structural model's beams and shells"});
 }
 
 TEST(Calculix, APointNextToAShellMovesWithItsMidSurface) {
