@@ -16,8 +16,11 @@ const char* const stress_names[6] = {"sxx", "syy", "szz", "txy", "tyz", "tzx"};
 std::vector<NamedResponse> motion_responses(const MotionRaos& m) {
   std::vector<NamedResponse> out;
   for (size_t k = 0; k < m.dofs.size(); ++k) {
-    const bool rotation = k >= 3 && k < 6;
-    NamedResponse r{m.dofs[k], rotation ? "rad/m" : "m/m", rotation ? "deg/m" : "m/m", rotation ? 180 / pi : 1.0, {}};
+    // Generalised modes: their principal coordinate p per metre of wave (p's unit is the mode
+    // shape's normalisation: kg^0.5 m for the structure's mass-normalised modes).
+    const bool rotation = k >= 3 && k < 6, generalised = k >= 6;
+    const char* unit = generalised ? "p/m" : rotation ? "rad/m" : "m/m";
+    NamedResponse r{m.dofs[k], unit, generalised ? "p/m" : rotation ? "deg/m" : "m/m", rotation ? 180 / pi : 1.0, {}};
     for (const auto& xi : m.motion) r.value.push_back(xi.col(k));
     out.push_back(r);
   }
