@@ -36,6 +36,29 @@ std::vector<size_t> vertical_bending(const DryModes& s) {
   return out;
 }
 
+// Newton for the part x > xc of a body bending in x-z, per unit modal amplitude: its only load in
+// vacuo is the section's, F_z = -omega^2 Int_part m w dx and M_y = -Int (x - xc) f_z dx about xc
+// ((x e_x) x (f e_z) = -x f e_y), trapezoids over the deflection w sampled along x.
+std::pair<Real, Real> newton_for_part(const std::vector<std::pair<Real, Real>>& w, Real xc, Real omega, Real m) {
+  Real fz = 0, my = 0;
+  for (size_t k = 0; k + 1 < w.size(); ++k) {
+    const Real x0 = std::max(w[k].first, xc), x1 = w[k + 1].first;
+    if (x1 <= x0) continue;
+    auto at = [&](Real x) { return w[k].second + (w[k + 1].second - w[k].second) * (x - w[k].first) / (w[k + 1].first - w[k].first); };
+    const Real f0 = -omega * omega * m * at(x0), f1 = -omega * omega * m * at(x1);
+    fz += 0.5 * (f0 + f1) * (x1 - x0);
+    my += -0.5 * ((x0 - xc) * f0 + (x1 - xc) * f1) * (x1 - x0);
+  }
+  return {fz, my};
+}
+
+// w'' of the mass-normalised first free-free mode of a uniform beam (mass m per length, length L):
+// beta L = 4.730, w = (cosh + cos - sigma (sinh + sin)) / sqrt(m L) of beta x (Blevins 1979).
+Real free_free_curvature(Real x, Real L, Real m) {
+  const Real bl = 4.730040745, beta = bl / L, sigma = (std::cosh(bl) - std::cos(bl)) / (std::sinh(bl) - std::sin(bl));
+  return beta * beta * (std::cosh(beta * x) - std::cos(beta * x) - sigma * (std::sinh(beta * x) - std::sin(beta * x))) / std::sqrt(m * L);
+}
+
 }  // namespace
 
 TEST(Calculix, FreeFreeBeamAgainstEulerBernoulli) {
@@ -211,18 +234,8 @@ TEST(Calculix, ShellSectionLoadsBalanceThePartsInertiaAndMatchBeamTheory) {
   for (const Real xc : {5.0, 3.5, 3.3}) {
     const Real tolerance = xc == 3.3 ? 0.02 : 0.01;
     const Vec6 load = modal_section_loads(s, {Vec3(xc, 0, 0), Vec3::UnitX()}, {}, Vec3(xc, 0, 0))[6];
-    Real fz = 0, my = 0;
-    for (size_t k = 0; k + 1 < edge.size(); ++k) {
-      // Trapezoids of the part's share of each interval.
-      const Real x0 = std::max(edge[k].first, xc), x1 = edge[k + 1].first;
-      if (x1 <= x0) continue;
-      auto w = [&](Real x) { return edge[k].second + (edge[k + 1].second - edge[k].second) * (x - edge[k].first) / (edge[k + 1].first - edge[k].first); };
-      const Real f0 = -omega * omega * m * w(x0), f1 = -omega * omega * m * w(x1);
-      fz += 0.5 * (f0 + f1) * (x1 - x0);
-      my += -0.5 * ((x0 - xc) * f0 + (x1 - xc) * f1) * (x1 - x0);  // (x e_x) x (f e_z) = -x f e_y
-    }
-    const Real bl = 4.730040745, beta = bl / L, sigma = (std::cosh(bl) - std::cos(bl)) / (std::sinh(bl) - std::sin(bl));
-    const Real curvature = beta * beta * (std::cosh(beta * xc) - std::cos(beta * xc) - sigma * (std::sinh(beta * xc) - std::sin(beta * xc))) / std::sqrt(m * L);
+    const auto [fz, my] = newton_for_part(edge, xc, omega, m);
+    const Real curvature = free_free_curvature(xc, L, m);
     std::printf("strip cut at x = %.1f m: Fz %.5g N (Newton %.5g), My %.5g N m (Newton %.5g, E I w'' %.5g)\n", xc, load[2], fz, load[4], my, EI * curvature);
     EXPECT_NEAR(load[4] / my, 1.0, tolerance) << xc;
     EXPECT_NEAR(std::abs(load[4]) / (EI * std::abs(curvature)), 1.0, tolerance) << xc;
@@ -321,17 +334,8 @@ TEST(Calculix, BeamSectionLoadsBalanceThePartsInertia) {
   for (const Real xc : {5.0, 3.3}) {
     const Vec6 load = modal_section_loads(s, {Vec3(xc, 0, 0), Vec3::UnitX()}, {}, Vec3(xc, 0, 0))[mode];
     const Vec6 other = modal_section_loads(s, {Vec3(xc, 0, 0), -Vec3::UnitX()}, {}, Vec3(xc, 0, 0))[mode];
-    Real fz = 0, my = 0;
-    for (size_t k = 0; k + 1 < axis.size(); ++k) {
-      const Real x0 = std::max(axis[k].first, xc), x1 = axis[k + 1].first;
-      if (x1 <= x0) continue;
-      auto w = [&](Real x) { return axis[k].second + (axis[k + 1].second - axis[k].second) * (x - axis[k].first) / (axis[k + 1].first - axis[k].first); };
-      const Real f0 = -omega * omega * m * w(x0), f1 = -omega * omega * m * w(x1);
-      fz += 0.5 * (f0 + f1) * (x1 - x0);
-      my += -0.5 * ((x0 - xc) * f0 + (x1 - xc) * f1) * (x1 - x0);
-    }
-    const Real bl = 4.730040745, beta = bl / L, sigma = (std::cosh(bl) - std::cos(bl)) / (std::sinh(bl) - std::sin(bl));
-    const Real curvature = beta * beta * (std::cosh(beta * xc) - std::cos(beta * xc) - sigma * (std::sinh(beta * xc) - std::sin(beta * xc))) / std::sqrt(m * L);
+    const auto [fz, my] = newton_for_part(axis, xc, omega, m);
+    const Real curvature = free_free_curvature(xc, L, m);
     const Real ei = d.youngs_modulus * d.second_moment_z();
     std::printf("beam cut at x = %.1f m: Fz %.5g N (Newton %.5g), My %.5g N m (Newton %.5g, E I w'' %.5g)\n", xc, load[2], fz, load[4], my, ei * curvature);
     EXPECT_NEAR(load[4] / my, 1.0, 0.01) << xc;
