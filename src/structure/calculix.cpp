@@ -116,7 +116,7 @@ std::map<int, size_t> expanded_from(const StructuralElement& e, const std::vecto
 void modes_at_deck_nodes(DryModes& out, const detail::FrdResults& frd) {
   const size_t N = out.node_position.size();
   std::vector<std::set<int>> sources(N);
-  std::vector<bool> beam_node(N, false);
+  std::vector<bool> expanded_node(N, false);  // of a beam or shell: its bricks' rigid motion
   std::map<int, size_t> result_index;
   for (const auto& [q, x] : frd.node) result_index.emplace(q, result_index.size());
   for (StructuralElement& e : out.elements) {
@@ -129,8 +129,7 @@ void modes_at_deck_nodes(DryModes& out, const detail::FrdResults& frd) {
         const size_t k = static_cast<size_t>(std::find(e.nodes.begin(), e.nodes.end(), n) - e.nodes.begin());
         e.result_nodes[k].push_back(result_index.at(q));
       }
-      if (e.kind == StructuralElementKind::beam)
-        for (size_t n : e.nodes) beam_node[n] = true;
+      for (size_t n : e.nodes) expanded_node[n] = true;
     }
   }
   for (size_t n = 0; n < N; ++n) {
@@ -145,12 +144,14 @@ void modes_at_deck_nodes(DryModes& out, const detail::FrdResults& frd) {
     const std::map<int, Vec3>& u = frd.displacement[m];
     for (size_t n = 0; n < N; ++n) {
       if (sources[n].empty()) continue;
-      if (!beam_node[n]) {
+      if (!expanded_node[n]) {
         for (int q : sources[n]) mode.translation[n] += u.at(q);
         mode.translation[n] /= static_cast<Real>(sources[n].size());
         continue;
       }
-      // The cross-section's rigid motion: least squares of u_q = u + theta x r_q, r_q = x_q - x_n.
+      // The cross-section's rigid motion: least squares of u_q = u + theta x r_q, r_q = x_q - x_n
+      // (a shell's bricks lie along its normal: the rotation about the normal is left zero, the
+      // minimum-norm solution).
       Eigen::MatrixXd a(3 * sources[n].size(), 6);
       Eigen::VectorXd b(3 * sources[n].size());
       long row = 0;

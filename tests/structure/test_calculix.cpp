@@ -271,8 +271,12 @@ TEST(Calculix, APointNextToAShellMovesWithItsMidSurface) {
   const Vec3 between = mode_displacement_at(s, mode, {Vec3(3.25, 0.25, -0.2)}, 1.0)[0];
   const Vec3 mean = 0.5 * (s.modes[mode].translation[node(3.0, 0.25)] + s.modes[mode].translation[node(3.5, 0.25)]);
   EXPECT_LT((between - mean).norm(), 1e-12 * mean.norm());
-  // The mid-surface's translation: the mean of the shell's faces, so no in-plane motion in bending.
+  // The mid-surface's translation: the mean of the shell's faces, so no in-plane motion in bending;
+  // its rotation about the strip's width is the deflection's slope, theta_y = -dw/dx.
   EXPECT_LT(std::abs(corner.x()), 1e-3 * std::abs(corner.z()));
+  const Real slope = (s.modes[mode].translation[node(3.5, -0.25)].z() - s.modes[mode].translation[node(2.5, -0.25)].z()) / 1.0;
+  EXPECT_NEAR(s.modes[mode].rotation[node(3.0, -0.25)].y() / -slope, 1.0, 0.01);
+  EXPECT_LT(std::abs(s.modes[mode].rotation[node(3.0, -0.25)].z()), 1e-6 * std::abs(slope));  // none about the normal
 }
 
 TEST(Calculix, APointBeyondAShellsEdgeFollowsTheBeamItLiesAlongside) {

@@ -7,9 +7,9 @@
 //
 // ccx expands beam and shell elements into 3D bricks and writes its results at the bricks' nodes.
 // At the deck's own nodes seaload takes: for a beam node, the rigid motion of its cross-section
-// (translation and rotation, least squares over the section's brick nodes); for a shell node, the
-// mean over its brick nodes through the thickness (the mid-surface); for solids and point masses
-// the node's own result.
+// (translation and rotation, least squares over the section's brick nodes); for a shell node, that
+// of its normal through the thickness (the mid-surface's translation and the rotation about the
+// in-plane axes; none about the normal); for solids and point masses the node's own result.
 #pragma once
 #include <filesystem>
 #include <optional>
@@ -31,7 +31,7 @@ struct DryMode {
   Real natural_frequency = 0;  // rad/s; negative for ccx's slightly negative rigid-body eigenvalues
   bool rigid = false;
   std::vector<Vec3> translation;  // at the deck's nodes (DryModes::node_position), m per unit modal amplitude
-  std::vector<Vec3> rotation;     // rad per unit modal amplitude; zero where the node has none (shells, solids)
+  std::vector<Vec3> rotation;     // rad per unit modal amplitude; zero where the node has none (solids; shells about their normal)
   std::vector<Vec6> stress;       // at ccx's result nodes: sxx, syy, szz, txy, tyz, tzx in Pa per unit amplitude
   // At the deck's beam nodes (zero elsewhere), ccx's section forces in the section's axes: shear
   // along n1 and n2, the normal force, the moments about n1, n2 and the axis (N, N m per unit amplitude).
