@@ -253,7 +253,8 @@ std::pair<detail::DatResults, detail::FrdResults> run_frequency_step(const fs::p
 // The beams' section forces (ccx's *EL FILE, SECTION FORCES, which needs 2D output: a second run
 // of the same deck in run_folder/section_forces): at each beam node, in the section's axes
 // (shear along n1, n2, normal force; moments about n1, n2, the axis). The run's mode shapes are
-// checked against the first's (a mode may come back with the opposite sign, which is undone).
+// checked against the first's (a mode may come back with the opposite sign, which is undone; one
+// that comes back another shape keeps none).
 void beam_section_forces(DryModes& out, const fs::path& deck, const std::vector<DeckLine>& lines, const ModeRequest& request) {
   std::vector<bool> beam(out.node_id.size(), false);
   for (const StructuralElement& e : out.elements)
@@ -267,22 +268,22 @@ void beam_section_forces(DryModes& out, const fs::path& deck, const std::vector<
                 std::to_string(out.modes.size()));
   for (size_t m = 0; m < out.modes.size(); ++m) {
     DryMode& mode = out.modes[m];
-    mode.beam_section.assign(out.node_id.size(), Vec6::Zero());
     if (mode.rigid || m >= frd.stress.size()) continue;
-    // The same shape, or its opposite, at the beam nodes.
+    // The same shape, or its opposite, at the beam nodes, to within 1e-3 of the mode's largest
+    // displacement; a mode that came back otherwise keeps no section forces (a cut through a beam
+    // then asks for its modal_loads).
     Real same = 0, opposite = 0, size = 0;
+    for (const Vec3& u : mode.translation) size = std::max(size, u.norm());
     for (size_t n = 0; n < beam.size(); ++n) {
       if (!beam[n]) continue;
       const auto u = frd.displacement[m].find(out.node_id[n]);
       if (u == frd.displacement[m].end()) continue;
       same = std::max(same, (u->second - mode.translation[n]).norm());
       opposite = std::max(opposite, (u->second + mode.translation[n]).norm());
-      size = std::max(size, mode.translation[n].norm());
     }
     const Real sign = same <= opposite ? 1.0 : -1.0;
-    if (!(std::min(same, opposite) <= 1e-3 * size))
-      throw InputError("ccx's second run (section forces, " + folder.string() + ") gave mode " + std::to_string(m + 1) +
-                       " another shape: modes at nearly equal frequencies? Give the cuts through beams their modal_loads");
+    if (!(std::min(same, opposite) <= 1e-3 * size)) continue;
+    mode.beam_section.assign(out.node_id.size(), Vec6::Zero());
     for (size_t n = 0; n < beam.size(); ++n) {
       const auto f = beam[n] ? frd.stress[m].find(out.node_id[n]) : frd.stress[m].end();
       if (f != frd.stress[m].end()) mode.beam_section[n] = sign * f->second;

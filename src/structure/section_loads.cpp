@@ -121,7 +121,10 @@ bool beam_section_loads(const DryModes& s, const StructuralElement& e, const Vec
     const Real part = t.dot(n) < 0 ? 1.0 : -1.0;  // on the -t side: ccx's loads as they are
     const Vec3 into = -part * t;                   // from the cut into the part
     for (size_t m = 0; m < s.modes.size(); ++m) {
-      if (s.modes[m].beam_section.empty()) continue;
+      if (s.modes[m].rigid) continue;
+      if (s.modes[m].beam_section.empty())
+        throw InputError("the cut crosses beam element " + std::to_string(e.id) + ", and ccx's second run (section forces) gave mode " +
+                         std::to_string(m + 1) + " another shape than the first (modes at nearly equal frequencies?): give the cut's modal_loads");
       auto section_moment = [&](size_t q) {
         const Vec6& f = s.modes[m].beam_section[q];
         return Vec3(part * (f[4] * n1 + f[5] * n2 + f[3] * t));

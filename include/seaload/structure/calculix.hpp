@@ -34,7 +34,8 @@ struct DryMode {
   std::vector<Vec3> rotation;     // rad per unit modal amplitude; zero where the node has none (solids; shells about their normal)
   std::vector<Vec6> stress;       // at ccx's result nodes: sxx, syy, szz, txy, tyz, tzx in Pa per unit amplitude
   // At the deck's beam nodes (zero elsewhere), ccx's section forces in the section's axes: shear
-  // along n1 and n2, the normal force, the moments about n1, n2 and the axis (N, N m per unit amplitude).
+  // along n1 and n2, the normal force, the moments about n1, n2 and the axis (N, N m per unit
+  // amplitude); empty for rigid-body modes, without beams, or where ccx's second run disagreed.
   std::vector<Vec6> beam_section;
 };
 
