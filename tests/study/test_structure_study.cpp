@@ -185,3 +185,33 @@ TEST(StructureStudy, DecksInOtherUnitsOrNotCoveringTheHullAreRefused) {
   refused("position", without, {"'keel'", "position", "[structure]"});
   refused("both", barge_study("", "") + "[modes]\nshapes = \"barge.inp\"\n", {"[modes]"});
 }
+
+TEST(StructureStudy, TheShippedHydroelasticStudyRunsOnACoarserMesh) {
+  // studies/swath_b_hydroelastic.toml with its frame, coarsened (400 panels, 4 modes, 5 frequencies,
+  // two headings, at rest) so that it runs here: every part of it reaches the report.
+  const std::string studies = std::string(SEALOAD_TEST_SOURCE) + "/../studies/";
+  test::TempDir dir;
+  std::string study = read_file(studies + "swath_b_hydroelastic.toml");
+  auto replace = [&](const std::string& from, const std::string& to) {
+    const size_t at = study.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    study.replace(at, from.size(), to);
+  };
+  replace("panels = 1600", "panels = 400");
+  replace("modes = 10", "modes = 4");
+  replace("omega_range = [0.2, 1.6, 29]", "omega_range = [0.4, 1.2, 5]");
+  replace("headings_deg = [0, 15, 30, 45, 60, 75, 90, 105, 120, 135, 150, 165, 180]", "headings_deg = [90, 180]");
+  replace("knots = [0.0, 11.6]", "knots = [0.0]");
+  test::write_text(dir / "swath_b_hydroelastic.toml", study);
+  std::filesystem::copy_file(studies + "swath_b_structure.inp", dir / "swath_b_structure.inp");
+  run_study(load_study(dir / "swath_b_hydroelastic.toml"), {dir / "out", {}});
+  const nlohmann::json results = nlohmann::json::parse(read_file(dir / "out" / "summary.json"))["results"];
+  EXPECT_EQ(results["structure"]["dry_modes"].size(), 4u);
+  EXPECT_NEAR(results["structure"]["structural_mass_kg"].get<Real>() / results["structure"]["vessel_mass_kg"].get<Real>(), 1.0, 1e-4);
+  EXPECT_EQ(results["responses"]["generalized_modes"].size(), 4u);
+  EXPECT_EQ(results["responses"]["stress_points"].size(), 12u);
+  EXPECT_FALSE(results["responses"]["von_mises_spatial_mean"].empty());
+  for (const char* file : {"von_mises_polar.png", "structure/mode7.png", "raos/centreplane_Mx.csv", "raos/mode7.csv"})
+    EXPECT_TRUE(std::filesystem::exists(dir / "out" / file)) << file;
+  EXPECT_NE(read_file(dir / "out" / "index.html").find("Keane, Price, Temarel, Wu &amp; Wu"), std::string::npos);
+}
