@@ -39,11 +39,14 @@ void check_units(const DryModes& dry, const StudyContext& ctx, const fs::path& d
                      {deck.string()});
 }
 
-// The mesh with each vertex moved by `scale` times the mode's displacement there.
-Mesh deformed(const Mesh& full, const GeneralizedMode& mode, Real scale) {
+// The mesh with each vertex moved by the mode's displacement there, scaled so that the largest is
+// `largest` (m).
+Mesh deformed(const Mesh& full, const GeneralizedMode& mode, Real largest) {
   Mesh out = full;
   const std::vector<Vec3> u = mode.field(full.vertices);
-  for (size_t v = 0; v < u.size(); ++v) out.vertices[v] += scale * u[v];
+  Real biggest = 0;
+  for (const Vec3& v : u) biggest = std::max(biggest, v.norm());
+  for (size_t v = 0; v < u.size(); ++v) out.vertices[v] += largest / biggest * u[v];
   return out;
 }
 
@@ -74,9 +77,7 @@ void structure_from_ccx(StudyContext& ctx) {
     r["dry_modes"].push_back({{"mode", name}, {"natural_frequency_rad_s", omega}, {"generalized_mass", s.mass},
                               {"generalized_stiffness", s.stiffness}, {"generalized_damping", s.damping}});
     // The mode on the hull, its largest displacement a twentieth of the hull's length.
-    Real largest = 0;
-    for (const Vec3& u : g.field(full.vertices)) largest = std::max(largest, u.norm());
-    const Mesh shape = deformed(full, g, 0.05 * length / largest);
+    const Mesh shape = deformed(full, g, 0.05 * length);
     write_mesh_file(shape, run / (name + ".vtk"));
     plot_mesh_views(mesh_polygons(shape, shape.faces), {}, name + ", " + format_number(omega, 4) + " rad/s dry (displacements exaggerated)",
                     run / (name + ".png"));
