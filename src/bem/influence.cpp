@@ -1,6 +1,7 @@
 #include "bem/influence.hpp"
 
 #include <array>
+#include <limits>
 
 #include "seaload/green/wave_term.hpp"
 
@@ -25,9 +26,11 @@ FlatPanel reflected_in_horizontal_plane(const FlatPanel& p, Real z0) {
   return make_flat_panel(c);
 }
 
-Influence<Real> rankine_influence(const Collocation& x, const SourcePanel& p, Real image_sign, BemFormulation f, bool self) {
-  const PanelIntegral direct = rankine(*p.panel, x.point), image = rankine(*p.image, x.point);
-  const PanelIntegral bottom = p.bottom ? rankine(*p.bottom, x.point) : PanelIntegral{};
+Influence<Real> rankine_influence(const Collocation& x, const SourcePanel& p, Real image_sign, BemFormulation f, bool self,
+                                  bool reference) {
+  const Real far_ratio = reference ? std::numeric_limits<Real>::infinity() : 4.0;
+  const PanelIntegral direct = rankine(*p.panel, x.point, far_ratio), image = rankine(*p.image, x.point, far_ratio);
+  const PanelIntegral bottom = p.bottom ? rankine(*p.bottom, x.point, far_ratio) : PanelIntegral{};
   Influence<Real> out;
   out.source = direct.potential + image_sign * image.potential + bottom.potential;
   if (f == BemFormulation::source) {
@@ -122,7 +125,7 @@ constexpr Real one_point_diameters = 4;
 }  // namespace
 
 Influence<Complex> wave_influence(const Collocation& x, const SourcePanel& p, Real K, BemFormulation f, bool self,
-                                  const FiniteDepthCorrection* depth, long long& evaluations) {
+                                  const FiniteDepthCorrection* depth, long long& evaluations, bool reference) {
   const FlatPanel& s = *p.panel;
   WaveSum sum;
   const size_t n = s.corners.size();
@@ -140,12 +143,12 @@ Influence<Complex> wave_influence(const Collocation& x, const SourcePanel& p, Re
           add_point(x.point, xi, gl6_w[i] * gl6_w[j] * u * area2, K, sum, evaluations);
         }
     }
-  } else if (d > one_point_diameters * s.diameter) {
+  } else if (d > one_point_diameters * s.diameter && !reference) {
     add_point(x.point, s.centroid, s.area, K, sum, evaluations);
   } else {
     // Near the panel's image the gradient grows like the image source's 1/r1: the panel split
     // twice (64 points) there, 4 points a little farther.
-    const int levels = d > 1.5 * s.diameter ? 0 : 2;
+    const int levels = reference ? 2 : d > 1.5 * s.diameter ? 0 : 2;
     for_each_quadrature_point(s, levels, [&](const Vec3& xi, Real w) { add_point(x.point, xi, w, K, sum, evaluations); });
   }
   Influence<Complex> out = influence_of(sum, x, s, f);

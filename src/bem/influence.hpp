@@ -42,14 +42,17 @@ struct Influence {
 // Rankine parts 1/r + image_sign / r1 (+ 1/r2, the sea-bed image, in finite depth). `self`: the collocation point is this panel's centroid
 // (the direct dipole is then the principal value, 0). For lid panels the direct and image
 // dipoles cancel (d/dzeta (1/r + 1/r1) = 0 at zeta = 0).
-Influence<Real> rankine_influence(const Collocation& x, const SourcePanel& p, Real image_sign, BemFormulation f, bool self);
+// `reference`: the exact formulas at every distance (BemOptions::reference_quadrature).
+Influence<Real> rankine_influence(const Collocation& x, const SourcePanel& p, Real image_sign, BemFormulation f, bool self,
+                                  bool reference = false);
 
 // Wave part K F of the infinite-depth Green function at K = omega^2/g. `self` on a lid panel:
 // the logarithmic singularity at the collocation point is integrated in polar coordinates.
 // In finite depth `depth` adds the smooth depth correction at the panel's centroid.
-// `evaluations` counts wave-term calls.
+// `evaluations` counts wave-term calls. `reference`: 64 Gauss points whatever the distance
+// (BemOptions::reference_quadrature).
 Influence<Complex> wave_influence(const Collocation& x, const SourcePanel& p, Real K, BemFormulation f, bool self,
-                                  const FiniteDepthCorrection* depth, long long& evaluations);
+                                  const FiniteDepthCorrection* depth, long long& evaluations, bool reference = false);
 
 // Both entries of a pair of panels a, b far enough apart for the one-point rule: b's influence at
 // a's collocation point (ab) and a's at b's (ba), from one wave-term evaluation (the wave part

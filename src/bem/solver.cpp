@@ -104,7 +104,8 @@ struct BemSolver::Impl {
       for (int g = 0; g < G; ++g) {
         const SourcePanel p = source(g, j);
         for (int i = 0; i < count; ++i) {
-          const Influence<Real> r = rankine_influence(collocations[i], p, image_sign, o.formulation, g == 0 && i == j);
+          const Influence<Real> r = rankine_influence(collocations[i], p, image_sign, o.formulation, g == 0 && i == j,
+                                                      o.reference_quadrature);
           for (int s = 0; s < G; ++s) {
             S[s](i, j) += chi[s][g] * r.source;
             L[s](i, j) += chi[s][g] * r.normal;
@@ -178,8 +179,9 @@ struct BemSolver::Impl {
       for (int g = 0; g < groups(); ++g)
         for (int j = 0; j < nb; ++j) {
           const SourcePanel p = source(g, j);
-          const Influence<Real> r = rankine_influence(x, p, 1.0, BemFormulation::potential, false);
-          const Influence<Complex> w = wave_influence(x, p, K, BemFormulation::potential, false, depth.get(), evaluations);
+          const Influence<Real> r = rankine_influence(x, p, 1.0, BemFormulation::potential, false, o.reference_quadrature);
+          const Influence<Complex> w =
+              wave_influence(x, p, K, BemFormulation::potential, false, depth.get(), evaluations, o.reference_quadrature);
           out.dipole(i, g * nb + j) = -(r.normal + w.normal) / (4 * pi);
           out.source(i, g * nb + j) = -(r.source + w.source) / (4 * pi);
         }
@@ -499,11 +501,15 @@ FrequencyResult BemSolver::solve(Real omega, const std::vector<IncidentWave>& wa
       for (int g = 0; g < G; ++g) {
         Influence<Complex> ij, ji;
         if (i == j) {
-          ij = ji = wave_influence(m.collocations[i], m.source(g, i), K, o.formulation, g == 0, depth.get(), evaluations);
-        } else if (!wave_influence_pair(m.collocations[i], m.source(g, j), m.collocations[j], m.source(g, i), K, o.formulation,
+          ij = ji = wave_influence(m.collocations[i], m.source(g, i), K, o.formulation, g == 0, depth.get(), evaluations,
+                                   o.reference_quadrature);
+        } else if (o.reference_quadrature ||
+                   !wave_influence_pair(m.collocations[i], m.source(g, j), m.collocations[j], m.source(g, i), K, o.formulation,
                                         depth.get(), evaluations, ij, ji)) {
-          ij = wave_influence(m.collocations[i], m.source(g, j), K, o.formulation, false, depth.get(), evaluations);
-          ji = wave_influence(m.collocations[j], m.source(g, i), K, o.formulation, false, depth.get(), evaluations);
+          ij = wave_influence(m.collocations[i], m.source(g, j), K, o.formulation, false, depth.get(), evaluations,
+                              o.reference_quadrature);
+          ji = wave_influence(m.collocations[j], m.source(g, i), K, o.formulation, false, depth.get(), evaluations,
+                              o.reference_quadrature);
         }
         for (int s = 0; s < G; ++s) {
           s_ij[s] += m.chi[s][g] * ij.source;

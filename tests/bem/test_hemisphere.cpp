@@ -123,3 +123,29 @@ TEST(Hemisphere, AgreesWithHulmeFromLongToShortWaves) {
     }
   }
 }
+
+TEST(Hemisphere, ProductionQuadratureIsAMinorPartOfTheError) {
+  // The quadrature part of the error budget (README, bench/bench_bem_accuracy): one point beyond
+  // four panel diameters and 4 or 64 nearer, against exact Rankine formulas and 64 points on every
+  // pair. At ka = 2 on 400 panels it is 0.03-0.29 %, an eighth or less of each coefficient's error
+  // against Hulme (0.3-2.3 %, the flat panels' geometry): under a quarter of it, tested.
+  const auto heave = hulme("hulme1982_hemisphere_heave.csv"), surge = hulme("hulme1982_hemisphere_surge.csv");
+  MeshDensity d;
+  d.target_panels = 400;
+  const Mesh m = generate_sphere({}, d);
+  BemOptions o;
+  o.headings_rad = {0.0};
+  o.remove_irregular_frequencies = false;
+  const Real w = std::sqrt(2.0 * o.water.gravity), scale = o.water.density * 2 * pi / 3;
+  const FrequencyResult production = solve_frequency(m, w, o);
+  o.reference_quadrature = true;
+  const FrequencyResult reference = solve_frequency(m, w, o);
+  const Real a_hulme[3] = {surge.at(2.0)[1], 0, heave.at(2.0)[3]}, b_hulme[3] = {surge.at(2.0)[2], 0, heave.at(2.0)[4]};
+  for (int k : {0, 2}) {
+    const Real a = production.added_mass(k, k), b = production.radiation_damping(k, k);
+    const Real a_ref = reference.added_mass(k, k), b_ref = reference.radiation_damping(k, k);
+    EXPECT_NE(a, a_ref);  // the two integrations do differ
+    EXPECT_LT(std::abs(a / a_ref - 1), 0.25 * std::abs(a / scale / a_hulme[k] - 1)) << k;
+    EXPECT_LT(std::abs(b / b_ref - 1), 0.25 * std::abs(b / (scale * w) / b_hulme[k] - 1)) << k;
+  }
+}

@@ -46,6 +46,11 @@ struct BemOptions {
   bool use_symmetry = true;
   // Refuse to start when the estimated memory exceeds this many bytes (0: the available RAM).
   double max_memory_bytes = 0;
+  // Reference integration for error budgets (bench/bench_bem_accuracy): the Rankine parts by the
+  // exact formulas and the wave part by 64 Gauss points on every panel pair, where production
+  // takes one point beyond four panel diameters and four or 64 nearer (256 points change the
+  // hemisphere's coefficients by less than 0.001 %). Some 20x slower.
+  bool reference_quadrature = false;
 };
 
 // A generalised (flexible) mode: the displacement per unit modal amplitude at the body panel

@@ -1,0 +1,184 @@
+// The panel solver's error budget on the floating hemisphere (radius 1, deep water, no lid)
+// against Hulme (1982): per mesh and per ka, the error of a33, b33, a11, b11 and its parts,
+//   quadrature      production - reference integration (BemOptions::reference_quadrature),
+//   discretisation  reference - the limit on the same flat panels (constant strength, centroid
+//                   collocation): Richardson from the mesh and its panels split in four and in 16,
+//                   with the order the three give (about 2, but 1.3 for b33 at ka 2);
+//   waterline row   what splitting only the panels that touch the free surface in four removes,
+//   geometry        that limit - Hulme: flat panels through the given vertices instead of the sphere.
+// The limit costs two solves at 5000 and 20000 panels per ka: at ka 0.4, 1.2 and 2 for the
+// 1300-panel meshes only.
+// Meshes: seaload's own sphere and a GDF as other tools write it (rings in polar angle, degenerate
+// quads at the pole), at about 1300 and 2300 panels. Heave against the multipole columns of the
+// Hulme file (4+ digits), surge against the table.
+// Run: build/bench/bench_bem_accuracy [--quick]   (--quick: without the flat-panel limit; ~1 min; else ~10 min)
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "seaload/bem/solver.hpp"
+#include "seaload/mesh/generators.hpp"
+#include "seaload/mesh/io.hpp"
+#include "seaload/mesh/operations.hpp"
+
+using namespace seaload;
+
+namespace {
+
+using Table = std::map<Real, std::vector<Real>>;
+
+Table hulme(const std::string& file) {
+  std::ifstream in(std::string(SEALOAD_TEST_DATA) + "/" + file);
+  Table t;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#' || line[0] == 'k') continue;
+    std::stringstream s(line);
+    std::vector<Real> v;
+    for (std::string c; std::getline(s, c, ',');) v.push_back(c.empty() || c == "inf" ? NAN : std::stod(c));
+    if (std::isfinite(v[0])) t[v[0]] = v;
+  }
+  return t;
+}
+
+// A hemisphere as a mesh tool writes it: `rings` rings in polar angle from the pole to the
+// waterline, 4 x rings panels round each, the pole ring of quads with a repeated corner; written
+// as a GDF and read back as a user's file is.
+Mesh gdf_hemisphere(int rings) {
+  Mesh g;
+  const int around = 4 * rings;
+  g.vertices.push_back(Vec3(0, 0, -1));
+  for (int i = 1; i <= rings; ++i)
+    for (int j = 0; j < around; ++j) {
+      const Real theta = 0.5 * pi * i / rings, phi = 2 * pi * j / around;
+      g.vertices.push_back(Vec3(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), -std::cos(theta)));
+    }
+  auto vertex = [&](int i, int j) { return i == 0 ? 0 : 1 + (i - 1) * around + j % around; };
+  for (int i = 0; i < rings; ++i)
+    for (int j = 0; j < around; ++j) g.faces.push_back({vertex(i, j), vertex(i, j + 1), vertex(i + 1, j + 1), vertex(i + 1, j)});
+  std::stringstream file;
+  write_gdf(g, file);
+  Mesh m = read_gdf(file, "hemisphere.gdf");
+  prepare_wetted_mesh(m, "hemisphere.gdf", false);
+  return m;
+}
+
+// Every panel (or those with a corner in the free surface) split in four flat panels of the same
+// plane: edge midpoints and the centre.
+Mesh split_panels(const Mesh& m, bool waterline_only) {
+  Mesh out;
+  out.vertices = m.vertices;
+  auto add = [&](const Vec3& v) {
+    out.vertices.push_back(v);
+    return static_cast<int>(out.vertices.size()) - 1;
+  };
+  for (const Face& f : m.faces) {
+    const int n = corner_count(f);
+    bool at_waterline = false;
+    for (int k = 0; k < n; ++k) at_waterline |= std::abs(m.vertices[f[k]].z()) < 1e-9;
+    if (waterline_only && !at_waterline) {
+      out.faces.push_back(f);
+      continue;
+    }
+    int mid[4];
+    for (int k = 0; k < n; ++k) mid[k] = add(0.5 * (m.vertices[f[k]] + m.vertices[f[(k + 1) % n]]));
+    if (n == 3) {
+      out.faces.push_back({f[0], mid[0], mid[2], -1});
+      out.faces.push_back({mid[0], f[1], mid[1], -1});
+      out.faces.push_back({mid[2], mid[1], f[2], -1});
+      out.faces.push_back({mid[0], mid[1], mid[2], -1});
+    } else {
+      const int c = add(0.25 * (m.vertices[f[0]] + m.vertices[f[1]] + m.vertices[f[2]] + m.vertices[f[3]]));
+      out.faces.push_back({f[0], mid[0], c, mid[3]});
+      out.faces.push_back({mid[0], f[1], mid[1], c});
+      out.faces.push_back({c, mid[1], f[2], mid[2]});
+      out.faces.push_back({mid[3], c, mid[2], f[3]});
+    }
+  }
+  merge_duplicate_vertices(out);
+  return out;
+}
+
+using Coefficients = std::array<Real, 4>;  // a33, b33, a11, b11 (Hulme's non-dimensional form)
+
+std::vector<Coefficients> solve(const Mesh& m, bool reference, const std::vector<Real>& kas) {
+  BemOptions o;
+  o.headings_rad = {};
+  o.remove_irregular_frequencies = false;
+  o.reference_quadrature = reference;
+  const BemSolver solver(m, o);
+  std::vector<Coefficients> out;
+  std::fprintf(stderr, "  %zu panels%s\n", m.faces.size(), reference ? ", reference quadrature" : "");
+  for (Real ka : kas) {
+    const Real w = std::sqrt(ka * o.water.gravity), scale = o.water.density * 2 * pi / 3;
+    const FrequencyResult r = solver.solve(w);
+    out.push_back({r.added_mass(2, 2) / scale, r.radiation_damping(2, 2) / (scale * w), r.added_mass(0, 0) / scale,
+                   r.radiation_damping(0, 0) / (scale * w)});
+  }
+  return out;
+}
+
+}  // namespace
+
+// The limit of a sequence converging as C h^p from values at h, h/2, h/4 (p from the three);
+// NaN when the differences do not fall.
+Real richardson(Real h1, Real h2, Real h4) {
+  const Real ratio = (h2 - h1) / (h4 - h2);
+  return ratio > 1.2 ? h4 + (h4 - h2) / (ratio - 1) : NAN;
+}
+
+int main(int argc, char** argv) {
+  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  const Table heave = hulme("hulme1982_hemisphere_heave.csv"), surge = hulme("hulme1982_hemisphere_surge.csv");
+  const std::vector<Real> kas = {0.4, 0.8, 1.2, 1.6, 2.0}, limit_kas = {0.4, 1.2, 2.0};
+  struct Case {
+    const char* name;
+    Mesh mesh;
+    bool limit;
+  };
+  std::vector<Case> cases;
+  for (int target : {1296, 2304}) {
+    MeshDensity d;
+    d.target_panels = target;
+    cases.push_back({"seaload sphere", generate_sphere({}, d), !quick && target == 1296});
+    cases.push_back({"GDF, degenerate pole quads", gdf_hemisphere(target == 1296 ? 18 : 24), !quick && target == 1296});
+  }
+  const char* names[4] = {"a33", "b33", "a11", "b11"};
+  for (const Case& c : cases) {
+    std::fprintf(stderr, "%s\n", c.name);
+    const std::vector<Coefficients> production = solve(c.mesh, false, kas), reference = solve(c.mesh, true, kas),
+                                    waterline = solve(split_panels(c.mesh, true), false, kas);
+    std::vector<Coefficients> limit(kas.size(), Coefficients{NAN, NAN, NAN, NAN});
+    if (c.limit) {
+      const Mesh four = split_panels(c.mesh, false);
+      const std::vector<Coefficients> p1 = solve(c.mesh, false, limit_kas), p4 = solve(four, false, limit_kas),
+                                      p16 = solve(split_panels(four, false), false, limit_kas);
+      for (size_t l = 0; l < limit_kas.size(); ++l)
+        for (size_t k = 0; k < kas.size(); ++k)
+          if (kas[k] == limit_kas[l])
+            for (int q = 0; q < 4; ++q) limit[k][q] = richardson(p1[l][q], p4[l][q], p16[l][q]);
+    }
+    std::printf("\n%s, %zu panels: errors in %% of Hulme\n", c.name, c.mesh.faces.size());
+    std::printf("%4s %4s | %8s | %10s %14s %10s | %10s\n", "ka", "", "total", "quadrature", "discretisation", "geometry",
+                "waterline");
+    Real worst = 0;
+    for (size_t k = 0; k < kas.size(); ++k) {
+      const Real ka = kas[k];
+      const Real exact[4] = {heave.at(ka)[3], heave.at(ka)[4], surge.at(ka)[1], surge.at(ka)[2]};
+      for (int q = 0; q < 4; ++q) {
+        const Real pct = 100 / exact[q];
+        worst = std::max(worst, std::abs(production[k][q] - exact[q]) * pct);
+        std::printf("%4.1f %4s | %+8.3f | %+10.3f %+14.3f %+10.3f | %+10.3f\n", ka, names[q], (production[k][q] - exact[q]) * pct,
+                    (production[k][q] - reference[k][q]) * pct, (reference[k][q] - limit[k][q]) * pct,
+                    (limit[k][q] - exact[q]) * pct, (production[k][q] - waterline[k][q]) * pct);
+      }
+    }
+    std::printf("worst total %.3f %%\n", worst);
+  }
+}
