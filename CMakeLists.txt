@@ -67,7 +67,7 @@ seaload_module(mesh
           src/mesh/generators.cpp src/mesh/swath.cpp src/mesh/lid.cpp
   DEPS seaload_core)
 seaload_module(green
-  SOURCES src/green/rankine.cpp src/green/wave_term.cpp src/green/wave_table.cpp src/green/finite_depth.cpp
+  SOURCES src/green/rankine.cpp src/green/wave_term.cpp src/green/wave_table.cpp src/green/finite_depth.cpp src/green/translating_pulsating.cpp
   DEPS seaload_core OpenMP::OpenMP_CXX)
 seaload_module(hydrodb
   SOURCES src/hydrodb/hydrodb_netcdf.cpp src/hydrodb/hydrodb_csv.cpp src/hydrodb/hydrodb_wamit.cpp

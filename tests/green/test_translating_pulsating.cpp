@@ -1,0 +1,104 @@
+// The translating-pulsating source's reference evaluator: its zero-speed limit against the
+// zero-speed wave term, and the free-surface condition it must meet at speed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "seaload/core/errors.hpp"
+#include "seaload/core/numerics.hpp"
+#include "seaload/green/translating_pulsating.hpp"
+#include "seaload/green/wave_term.hpp"
+
+using namespace seaload;
+
+namespace {
+
+constexpr Real g = 9.81;
+
+struct Point {
+  Real X, Y, V;
+};
+const Point points[] = {{0.5, 0.3, -0.4}, {2.0, -1.0, -0.2}, {0.1, 0.0, -1.5}, {-3.0, 2.5, -0.6}};
+
+}  // namespace
+
+TEST(TranslatingPulsating, AtZeroSpeedItIsTheImageAndTheZeroSpeedWaveTerm) {
+  // H(U = 0) = 2/r1 + K F(KR, KV), F = 2 I - 2 pi i e^V J0 (wave_term.hpp: G = 1/r + 1/r1 + K F).
+  const Real omega = 3.0, K = omega * omega / g;
+  for (const Point& p : points) {
+    const TranslatingPulsatingTerm h = translating_pulsating_reference(p.X, p.Y, p.V, omega, 0.0, g);
+    const Real R = std::hypot(p.X, p.Y), r1 = std::hypot(R, p.V);
+    const WaveTerm w = wave_term_reference(K * R, K * p.V);
+    const Complex value = 2 / r1 + K * Complex(2 * w.value, -2 * pi * w.ev_j0);
+    const Complex d_dr = -2 * R / (r1 * r1 * r1) + K * K * Complex(2 * w.d_dx, 2 * pi * w.ev_j1);
+    const Complex d_dz = -2 * p.V / (r1 * r1 * r1) + K * K * Complex(2 * w.d_dv, -2 * pi * w.ev_j0);
+    const Real scale = std::abs(value) + std::abs(d_dr) + std::abs(d_dz);
+    EXPECT_LT(std::abs(h.value - value), 1e-7 * scale) << p.X << " " << p.Y << " " << p.V;
+    EXPECT_LT(std::abs(h.gradient[0] - d_dr * (p.X / R)), 1e-7 * scale) << p.X << " " << p.Y << " " << p.V;
+    EXPECT_LT(std::abs(h.gradient[1] - d_dr * (p.Y / R)), 1e-7 * scale) << p.X << " " << p.Y << " " << p.V;
+    EXPECT_LT(std::abs(h.gradient[2] - d_dz), 1e-7 * scale) << p.X << " " << p.Y << " " << p.V;
+  }
+}
+
+TEST(TranslatingPulsating, MeetsTheFreeSurfaceConditionAtSpeed) {
+  // On z = 0 (V = zeta): (i omega - U d/dx)^2 G + g dG/dz = 0 with G = 1/r - 1/r1 + H, where
+  // 1/r - 1/r1 and its x-derivatives vanish and d/dz (1/r - 1/r1) = 2 zeta / r^3.
+  const Real omega = 2.0;
+  for (Real tau : {0.08, 0.2})
+    for (const Point& p : points) {
+      const Real U = tau * g / omega;
+      const TranslatingPulsatingTerm h = translating_pulsating_reference(p.X, p.Y, p.V, omega, U, g);
+      const Real r = std::sqrt(p.X * p.X + p.Y * p.Y + p.V * p.V);
+      const Complex iw(0, omega);
+      const Complex a = iw * iw * h.value, b = -2.0 * iw * U * h.gradient[0], c = U * U * h.d2_dx2,
+                    d = g * (2 * p.V / (r * r * r) + h.gradient[2]);
+      const Real scale = std::abs(a) + std::abs(b) + std::abs(c) + std::abs(d);
+      EXPECT_LT(std::abs(a + b + c + d), 1e-6 * scale) << "tau " << tau << " at " << p.X << " " << p.Y << " " << p.V;
+    }
+}
+
+TEST(TranslatingPulsating, TendsToTheZeroSpeedValueAsTheSpeedVanishes) {
+  const Real omega = 3.0;
+  for (const Point& p : points) {
+    const TranslatingPulsatingTerm h0 = translating_pulsating_reference(p.X, p.Y, p.V, omega, 0.0, g);
+    const TranslatingPulsatingTerm h = translating_pulsating_reference(p.X, p.Y, p.V, omega, 1e-4 * g / omega, g);
+    EXPECT_LT(std::abs(h.value - h0.value), 2e-3 * std::abs(h0.value)) << p.X << " " << p.Y << " " << p.V;
+    EXPECT_GT(std::abs(h.value - h0.value), 0.0);
+  }
+  EXPECT_THROW(translating_pulsating_reference(1, 0, -1, omega, 0.3 * g / omega, g), NumericalError);
+  EXPECT_THROW(translating_pulsating_reference(1, 0, 0, omega, 0, g), NumericalError);
+}
+
+namespace {
+
+// H with the radiation condition as a small damping, omega -> omega - i eps: the integrand has no
+// pole on the real axis then and is integrated as it is (adaptive Gauss-Kronrod in k, Gauss in th).
+Complex damped(const Point& p, Real omega, Real U, Real eps) {
+  const Complex w(omega, -eps);
+  Complex total = 0;
+  const int n = 512;
+  for (int t = 0; t < n; ++t) {  // midpoint rule in th: spectrally accurate for the periodic integrand
+    const Real th = -pi + (t + 0.5) * 2 * pi / n, c = std::cos(th), s = std::sin(th);
+    auto integrand = [&](Real k) {
+      return k * std::exp(k * p.V) * std::exp(Complex(0, k * (p.X * c + p.Y * s))) / (g * k - (w - k * U * c) * (w - k * U * c));
+    };
+    const Real top = 40 / -p.V;
+    const Real re = integrate([&](Real k) { return integrand(k).real(); }, 0, top, 1e-10, 1e-12);
+    const Real im = integrate([&](Real k) { return integrand(k).imag(); }, 0, top, 1e-10, 1e-12);
+    total += Complex(re, im) * (2 * pi / n);
+  }
+  return g / pi * total;
+}
+
+}  // namespace
+
+TEST(TranslatingPulsating, ItsRadiationConditionIsTheLimitOfASmallDamping) {
+  // Independent of the pole bookkeeping: omega - i eps at eps = 1 % and 0.5 % of omega, the limit
+  // eps -> 0 by Richardson (the damped value is smooth in eps).
+  const Real omega = 2.0, U = 0.15 * g / omega;
+  for (const Point& p : {points[0], points[3]}) {
+    const Complex h = translating_pulsating_reference(p.X, p.Y, p.V, omega, U, g).value;
+    const Complex limit = 2.0 * damped(p, omega, U, 0.005 * omega) - damped(p, omega, U, 0.01 * omega);
+    EXPECT_LT(std::abs(h - limit), 1e-3 * std::abs(h)) << p.X << " " << p.Y << " " << p.V;
+  }
+}
