@@ -44,7 +44,7 @@ TEST(TranslatingPulsating, MeetsTheFreeSurfaceConditionAtSpeed) {
   // On z = 0 (V = zeta): (i omega - U d/dx)^2 G + g dG/dz = 0 with G = 1/r - 1/r1 + H, where
   // 1/r - 1/r1 and its x-derivatives vanish and d/dz (1/r - 1/r1) = 2 zeta / r^3.
   const Real omega = 2.0;
-  for (Real tau : {0.08, 0.2})
+  for (Real tau : {0.15, 0.3, 0.8})
     for (const Point& p : points) {
       const Real U = tau * g / omega;
       const TranslatingPulsatingTerm h = translating_pulsating_reference(p.X, p.Y, p.V, omega, U, g);
@@ -65,7 +65,7 @@ TEST(TranslatingPulsating, TendsToTheZeroSpeedValueAsTheSpeedVanishes) {
     EXPECT_LT(std::abs(h.value - h0.value), 2e-3 * std::abs(h0.value)) << p.X << " " << p.Y << " " << p.V;
     EXPECT_GT(std::abs(h.value - h0.value), 0.0);
   }
-  EXPECT_THROW(translating_pulsating_reference(1, 0, -1, omega, 0.3 * g / omega, g), NumericalError);
+  EXPECT_THROW(translating_pulsating_reference(1, 0, -1, omega, 0.24 * g / omega, g), NumericalError);  // near 1/4
   EXPECT_THROW(translating_pulsating_reference(1, 0, 0, omega, 0, g), NumericalError);
 }
 
@@ -75,30 +75,45 @@ namespace {
 // pole on the real axis then and is integrated as it is (adaptive Gauss-Kronrod in k, Gauss in th).
 Complex damped(const Point& p, Real omega, Real U, Real eps) {
   const Complex w(omega, -eps);
-  Complex total = 0;
-  const int n = 512;
-  for (int t = 0; t < n; ++t) {  // midpoint rule in th: spectrally accurate for the periodic integrand
-    const Real th = -pi + (t + 0.5) * 2 * pi / n, c = std::cos(th), s = std::sin(th);
+  auto direction = [&](Real th) {
+    const Real c = std::cos(th), s = std::sin(th);
     auto integrand = [&](Real k) {
       return k * std::exp(k * p.V) * std::exp(Complex(0, k * (p.X * c + p.Y * s))) / (g * k - (w - k * U * c) * (w - k * U * c));
     };
     const Real top = 40 / -p.V;
     const Real re = integrate([&](Real k) { return integrand(k).real(); }, 0, top, 1e-10, 1e-12);
     const Real im = integrate([&](Real k) { return integrand(k).imag(); }, 0, top, 1e-10, 1e-12);
-    total += Complex(re, im) * (2 * pi / n);
-  }
+    return Complex(re, im);
+  };
+  // Beyond tau = 1/4 the integrand is sharp where the roots meet (cos th = -1/(4 tau)): the four
+  // arcs between -pi, -th*, 0, th*, pi, each th = th* + (end - th*) u^2, midpoint rule in u.
+  const Real tau = U * omega / g, edge = tau > 0.25 ? std::acos(-1 / (4 * tau)) : pi / 2;
+  Complex total = 0;
+  const int n = 256;
+  for (Real end : {-pi, 0.0, pi})
+    for (Real from : {-edge, edge}) {
+      if ((end < 0 && from > 0) || (end > 0 && from < 0)) continue;
+      for (int i = 0; i < n; ++i) {
+        const Real u = (i + 0.5) / n;
+        total += direction(from + (end - from) * u * u) * (2 * std::abs(end - from) * u / n);
+      }
+    }
   return g / pi * total;
 }
 
 }  // namespace
 
 TEST(TranslatingPulsating, ItsRadiationConditionIsTheLimitOfASmallDamping) {
-  // Independent of the pole bookkeeping: omega - i eps at eps = 1 % and 0.5 % of omega, the limit
-  // eps -> 0 by Richardson (the damped value is smooth in eps).
-  const Real omega = 2.0, U = 0.15 * g / omega;
-  for (const Point& p : {points[0], points[3]}) {
-    const Complex h = translating_pulsating_reference(p.X, p.Y, p.V, omega, U, g).value;
-    const Complex limit = 2.0 * damped(p, omega, U, 0.005 * omega) - damped(p, omega, U, 0.01 * omega);
-    EXPECT_LT(std::abs(h - limit), 1e-3 * std::abs(h)) << p.X << " " << p.Y << " " << p.V;
-  }
+  // Independent of the pole bookkeeping: omega - i eps at eps = 0.5 % and 0.25 % of omega, the
+  // limit eps -> 0 by Richardson. Below tau = 1/4 and above it (directions without a real root,
+  // the roots meeting at cos th = -1/(4 tau)). The check's own spread (the limit from 1 % and
+  // 0.5 % instead) is up to 5e-4 of |H| beyond 1/4: 2e-3 tested, measured 2e-5 to 1.1e-3.
+  const Real omega = 2.0;
+  for (Real tau : {0.15, 0.3, 0.8})
+    for (const Point& p : {points[0], points[3]}) {
+      const Real U = tau * g / omega;
+      const Complex h = translating_pulsating_reference(p.X, p.Y, p.V, omega, U, g).value;
+      const Complex limit = 2.0 * damped(p, omega, U, 0.0025 * omega) - damped(p, omega, U, 0.005 * omega);
+      EXPECT_LT(std::abs(h - limit), 2e-3 * std::abs(h)) << "tau " << tau << " at " << p.X << " " << p.Y << " " << p.V;
+    }
 }

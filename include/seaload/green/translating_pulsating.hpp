@@ -24,9 +24,12 @@ struct TranslatingPulsatingTerm {
   Complex d2_dx2{0};
 };
 
-// Slow reference evaluator by direct quadrature over th and k (the poles subtracted on windows
-// symmetric about them), for V < 0 and tau = U omega / g up to 0.22 (the roots apart). For tests
-// and for checking faster forms; NumericalError outside that domain.
+// Slow reference evaluator by direct quadrature over th and k (real roots subtracted on windows
+// symmetric about them, close ones together, complex ones near the axis as an arctangent; the
+// 1/sqrt singularity where the roots meet taken away by th = th* + c u^2), for V < 0 and
+// |tau| = |U omega / g| <= 0.22 or 0.27 <= |tau| <= 2 (the neighbourhood of 1/4, where the roots
+// meet at th = pi, is not covered). About 0.3 s; for tests and for checking faster forms;
+// NumericalError outside that domain.
 TranslatingPulsatingTerm translating_pulsating_reference(Real X, Real Y, Real V, Real omega, Real U, Real gravity);
 
 }  // namespace seaload
