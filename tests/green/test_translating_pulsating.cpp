@@ -117,3 +117,26 @@ TEST(TranslatingPulsating, ItsRadiationConditionIsTheLimitOfASmallDamping) {
       EXPECT_LT(std::abs(h - limit), 2e-3 * std::abs(h)) << "tau " << tau << " at " << p.X << " " << p.Y << " " << p.V;
     }
 }
+
+TEST(TranslatingPulsating, AsOmegaVanishesItIsTheSteadyKelvinSourceWithItsWakeDownstream) {
+  // omega -> 0: the larger root k2 = k0 sec^2 th (k0 = g/U^2) has sigma = -k2 U cos th, so its
+  // radiation terms pair th with th + pi into the real, odd R(X) = -2 Int_{-pi/2}^{pi/2} k2
+  // e^{k2 V} sin(k2 X cos th) dth, while the principal values are even in (X, Y): H(X) - H(-X) =
+  // 2 R(X) on the track. Far downstream near the surface this is the Kelvin wake, 2 R / k0 ->
+  // -4 pi Y1(k0 |X|) (Wehausen & Laitone 1960, sec. 13).
+  const Real U = 1.0, k0 = g / (U * U);
+  const Real X = -4 / k0, V = -0.5 / k0;
+  const Real R = -2 * integrate([&](Real th) {
+    const Real k2 = k0 / (std::cos(th) * std::cos(th));
+    return k2 * std::exp(k2 * V) * std::sin(k2 * X * std::cos(th));
+  }, -pi / 2, pi / 2, 1e-12);
+  auto odd_part = [&](Real tau) {
+    const Real omega = tau * g / U;
+    return translating_pulsating_reference(X, 0, V, omega, U, g).value - translating_pulsating_reference(-X, 0, V, omega, U, g).value;
+  };
+  const Complex at_2 = odd_part(0.002), at_1 = odd_part(0.001);
+  EXPECT_NEAR(at_1.real(), 2 * R, 1e-3 * std::abs(2 * R));
+  EXPECT_NEAR(at_2.real(), 2 * R, 1e-3 * std::abs(2 * R));
+  // The imaginary part (the roots of th and th + pi no longer alike) falls like tau.
+  EXPECT_NEAR(at_2.imag() / at_1.imag(), 2.0, 0.1);
+}
