@@ -1,6 +1,7 @@
 #include "seaload/green/translating_pulsating.hpp"
 
 #include <array>
+#include <string>
 #include <cmath>
 #include <vector>
 
@@ -124,44 +125,203 @@ Terms k_integral(Real c, Real s_dir, Real X, Real Y, Real V, Real omega, Real U,
   return sum;
 }
 
-}  // namespace
+// Int_{-pi}^{pi} per_direction(th) dth: 16-point Gauss on 64 parts below tau = 1/4; beyond it
+// the directions with 1 + 4 tau cos th < 0 have no real root, and at the edge th* the two roots
+// meet and the integrand goes like 1/sqrt|th - th*|: th = th* -+ (length) u^2 on each side.
+template <class F>
+Terms direction_integral(Real tau, Real U, const F& per_direction) {
+  if (std::abs(tau) < 0.25) return gauss(-pi, pi, 64, per_direction);
+  const Real edge = std::acos(-1 / (4 * std::abs(tau)));
+  const Real critical = U > 0 ? edge : pi - edge;  // U < 0 mirrors the directions
+  const std::vector<Real> breaks = {-pi, -critical, 0, critical, pi};
+  Terms total = Terms::Zero();
+  for (size_t i = 0; i + 1 < breaks.size(); ++i) {
+    const Real a = breaks[i], b = breaks[i + 1];
+    const bool at_a = std::abs(std::abs(a) - critical) < 1e-14, at_b = std::abs(std::abs(b) - critical) < 1e-14;
+    if (!at_a && !at_b) {
+      total += gauss(a, b, 16, per_direction);
+      continue;
+    }
+    // The singular end at u = 0: th = end + (other - end) u^2, dth = 2 (other - end) u du.
+    const Real end = at_a ? a : b, other = at_a ? b : a;
+    const Terms part = gauss(0, 1, 32, [&](Real u) { return Terms(per_direction(end + (other - end) * u * u) * (2 * (other - end) * u)); });
+    total += at_a ? part : Terms(-part);
+  }
+  return total;
+}
 
-TranslatingPulsatingTerm translating_pulsating_reference(Real X, Real Y, Real V, Real omega, Real U, Real gravity) {
+void check_domain(Real V, Real omega, Real U, Real gravity, const char* name) {
   const Real tau = U * omega / gravity;
   if (!(V < 0) || !(omega > 0) || !(std::abs(tau) <= 0.22 || (std::abs(tau) >= 0.27 && std::abs(tau) <= 2)))
-    throw NumericalError("translating_pulsating_reference: needs V < 0, omega > 0 and |U omega / g| <= 0.22 or in [0.27, 2], found V = " +
+    throw NumericalError(std::string(name) + ": needs V < 0, omega > 0 and |U omega / g| <= 0.22 or in [0.27, 2], found V = " +
                          std::to_string(V) + ", tau = " + std::to_string(tau));
-  auto direction = [&](Real th) { return Terms(k_integral(std::cos(th), std::sin(th), X, Y, V, omega, U, gravity)); };
-  Terms total = Terms::Zero();
-  if (std::abs(tau) < 0.25) {
-    // Smooth in th: 16-point Gauss on 64 parts of [-pi, pi].
-    total = gauss(-pi, pi, 64, direction);
-  } else {
-    // Beyond tau = 1/4 the directions with 1 + 4 tau cos th < 0 have no real root; at the edge
-    // th* the two roots meet and the integrand goes like 1/sqrt|th - th*|: th = th* -+ (length) u^2
-    // on each side takes it away.
-    const Real edge = std::acos(-1 / (4 * std::abs(tau)));
-    const Real critical = U > 0 ? edge : pi - edge;  // U < 0 mirrors the directions
-    const std::vector<Real> breaks = {-pi, -critical, 0, critical, pi};
-    for (size_t i = 0; i + 1 < breaks.size(); ++i) {
-      const Real a = breaks[i], b = breaks[i + 1];
-      const bool at_a = std::abs(std::abs(a) - critical) < 1e-14, at_b = std::abs(std::abs(b) - critical) < 1e-14;
-      // The singular end at u = 0: th = end + (other - end) u^2, dth = 2 (other - end) u du.
-      const Real end = at_a ? a : b, other = at_a ? b : a;
-      if (!at_a && !at_b) {
-        total += gauss(a, b, 16, direction);
-        continue;
-      }
-      const Terms part = gauss(0, 1, 32, [&](Real u) { return Terms(direction(end + (other - end) * u * u) * (2 * (other - end) * u)); });
-      total += at_a ? part : Terms(-part);
-    }
-  }
-  const Terms h = gravity / pi * total;
+}
+
+TranslatingPulsatingTerm to_term(const Terms& h) {
   TranslatingPulsatingTerm out;
   out.value = h[0];
   out.gradient << h[1], h[2], h[3];
   out.d2_dx2 = h[4];
   return out;
+}
+
+// e^{z} E1(z), principal branch, without overflow for large |z|: the power series for |z| <= 4
+// and, near the cut (Re z < -|Im z|, where the continued fraction converges slowly), to |z| = 30; the
+// continued fraction in between; the asymptotic series beyond 30 (A&S 5.1.11, 5.1.22, 5.1.51).
+Complex scaled_e1(Complex z) {
+  if (z == Complex(0)) throw NumericalError("exponential_integral_e1: E1(0) is infinite");
+  const Real r = std::abs(z);
+  if (r <= 4 || (z.real() < -std::abs(z.imag()) && r <= 30)) {
+    // E1(z) = -gamma - ln z - sum_{n>=1} (-z)^n / (n n!).
+    constexpr Real euler_gamma = 0.57721566490153286;
+    Complex term = 1, sum = 0;
+    for (int n = 1; n < 200; ++n) {
+      term *= -z / static_cast<Real>(n);
+      const Complex add = term / static_cast<Real>(n);
+      sum += add;
+      if (std::abs(add) < 1e-17 * std::abs(sum)) break;
+    }
+    return std::exp(z) * (-euler_gamma - std::log(z) - sum);
+  }
+  if (r > 30) {
+    // 1/z sum (-1)^n n! / z^n, to the smallest term.
+    Complex term = 1, sum = 1;
+    for (int n = 1; n < 40; ++n) {
+      const Complex next = term * (-static_cast<Real>(n) / z);
+      if (std::abs(next) > std::abs(term)) break;
+      term = next;
+      sum += term;
+      if (std::abs(term) < 1e-17) break;
+    }
+    return sum / z;
+  }
+  // The even continued fraction 1 / (z + 1 - 1^2 / (z + 3 - 2^2 / (z + 5 - ...))), modified Lentz.
+  const Real tiny = 1e-300;
+  Complex b = z + 1.0, c = 1.0 / tiny, d = 1.0 / b, h = d;
+  for (int n = 1; n < 500; ++n) {
+    const Real a = -static_cast<Real>(n) * n;
+    b += 2.0;
+    d = 1.0 / (a * d + b);
+    c = b + a / c;
+    const Complex delta = c * d;
+    h *= delta;
+    if (std::abs(delta - 1.0) < 1e-16) break;
+  }
+  return h;
+}
+
+// Int_0^inf e^{k zeta} / (k - kj) dk (Re zeta < 0): e^w E1(w), w = kj zeta, and the residue e^w
+// swept when the path turns from the real axis onto the ray arg k = arg(1 / -zeta): all of it for
+// a root inside that sector, half for one on the real axis (the principal value).
+Complex pole_integral(Complex kj, Complex zeta) {
+  const Complex w = kj * zeta;
+  const Complex value = scaled_e1(w);
+  const Real ray = std::arg(-1.0 / zeta), at = std::arg(kj);  // the ray's angle, in (-pi/2, pi/2)
+  if (kj.imag() == 0) return value + Complex(0, pi) * (ray >= 0 ? 1.0 : -1.0) * std::exp(w);
+  if (ray > 0 && at > 0 && at < ray) return value + Complex(0, 2 * pi) * std::exp(w);
+  if (ray < 0 && at < 0 && at > ray) return value - Complex(0, 2 * pi) * std::exp(w);
+  return value;
+}
+
+// The closed-form wavenumber integral of one direction (see the header).
+Terms k_closed_form(Real c, Real s_dir, Real X, Real Y, Real V, Real omega, Real U, Real g) {
+  const Real w = X * c + Y * s_dir, s = U * c;
+  const Complex zeta(V, w == 0 ? 0.0 : w);
+  auto terms = [&](const Complex& p1, const Complex& p2, const Complex& p3) {
+    Terms t;
+    t << p1, Complex(0, c) * p2, Complex(0, s_dir) * p2, p2, -c * c * p3;
+    return t;
+  };
+  Terms sum = Terms::Zero();
+  const Real b = g + 2 * omega * s, disc = g * g + 4 * g * omega * s;
+  if (s == 0) {
+    // D = g (k - K): k^n / (k - K) = (k^{n-1} + K k^{n-2} + ...) + K^n / (k - K).
+    const Real K = omega * omega / g;
+    const Complex J = pole_integral(K, zeta), e0 = -1.0 / zeta, e1 = 1.0 / (zeta * zeta);
+    const Complex p1 = K * J + e0, p2 = K * K * J + K * e0 + e1;
+    const Complex e2 = -2.0 / (zeta * zeta * zeta);
+    const Complex p3 = K * K * K * J + K * K * e0 + K * e1 + e2;
+    sum = terms(p1 / g, p2 / g, p3 / g);
+  } else {
+    Complex k1, k2;
+    if (disc >= 0) {
+      const Real q = b + std::sqrt(disc);
+      k1 = 2 * omega * omega / q;
+      k2 = q / (2 * s * s);
+    } else {
+      const Real kr = b / (2 * s * s), ki = std::sqrt(-disc) / (2 * s * s);
+      k1 = Complex(kr, -ki);
+      k2 = Complex(kr, ki);
+    }
+    const Complex J1 = pole_integral(k1, zeta);
+    // Int_0^inf k^j e^{k zeta} dk = j! / (-zeta)^{j+1}.
+    auto moment = [&](int j) {
+      Complex m = 1.0 / -zeta;
+      for (int i = 1; i <= j; ++i) m *= static_cast<Real>(i) / -zeta;
+      return m;
+    };
+    // Int_0^inf k^N e^{k zeta} / (k - k1) dk = sum_{j<N} k1^{N-1-j} moment(j) + k1^N J1.
+    auto over_k1 = [&](int N) {
+      Complex out = std::pow(k1, N) * J1;
+      for (int j = 0; j < N; ++j) out += std::pow(k1, N - 1 - j) * moment(j);
+      return out;
+    };
+    Complex p[3];
+    if (disc >= 0 && k2.real() * -V > 1e3) {
+      // The second root far beyond the decay (e^{k2 V} nil): 1 / (k - k2) = -(1/k2) sum (k/k2)^m,
+      // so 1/D = (1 / (s^2 k2)) sum_m (k/k2)^m / (k - k1), four terms to 1e-12.
+      for (int n = 1; n <= 3; ++n) {
+        Complex sum_m = 0, factor = 1;
+        for (int m = 0; m < 4; ++m, factor /= k2) sum_m += factor * over_k1(n + m);
+        p[n - 1] = sum_m / (s * s * k2);
+      }
+    } else {
+      // k^n / ((k - k1)(k - k2)) = Q_n + (k1^n / (k - k1) - k2^n / (k - k2)) / (k1 - k2).
+      const Complex J2 = pole_integral(k2, zeta);
+      auto fractions = [&](int n) { return (std::pow(k1, n) * J1 - std::pow(k2, n) * J2) / (k1 - k2); };
+      const Real scale = -1 / (s * s);
+      p[0] = scale * fractions(1);
+      p[1] = scale * (moment(0) + fractions(2));
+      p[2] = scale * (moment(1) + (k1 + k2) * moment(0) + fractions(3));
+    }
+    sum = terms(p[0], p[1], p[2]);
+    // The radiation condition at the real roots: -i pi sign(sigma) f(k_j) / |D'(k_j)|.
+    if (disc >= 0)
+      for (Real k : {k1.real(), k2.real()}) {
+        const Real sigma = omega - k * s, d_prime = g + 2 * s * sigma;
+        const Complex e = k * std::exp(k * zeta);
+        Terms f;
+        f << e, e * Complex(0, k * c), e * Complex(0, k * s_dir), e * k, -e * k * k * c * c;
+        sum += Complex(0, -pi) * (sigma > 0 ? 1.0 : -1.0) * f / std::abs(d_prime);
+      }
+    return sum;
+  }
+  // s = 0: the one root K's radiation term.
+  const Real K = omega * omega / g;
+  const Complex e = K * std::exp(K * zeta);
+  Terms f;
+  f << e, e * Complex(0, K * c), e * Complex(0, K * s_dir), e * K, -e * K * K * c * c;
+  return sum + Complex(0, -pi) * f / g;
+}
+
+}  // namespace
+
+Complex exponential_integral_e1(Complex z) { return std::exp(-z) * scaled_e1(z); }
+
+TranslatingPulsatingTerm translating_pulsating_reference(Real X, Real Y, Real V, Real omega, Real U, Real gravity) {
+  check_domain(V, omega, U, gravity, "translating_pulsating_reference");
+  const Terms total = direction_integral(U * omega / gravity, U, [&](Real th) {
+    return Terms(k_integral(std::cos(th), std::sin(th), X, Y, V, omega, U, gravity));
+  });
+  return to_term(gravity / pi * total);
+}
+
+TranslatingPulsatingTerm translating_pulsating(Real X, Real Y, Real V, Real omega, Real U, Real gravity) {
+  check_domain(V, omega, U, gravity, "translating_pulsating");
+  const Terms total = direction_integral(U * omega / gravity, U, [&](Real th) {
+    return Terms(k_closed_form(std::cos(th), std::sin(th), X, Y, V, omega, U, gravity));
+  });
+  return to_term(gravity / pi * total);
 }
 
 }  // namespace seaload

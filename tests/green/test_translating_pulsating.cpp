@@ -140,3 +140,40 @@ TEST(TranslatingPulsating, AsOmegaVanishesItIsTheSteadyKelvinSourceWithItsWakeDo
   // The imaginary part (the roots of th and th + pi no longer alike) falls like tau.
   EXPECT_NEAR(at_2.imag() / at_1.imag(), 2.0, 0.1);
 }
+
+TEST(ExponentialIntegral, AgreesWithItsIntegralEverywhereOffTheCut) {
+  // E1(z) = e^{-z} Int_0^inf e^{-t} / (z + t) dt (|arg z| < pi), across the series, the continued
+  // fraction and the asymptotic ranges; and on the cut's upper side E1(-x + i0) = -Ei(x) - i pi.
+  for (Complex z : {Complex(0.5, 0.5), Complex(-2, 1), Complex(3, -4), Complex(-6, 0.5), Complex(10, 10), Complex(-20, 5),
+                    Complex(40, -3), Complex(-35, 2), Complex(-3.9, -0.1), Complex(5, 0)}) {
+    auto integrand = [&](Real t) { return std::exp(-t) / (z + t); };
+    const Complex integral(integrate([&](Real t) { return integrand(t).real(); }, 0, 60, 1e-13, 1e-300),
+                           integrate([&](Real t) { return integrand(t).imag(); }, 0, 60, 1e-13, 1e-300));
+    const Complex expected = std::exp(-z) * integral;
+    EXPECT_LT(std::abs(exponential_integral_e1(z) - expected), 1e-10 * std::abs(expected)) << z;
+  }
+  for (Real x : {0.5, 3.0, 8.0, 40.0}) {
+    const Complex e = exponential_integral_e1(Complex(-x, 0.0));
+    EXPECT_NEAR(e.real(), -std::expint(x), 1e-11 * std::expint(x)) << x;
+    // At x = 40 the -i pi is 1e-15 of |E1| (e^40 / 40): below the real part's last digit.
+    if (x < 10) {
+      EXPECT_NEAR(e.imag(), -pi, 1e-9) << x;
+    }
+  }
+}
+
+TEST(TranslatingPulsating, TheClosedFormInWavenumberAgreesWithTheReference) {
+  // Value, gradient and d2/dx2 to 1e-6 of the largest, below and above tau = 1/4, at zero speed and
+  // for a body going astern.
+  const Real omega = 2.0;
+  for (Real tau : {0.0, 0.2, 0.3, 0.8, -0.15})
+    for (const Point& p : {points[0], points[1], points[3]}) {
+      const Real U = tau * g / omega;
+      const TranslatingPulsatingTerm r = translating_pulsating_reference(p.X, p.Y, p.V, omega, U, g);
+      const TranslatingPulsatingTerm f = translating_pulsating(p.X, p.Y, p.V, omega, U, g);
+      const Real scale = std::abs(r.value) + r.gradient.norm() + std::abs(r.d2_dx2);
+      EXPECT_LT(std::abs(f.value - r.value), 1e-6 * scale) << "tau " << tau << " at " << p.X << " " << p.Y << " " << p.V;
+      EXPECT_LT((f.gradient - r.gradient).norm(), 1e-6 * scale) << "tau " << tau << " at " << p.X << " " << p.Y << " " << p.V;
+      EXPECT_LT(std::abs(f.d2_dx2 - r.d2_dx2), 1e-6 * scale) << "tau " << tau << " at " << p.X << " " << p.Y << " " << p.V;
+    }
+}

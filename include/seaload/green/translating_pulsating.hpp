@@ -32,4 +32,18 @@ struct TranslatingPulsatingTerm {
 // NumericalError outside that domain.
 TranslatingPulsatingTerm translating_pulsating_reference(Real X, Real Y, Real V, Real omega, Real U, Real gravity);
 
+// Faster evaluator, the same domain: the wavenumber integral in closed form. With
+// D = -s^2 (k - k1)(k - k2), s = U cos th, the partial fractions of k^n / D leave
+// J(k_j) = Int_0^inf e^{k zeta} / (k - k_j) dk, zeta = V + i (X cos th + Y sin th), which is
+// e^{w} E1(w), w = k_j zeta, plus the part of the residue e^{w} the rotation of the path onto the
+// ray of fastest decay sweeps (half of it, i pi sign(Im w) e^{w}, for a root on the real axis:
+// the principal value); one integral over th remains (Noblesse 1982's single-integral idea).
+TranslatingPulsatingTerm translating_pulsating(Real X, Real Y, Real V, Real omega, Real U, Real gravity);
+
+// The exponential integral E1(z) = Int_z^inf e^{-t} / t dt of a complex argument, principal
+// branch (cut along the negative real axis; Im z = +0 takes its upper side): the power series
+// for |z| <= 4 (to 30 left of the imaginary axis), the continued fraction beyond, the asymptotic
+// series for |z| > 30 (A&S 5.1).
+Complex exponential_integral_e1(Complex z);
+
 }  // namespace seaload
