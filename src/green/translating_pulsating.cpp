@@ -130,7 +130,20 @@ Terms k_integral(Real c, Real s_dir, Real X, Real Y, Real V, Real omega, Real U,
 // meet and the integrand goes like 1/sqrt|th - th*|: th = th* -+ (length) u^2 on each side.
 template <class F>
 Terms direction_integral(Real tau, Real U, const F& per_direction) {
-  if (std::abs(tau) < 0.25) return gauss(-pi, pi, 64, per_direction);
+  const Real t = std::abs(tau);
+  if (t < 0.2) return gauss(-pi, pi, 64, per_direction);
+  if (t < 0.25) {
+    // Near tau = 1/4 the roots nearly meet at the direction against the motion (cos th = -1 for
+    // U > 0): 1 + 4 tau cos th ~ (1 - 4 tau) + 2 tau phi^2, phi the angle from it. phi = a sinh(v),
+    // a = sqrt((1 - 4 tau) / (2 tau)), makes 1 / sqrt of it smooth; on 0.6 rad each side of it.
+    const Real back = U > 0 ? pi : 0.0, a = std::sqrt((1 - 4 * t) / (2 * t)), span = 0.6, top = std::asinh(span / a);
+    auto graded = [&](Real sign) {
+      return gauss(0, top, 32, [&](Real v) { return Terms(per_direction(back + sign * a * std::sinh(v)) * (a * std::cosh(v))); });
+    };
+    Terms total = graded(1) + graded(-1);  // back + phi and back - phi (th taken mod 2 pi)
+    const Real from = back + span, to = back + 2 * pi - span;
+    return total + gauss(from, to, 48, per_direction);
+  }
   const Real edge = std::acos(-1 / (4 * std::abs(tau)));
   const Real critical = U > 0 ? edge : pi - edge;  // U < 0 mirrors the directions
   const std::vector<Real> breaks = {-pi, -critical, 0, critical, pi};
@@ -152,8 +165,8 @@ Terms direction_integral(Real tau, Real U, const F& per_direction) {
 
 void check_domain(Real V, Real omega, Real U, Real gravity, const char* name) {
   const Real tau = U * omega / gravity;
-  if (!(V < 0) || !(omega > 0) || !(std::abs(tau) <= 0.22 || (std::abs(tau) >= 0.27 && std::abs(tau) <= 2)))
-    throw NumericalError(std::string(name) + ": needs V < 0, omega > 0 and |U omega / g| <= 0.22 or in [0.27, 2], found V = " +
+  if (!(V < 0) || !(omega > 0) || !(std::abs(tau) <= 2) || std::abs(std::abs(tau) - 0.25) < 1e-3)
+    throw NumericalError(std::string(name) + ": needs V < 0, omega > 0 and |U omega / g| <= 2 but not within 0.001 of 1/4, found V = " +
                          std::to_string(V) + ", tau = " + std::to_string(tau));
 }
 

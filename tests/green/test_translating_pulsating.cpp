@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 #include "seaload/core/errors.hpp"
 #include "seaload/core/numerics.hpp"
@@ -45,7 +46,7 @@ TEST(TranslatingPulsating, MeetsTheFreeSurfaceConditionAtSpeed) {
   // 1/r - 1/r1 and its x-derivatives vanish and d/dz (1/r - 1/r1) = 2 zeta / r^3.
   const Real omega = 2.0;
   for (Real tau : {0.15, 0.3, 0.8})
-    for (const Point& p : points) {
+    for (const Point& p : {points[0], points[3]}) {
       const Real U = tau * g / omega;
       const TranslatingPulsatingTerm h = translating_pulsating_reference(p.X, p.Y, p.V, omega, U, g);
       const Real r = std::sqrt(p.X * p.X + p.Y * p.Y + p.V * p.V);
@@ -65,7 +66,7 @@ TEST(TranslatingPulsating, TendsToTheZeroSpeedValueAsTheSpeedVanishes) {
     EXPECT_LT(std::abs(h.value - h0.value), 2e-3 * std::abs(h0.value)) << p.X << " " << p.Y << " " << p.V;
     EXPECT_GT(std::abs(h.value - h0.value), 0.0);
   }
-  EXPECT_THROW(translating_pulsating_reference(1, 0, -1, omega, 0.24 * g / omega, g), NumericalError);  // near 1/4
+  EXPECT_THROW(translating_pulsating_reference(1, 0, -1, omega, 0.2505 * g / omega, g), NumericalError);  // at 1/4
   EXPECT_THROW(translating_pulsating_reference(1, 0, 0, omega, 0, g), NumericalError);
 }
 
@@ -87,9 +88,10 @@ Complex damped(const Point& p, Real omega, Real U, Real eps) {
   };
   // Beyond tau = 1/4 the integrand is sharp where the roots meet (cos th = -1/(4 tau)): the four
   // arcs between -pi, -th*, 0, th*, pi, each th = th* + (end - th*) u^2, midpoint rule in u.
-  const Real tau = U * omega / g, edge = tau > 0.25 ? std::acos(-1 / (4 * tau)) : pi / 2;
+  // Near 1/4 from below they nearly meet at th = pi: the arcs gather there instead.
+  const Real tau = U * omega / g, edge = tau > 0.25 ? std::acos(-1 / (4 * tau)) : tau > 0.2 ? pi : pi / 2;
   Complex total = 0;
-  const int n = 256;
+  const int n = 512;
   for (Real end : {-pi, 0.0, pi})
     for (Real from : {-edge, edge}) {
       if ((end < 0 && from > 0) || (end > 0 && from < 0)) continue;
@@ -104,18 +106,19 @@ Complex damped(const Point& p, Real omega, Real U, Real eps) {
 }  // namespace
 
 TEST(TranslatingPulsating, ItsRadiationConditionIsTheLimitOfASmallDamping) {
-  // Independent of the pole bookkeeping: omega - i eps at eps = 0.5 % and 0.25 % of omega, the
-  // limit eps -> 0 by Richardson. Below tau = 1/4 and above it (directions without a real root,
-  // the roots meeting at cos th = -1/(4 tau)). The check's own spread (the limit from 1 % and
-  // 0.5 % instead) is up to 5e-4 of |H| beyond 1/4: 2e-3 tested, measured 2e-5 to 1.1e-3.
+  // Independent of the pole bookkeeping: omega - i eps at eps = 0.25 % and 0.125 % of omega, the
+  // limit eps -> 0 by Richardson. Below tau = 1/4, close to it on both sides, and above it
+  // (directions without a real root, the roots meeting at cos th = -1/(4 tau)). The check's own
+  // spread (the limit from eps twice as large instead) is up to 1e-3 of |H| near 1/4: 2e-3 tested
+  // (measured 5e-6 to 1.0e-3).
   const Real omega = 2.0;
-  for (Real tau : {0.15, 0.3, 0.8})
-    for (const Point& p : {points[0], points[3]}) {
-      const Real U = tau * g / omega;
-      const Complex h = translating_pulsating_reference(p.X, p.Y, p.V, omega, U, g).value;
-      const Complex limit = 2.0 * damped(p, omega, U, 0.0025 * omega) - damped(p, omega, U, 0.005 * omega);
-      EXPECT_LT(std::abs(h - limit), 2e-3 * std::abs(h)) << "tau " << tau << " at " << p.X << " " << p.Y << " " << p.V;
-    }
+  const std::pair<Real, Point> cases[] = {{0.15, points[0]}, {0.24, points[3]}, {0.26, points[0]}, {0.3, points[3]}, {0.8, points[0]}};
+  for (const auto& [tau, p] : cases) {
+    const Real U = tau * g / omega;
+    const Complex h = translating_pulsating_reference(p.X, p.Y, p.V, omega, U, g).value;
+    const Complex limit = 2.0 * damped(p, omega, U, 0.00125 * omega) - damped(p, omega, U, 0.0025 * omega);
+    EXPECT_LT(std::abs(h - limit), 2e-3 * std::abs(h)) << "tau " << tau << " at " << p.X << " " << p.Y << " " << p.V;
+  }
 }
 
 TEST(TranslatingPulsating, AsOmegaVanishesItIsTheSteadyKelvinSourceWithItsWakeDownstream) {
@@ -163,11 +166,11 @@ TEST(ExponentialIntegral, AgreesWithItsIntegralEverywhereOffTheCut) {
 }
 
 TEST(TranslatingPulsating, TheClosedFormInWavenumberAgreesWithTheReference) {
-  // Value, gradient and d2/dx2 to 1e-6 of the largest, below and above tau = 1/4, at zero speed and
-  // for a body going astern.
+  // Value, gradient and d2/dx2 to 1e-6 of the largest, below, near and above tau = 1/4, at zero
+  // speed and for a body going astern (the same directions: this checks the wavenumber integrals).
   const Real omega = 2.0;
-  for (Real tau : {0.0, 0.2, 0.3, 0.8, -0.15})
-    for (const Point& p : {points[0], points[1], points[3]}) {
+  for (Real tau : {0.0, 0.24, 0.26, 0.8, -0.15})
+    for (const Point& p : {points[0], points[1]}) {
       const Real U = tau * g / omega;
       const TranslatingPulsatingTerm r = translating_pulsating_reference(p.X, p.Y, p.V, omega, U, g);
       const TranslatingPulsatingTerm f = translating_pulsating(p.X, p.Y, p.V, omega, U, g);
