@@ -128,21 +128,22 @@ Terms k_integral(Real c, Real s_dir, Real X, Real Y, Real V, Real omega, Real U,
 // Int_{-pi}^{pi} per_direction(th) dth: 16-point Gauss on 64 parts below tau = 1/4; beyond it
 // the directions with 1 + 4 tau cos th < 0 have no real root, and at the edge th* the two roots
 // meet and the integrand goes like 1/sqrt|th - th*|: th = th* -+ (length) u^2 on each side.
+// `parts` scales the numbers of Gauss parts (4: the reference's).
 template <class F>
-Terms direction_integral(Real tau, Real U, const F& per_direction) {
+Terms direction_integral(Real tau, Real U, const F& per_direction, int parts = 4) {
   const Real t = std::abs(tau);
-  if (t < 0.2) return gauss(-pi, pi, 64, per_direction);
+  if (t < 0.2) return gauss(-pi, pi, 16 * parts, per_direction);
   if (t < 0.25) {
     // Near tau = 1/4 the roots nearly meet at the direction against the motion (cos th = -1 for
     // U > 0): 1 + 4 tau cos th ~ (1 - 4 tau) + 2 tau phi^2, phi the angle from it. phi = a sinh(v),
     // a = sqrt((1 - 4 tau) / (2 tau)), makes 1 / sqrt of it smooth; on 0.6 rad each side of it.
     const Real back = U > 0 ? pi : 0.0, a = std::sqrt((1 - 4 * t) / (2 * t)), span = 0.6, top = std::asinh(span / a);
     auto graded = [&](Real sign) {
-      return gauss(0, top, 32, [&](Real v) { return Terms(per_direction(back + sign * a * std::sinh(v)) * (a * std::cosh(v))); });
+      return gauss(0, top, 8 * parts, [&](Real v) { return Terms(per_direction(back + sign * a * std::sinh(v)) * (a * std::cosh(v))); });
     };
     Terms total = graded(1) + graded(-1);  // back + phi and back - phi (th taken mod 2 pi)
     const Real from = back + span, to = back + 2 * pi - span;
-    return total + gauss(from, to, 48, per_direction);
+    return total + gauss(from, to, 12 * parts, per_direction);
   }
   const Real edge = std::acos(-1 / (4 * std::abs(tau)));
   const Real critical = U > 0 ? edge : pi - edge;  // U < 0 mirrors the directions
@@ -152,15 +153,22 @@ Terms direction_integral(Real tau, Real U, const F& per_direction) {
     const Real a = breaks[i], b = breaks[i + 1];
     const bool at_a = std::abs(std::abs(a) - critical) < 1e-14, at_b = std::abs(std::abs(b) - critical) < 1e-14;
     if (!at_a && !at_b) {
-      total += gauss(a, b, 16, per_direction);
+      total += gauss(a, b, 4 * parts, per_direction);
       continue;
     }
     // The singular end at u = 0: th = end + (other - end) u^2, dth = 2 (other - end) u du.
     const Real end = at_a ? a : b, other = at_a ? b : a;
-    const Terms part = gauss(0, 1, 32, [&](Real u) { return Terms(per_direction(end + (other - end) * u * u) * (2 * (other - end) * u)); });
+    const Terms part = gauss(0, 1, 8 * parts, [&](Real u) { return Terms(per_direction(end + (other - end) * u * u) * (2 * (other - end) * u)); });
     total += at_a ? part : Terms(-part);
   }
   return total;
+}
+
+// The waves that matter have k up to ~40/|V|, their phase k (X cos th + Y sin th) turns faster in
+// th the farther and shallower the point: Gauss parts in proportion to R / (4 |V|), at least 4
+// (converged to 2e-7 against twice as many, R/|V| up to 41, tau 0.1-1.5).
+int direction_parts(Real X, Real Y, Real V) {
+  return 4 * static_cast<int>(std::ceil(std::max(1.0, std::hypot(X, Y) / (4 * -V))));
 }
 
 void check_domain(Real V, Real omega, Real U, Real gravity, const char* name) {
@@ -325,7 +333,7 @@ TranslatingPulsatingTerm translating_pulsating_reference(Real X, Real Y, Real V,
   check_domain(V, omega, U, gravity, "translating_pulsating_reference");
   const Terms total = direction_integral(U * omega / gravity, U, [&](Real th) {
     return Terms(k_integral(std::cos(th), std::sin(th), X, Y, V, omega, U, gravity));
-  });
+  }, direction_parts(X, Y, V));
   return to_term(gravity / pi * total);
 }
 
@@ -333,7 +341,7 @@ TranslatingPulsatingTerm translating_pulsating(Real X, Real Y, Real V, Real omeg
   check_domain(V, omega, U, gravity, "translating_pulsating");
   const Terms total = direction_integral(U * omega / gravity, U, [&](Real th) {
     return Terms(k_closed_form(std::cos(th), std::sin(th), X, Y, V, omega, U, gravity));
-  });
+  }, direction_parts(X, Y, V));
   return to_term(gravity / pi * total);
 }
 
