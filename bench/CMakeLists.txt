@@ -24,6 +24,7 @@ target_link_libraries(bench_structure PRIVATE seaload_structure seaload_mesh ben
 add_executable(bench_bem_accuracy bench_bem_accuracy.cpp)
 target_compile_options(bench_bem_accuracy PRIVATE ${SEALOAD_WARNINGS})
 target_compile_definitions(bench_bem_accuracy PRIVATE SEALOAD_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data")
+target_include_directories(bench_bem_accuracy PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 target_link_libraries(bench_bem_accuracy PRIVATE seaload_bem seaload_mesh)
 add_executable(bench_translating_pulsating bench_translating_pulsating.cpp)
 target_compile_options(bench_translating_pulsating PRIVATE ${SEALOAD_WARNINGS})

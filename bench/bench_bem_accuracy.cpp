@@ -16,9 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -26,26 +24,13 @@
 #include "seaload/mesh/generators.hpp"
 #include "seaload/mesh/io.hpp"
 #include "seaload/mesh/operations.hpp"
+#include "hulme_table.hpp"
 
 using namespace seaload;
 
 namespace {
 
 using Table = std::map<Real, std::vector<Real>>;
-
-Table hulme(const std::string& file) {
-  std::ifstream in(std::string(SEALOAD_TEST_DATA) + "/" + file);
-  Table t;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#' || line[0] == 'k') continue;
-    std::stringstream s(line);
-    std::vector<Real> v;
-    for (std::string c; std::getline(s, c, ',');) v.push_back(c.empty() || c == "inf" ? NAN : std::stod(c));
-    if (std::isfinite(v[0])) t[v[0]] = v;
-  }
-  return t;
-}
 
 // A hemisphere as a mesh tool writes it: `rings` rings in polar angle from the pole to the
 // waterline, 4 x rings panels round each, the pole ring of quads with a repeated corner; written
@@ -135,7 +120,7 @@ Real richardson(Real h1, Real h2, Real h4) {
 
 int main(int argc, char** argv) {
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
-  const Table heave = hulme("hulme1982_hemisphere_heave.csv"), surge = hulme("hulme1982_hemisphere_surge.csv");
+  const Table heave = test::hulme_table("hulme1982_hemisphere_heave.csv"), surge = test::hulme_table("hulme1982_hemisphere_surge.csv");
   const std::vector<Real> kas = {0.4, 0.8, 1.2, 1.6, 2.0}, limit_kas = {0.4, 1.2, 2.0};
   struct Case {
     const char* name;

@@ -44,7 +44,7 @@ struct Influence {
 // dipoles cancel (d/dzeta (1/r + 1/r1) = 0 at zeta = 0).
 // `reference`: the exact formulas at every distance (BemOptions::reference_quadrature).
 Influence<Real> rankine_influence(const Collocation& x, const SourcePanel& p, Real image_sign, BemFormulation f, bool self,
-                                  bool reference = false);
+                                  bool reference);
 
 // Wave part K F of the infinite-depth Green function at K = omega^2/g. `self` on a lid panel:
 // the logarithmic singularity at the collocation point is integrated in polar coordinates.
@@ -52,7 +52,7 @@ Influence<Real> rankine_influence(const Collocation& x, const SourcePanel& p, Re
 // `evaluations` counts wave-term calls. `reference`: 64 Gauss points whatever the distance
 // (BemOptions::reference_quadrature).
 Influence<Complex> wave_influence(const Collocation& x, const SourcePanel& p, Real K, BemFormulation f, bool self,
-                                  const FiniteDepthCorrection* depth, long long& evaluations, bool reference = false);
+                                  const FiniteDepthCorrection* depth, long long& evaluations, bool reference);
 
 // Both entries of a pair of panels a, b far enough apart for the one-point rule: b's influence at
 // a's collocation point (ab) and a's at b's (ba), from one wave-term evaluation (the wave part

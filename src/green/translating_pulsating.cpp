@@ -1,8 +1,8 @@
 #include "seaload/green/translating_pulsating.hpp"
 
 #include <array>
-#include <string>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "seaload/core/errors.hpp"
@@ -31,27 +31,43 @@ Terms gauss(Real a, Real b, int pieces, const F& f) {
   return sum;
 }
 
-// The k integral of one direction: PV Int_0^inf f(k) / D(k) dk plus the poles' radiation terms,
-// f = k e^{kV} e^{ik w} (1, ik c, ik s, k, (ik c)^2).
+// The integrand's numerator of direction (c, s_dir) at wavenumber k, zeta = V + i (X c + Y s_dir):
+// k e^{k zeta} (1, ik c, ik s_dir, k, (ik c)^2), for the value, gradient and d2/dx2.
+Terms numerator(Real k, Complex zeta, Real c, Real s_dir) {
+  const Complex e = k * std::exp(k * zeta), ikc(0, k * c), iks(0, k * s_dir);
+  Terms t;
+  t << e, e * ikc, e * iks, e * k, e * ikc * ikc;
+  return t;
+}
+
+// The real roots of D = g k - (omega - k s)^2, s = U cos th: of s^2 k^2 - (g + 2 omega s) k +
+// omega^2 = 0, both positive when real, the small one first (stable as s -> 0); one, omega^2/g,
+// when s = 0; none when g + 4 omega s < 0.
+std::vector<Real> real_roots(Real omega, Real s, Real g) {
+  const Real disc = g * g + 4 * g * omega * s;
+  if (disc < 0) return {};
+  const Real q = g + 2 * omega * s + std::sqrt(disc);
+  if (s == 0) return {2 * omega * omega / q};
+  return {2 * omega * omega / q, q / (2 * s * s)};
+}
+
+// The radiation condition's share of a real root k: -i pi sign(sigma) f(k) / |D'(k)|, sigma =
+// omega - k s the root's frequency in the fluid's frame, D' = g + 2 s sigma.
+Terms radiation_term(Real k, Complex zeta, Real c, Real s_dir, Real omega, Real s, Real g) {
+  const Real sigma = omega - k * s, d_prime = g + 2 * s * sigma;
+  return Complex(0, -pi) * (sigma > 0 ? 1.0 : -1.0) * numerator(k, zeta, c, s_dir) / std::abs(d_prime);
+}
+
+// The k integral of one direction by quadrature: PV Int_0^inf f(k) / D(k) dk plus the poles'
+// radiation terms, f the numerator.
 Terms k_integral(Real c, Real s_dir, Real X, Real Y, Real V, Real omega, Real U, Real g) {
   const Real w = X * c + Y * s_dir, s = U * c;
-  auto f = [&](Real k) {
-    const Complex e = k * std::exp(k * V) * std::exp(Complex(0, k * w));
-    const Complex ikc(0, k * c), iks(0, k * s_dir);
-    Terms t;
-    t << e, e * ikc, e * iks, e * k, e * ikc * ikc;
-    return t;
-  };
+  const Complex zeta(V, w);
+  auto f = [&](Real k) { return numerator(k, zeta, c, s_dir); };
   auto D = [&](Real k) { return g * k - (omega - k * s) * (omega - k * s); };
   const Real k_max = 40 / -V;
-  // Real roots of s^2 k^2 - (g + 2 omega s) k + omega^2 = 0 (both positive when real).
-  std::vector<Real> roots;
+  const std::vector<Real> roots = real_roots(omega, s, g);
   const Real b = g + 2 * omega * s, disc = g * g + 4 * g * omega * s;
-  if (disc >= 0) {
-    const Real q = b + std::sqrt(disc);
-    roots.push_back(2 * omega * omega / q);  // the small root, stable as s -> 0
-    if (s != 0) roots.push_back(q / (2 * s * s));
-  }
   std::vector<Real> poles;
   for (Real k : roots)
     if (k < k_max) poles.push_back(k);
@@ -62,18 +78,13 @@ Terms k_integral(Real c, Real s_dir, Real X, Real Y, Real V, Real omega, Real U,
   };
   // Pieces of at most a quarter of the shortest scale (the decay 1/|V|, the oscillation 1/|w|).
   const Real scale = std::min(1 / -V, 1 / std::max(std::abs(w), 1e-12));
+  auto pieces_for = [&](Real length) { return std::max(1, static_cast<int>(std::ceil(length / (0.25 * scale)))); };
   auto plain = [&](Real a, Real bb) {
     if (bb <= a) return Terms::Zero().eval();
-    const int pieces = std::max(1, static_cast<int>(std::ceil((bb - a) / (0.25 * scale))));
-    return gauss(a, bb, pieces, [&](Real k) { return Terms(f(k) / D(k)); });
+    return gauss(a, bb, pieces_for(bb - a), [&](Real k) { return Terms(f(k) / D(k)); });
   };
   Terms sum = Terms::Zero();
-  // The radiation condition: -i pi sign(sigma) Res at each root, Res = f(k_j) / D'(k_j).
-  for (Real k : poles) {
-    const Real sigma = omega - k * s, d_prime = g + 2 * s * sigma;
-    sum += Complex(0, -pi) * (sigma > 0 ? 1.0 : -1.0) * f(k) / std::abs(d_prime);
-  }
-  auto pieces_for = [&](Real length) { return std::max(1, static_cast<int>(std::ceil(length / (0.25 * scale)))); };
+  for (Real k : poles) sum += radiation_term(k, zeta, c, s_dir, omega, s, g);
   Real from = 0;
   if (disc < 0 && s != 0) {
     // No real root (1 + 4 tau cos th < 0): D = -s^2 ((k - kr)^2 + ki^2), sharp about kr when ki is
@@ -128,9 +139,9 @@ Terms k_integral(Real c, Real s_dir, Real X, Real Y, Real V, Real omega, Real U,
 // Int_{-pi}^{pi} per_direction(th) dth: 16-point Gauss on 64 parts below tau = 1/4; beyond it
 // the directions with 1 + 4 tau cos th < 0 have no real root, and at the edge th* the two roots
 // meet and the integrand goes like 1/sqrt|th - th*|: th = th* -+ (length) u^2 on each side.
-// `parts` scales the numbers of Gauss parts (4: the reference's).
+// `parts` scales the numbers of Gauss parts (direction_parts).
 template <class F>
-Terms direction_integral(Real tau, Real U, const F& per_direction, int parts = 4) {
+Terms direction_integral(Real tau, Real U, const F& per_direction, int parts) {
   const Real t = std::abs(tau);
   if (t < 0.2) return gauss(-pi, pi, 16 * parts, per_direction);
   if (t < 0.25) {
@@ -176,14 +187,6 @@ void check_domain(Real V, Real omega, Real U, Real gravity, const char* name) {
   if (!(V < 0) || !(omega > 0) || !(std::abs(tau) <= 2) || std::abs(std::abs(tau) - 0.25) < 1e-3)
     throw NumericalError(std::string(name) + ": needs V < 0, omega > 0 and |U omega / g| <= 2 but not within 0.001 of 1/4, found V = " +
                          std::to_string(V) + ", tau = " + std::to_string(tau));
-}
-
-TranslatingPulsatingTerm to_term(const Terms& h) {
-  TranslatingPulsatingTerm out;
-  out.value = h[0];
-  out.gradient << h[1], h[2], h[3];
-  out.d2_dx2 = h[4];
-  return out;
 }
 
 // e^{z} E1(z), principal branch, without overflow for large |z|: the power series for |z| <= 4
@@ -248,47 +251,43 @@ Complex pole_integral(Complex kj, Complex zeta) {
 Terms k_closed_form(Real c, Real s_dir, Real X, Real Y, Real V, Real omega, Real U, Real g) {
   const Real w = X * c + Y * s_dir, s = U * c;
   const Complex zeta(V, w == 0 ? 0.0 : w);
-  auto terms = [&](const Complex& p1, const Complex& p2, const Complex& p3) {
-    Terms t;
-    t << p1, Complex(0, c) * p2, Complex(0, s_dir) * p2, p2, -c * c * p3;
-    return t;
+  // Int_0^inf k^j e^{k zeta} dk = j! / (-zeta)^{j+1}.
+  auto moment = [&](int j) {
+    Complex m = 1.0 / -zeta;
+    for (int i = 1; i <= j; ++i) m *= static_cast<Real>(i) / -zeta;
+    return m;
   };
-  Terms sum = Terms::Zero();
-  const Real b = g + 2 * omega * s, disc = g * g + 4 * g * omega * s;
+  // P_n = PV Int_0^inf k^n e^{k zeta} / D dk, n = 1, 2, 3.
+  Complex p[3];
+  const std::vector<Real> roots = real_roots(omega, s, g);
   if (s == 0) {
-    // D = g (k - K): k^n / (k - K) = (k^{n-1} + K k^{n-2} + ...) + K^n / (k - K).
-    const Real K = omega * omega / g;
-    const Complex J = pole_integral(K, zeta), e0 = -1.0 / zeta, e1 = 1.0 / (zeta * zeta);
-    const Complex p1 = K * J + e0, p2 = K * K * J + K * e0 + e1;
-    const Complex e2 = -2.0 / (zeta * zeta * zeta);
-    const Complex p3 = K * K * K * J + K * K * e0 + K * e1 + e2;
-    sum = terms(p1 / g, p2 / g, p3 / g);
+    // D = g (k - K): k^n / (k - K) = k^{n-1} + K k^{n-2} + ... + K^{n-1} + K^n / (k - K).
+    const Real K = roots[0];
+    const Complex J = pole_integral(K, zeta);
+    for (int n = 1; n <= 3; ++n) {
+      Complex sum = std::pow(K, n) * J;
+      for (int j = 0; j < n; ++j) sum += std::pow(K, n - 1 - j) * moment(j);
+      p[n - 1] = sum / g;
+    }
   } else {
     Complex k1, k2;
-    if (disc >= 0) {
-      const Real q = b + std::sqrt(disc);
-      k1 = 2 * omega * omega / q;
-      k2 = q / (2 * s * s);
-    } else {
+    if (!roots.empty()) {
+      k1 = roots[0];
+      k2 = roots[1];
+    } else {  // complex pair: 1 + 4 tau cos th < 0
+      const Real b = g + 2 * omega * s, disc = g * g + 4 * g * omega * s;
       const Real kr = b / (2 * s * s), ki = std::sqrt(-disc) / (2 * s * s);
       k1 = Complex(kr, -ki);
       k2 = Complex(kr, ki);
     }
     const Complex J1 = pole_integral(k1, zeta);
-    // Int_0^inf k^j e^{k zeta} dk = j! / (-zeta)^{j+1}.
-    auto moment = [&](int j) {
-      Complex m = 1.0 / -zeta;
-      for (int i = 1; i <= j; ++i) m *= static_cast<Real>(i) / -zeta;
-      return m;
-    };
     // Int_0^inf k^N e^{k zeta} / (k - k1) dk = sum_{j<N} k1^{N-1-j} moment(j) + k1^N J1.
     auto over_k1 = [&](int N) {
       Complex out = std::pow(k1, N) * J1;
       for (int j = 0; j < N; ++j) out += std::pow(k1, N - 1 - j) * moment(j);
       return out;
     };
-    Complex p[3];
-    if (disc >= 0 && k2.real() * -V > 1e3) {
+    if (!roots.empty() && k2.real() * -V > 1e3) {
       // The second root far beyond the decay (e^{k2 V} nil): 1 / (k - k2) = -(1/k2) sum (k/k2)^m,
       // so 1/D = (1 / (s^2 k2)) sum_m (k/k2)^m / (k - k1), four terms to 1e-12.
       for (int n = 1; n <= 3; ++n) {
@@ -305,24 +304,26 @@ Terms k_closed_form(Real c, Real s_dir, Real X, Real Y, Real V, Real omega, Real
       p[1] = scale * (moment(0) + fractions(2));
       p[2] = scale * (moment(1) + (k1 + k2) * moment(0) + fractions(3));
     }
-    sum = terms(p[0], p[1], p[2]);
-    // The radiation condition at the real roots: -i pi sign(sigma) f(k_j) / |D'(k_j)|.
-    if (disc >= 0)
-      for (Real k : {k1.real(), k2.real()}) {
-        const Real sigma = omega - k * s, d_prime = g + 2 * s * sigma;
-        const Complex e = k * std::exp(k * zeta);
-        Terms f;
-        f << e, e * Complex(0, k * c), e * Complex(0, k * s_dir), e * k, -e * k * k * c * c;
-        sum += Complex(0, -pi) * (sigma > 0 ? 1.0 : -1.0) * f / std::abs(d_prime);
-      }
-    return sum;
   }
-  // s = 0: the one root K's radiation term.
-  const Real K = omega * omega / g;
-  const Complex e = K * std::exp(K * zeta);
-  Terms f;
-  f << e, e * Complex(0, K * c), e * Complex(0, K * s_dir), e * K, -e * K * K * c * c;
-  return sum + Complex(0, -pi) * f / g;
+  Terms sum;
+  sum << p[0], Complex(0, c) * p[1], Complex(0, s_dir) * p[1], p[1], -c * c * p[2];
+  for (Real k : roots) sum += radiation_term(k, zeta, c, s_dir, omega, s, g);
+  return sum;
+}
+
+// H by one of the wavenumber integrals (quadrature or closed form) over every direction.
+template <class KIntegral>
+TranslatingPulsatingTerm wave_part(const char* name, const KIntegral& k_of_direction, Real X, Real Y, Real V, Real omega, Real U,
+                                   Real gravity) {
+  check_domain(V, omega, U, gravity, name);
+  const Terms h = direction_integral(U * omega / gravity, U, [&](Real th) {
+    return Terms(k_of_direction(std::cos(th), std::sin(th), X, Y, V, omega, U, gravity));
+  }, direction_parts(X, Y, V));
+  TranslatingPulsatingTerm out;
+  out.value = gravity / pi * h[0];
+  out.gradient << gravity / pi * h[1], gravity / pi * h[2], gravity / pi * h[3];
+  out.d2_dx2 = gravity / pi * h[4];
+  return out;
 }
 
 }  // namespace
@@ -330,19 +331,11 @@ Terms k_closed_form(Real c, Real s_dir, Real X, Real Y, Real V, Real omega, Real
 Complex exponential_integral_e1(Complex z) { return std::exp(-z) * scaled_e1(z); }
 
 TranslatingPulsatingTerm translating_pulsating_reference(Real X, Real Y, Real V, Real omega, Real U, Real gravity) {
-  check_domain(V, omega, U, gravity, "translating_pulsating_reference");
-  const Terms total = direction_integral(U * omega / gravity, U, [&](Real th) {
-    return Terms(k_integral(std::cos(th), std::sin(th), X, Y, V, omega, U, gravity));
-  }, direction_parts(X, Y, V));
-  return to_term(gravity / pi * total);
+  return wave_part("translating_pulsating_reference", k_integral, X, Y, V, omega, U, gravity);
 }
 
 TranslatingPulsatingTerm translating_pulsating(Real X, Real Y, Real V, Real omega, Real U, Real gravity) {
-  check_domain(V, omega, U, gravity, "translating_pulsating");
-  const Terms total = direction_integral(U * omega / gravity, U, [&](Real th) {
-    return Terms(k_closed_form(std::cos(th), std::sin(th), X, Y, V, omega, U, gravity));
-  }, direction_parts(X, Y, V));
-  return to_term(gravity / pi * total);
+  return wave_part("translating_pulsating", k_closed_form, X, Y, V, omega, U, gravity);
 }
 
 }  // namespace seaload

@@ -3,31 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
-#include <map>
-#include <sstream>
 
 #include "seaload/bem/solver.hpp"
 #include "seaload/mesh/generators.hpp"
+#include "hulme_table.hpp"
 
 using namespace seaload;
 
 namespace {
-
-// ka -> (a, b, haskind excitation) columns of a Hulme table copied into tests/data.
-std::map<Real, std::vector<Real>> hulme(const std::string& file) {
-  std::ifstream in(std::string(SEALOAD_TEST_DATA) + "/" + file);
-  std::map<Real, std::vector<Real>> t;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#' || line[0] == 'k') continue;
-    std::stringstream s(line);
-    std::vector<Real> v;
-    for (std::string c; std::getline(s, c, ',');) v.push_back(c.empty() || c == "inf" ? NAN : std::stod(c));
-    if (std::isfinite(v[0])) t[v[0]] = v;  // a NaN key (the ka = inf row) would break the map's ordering
-  }
-  return t;
-}
 
 struct NonDimensional {
   Real a33, b33, a11, b11, x3, x3_haskind, x1;
@@ -53,7 +36,7 @@ NonDimensional solve_hemisphere(int panels, Real ka, FrequencyResult* full = nul
 }  // namespace
 
 TEST(Hemisphere, AgreesWithHulmeAndTheErrorFallsUnderRefinement) {
-  const auto heave = hulme("hulme1982_hemisphere_heave.csv"), surge = hulme("hulme1982_hemisphere_surge.csv");
+  const auto heave = test::hulme_table("hulme1982_hemisphere_heave.csv"), surge = test::hulme_table("hulme1982_hemisphere_surge.csv");
   for (Real ka : {0.3, 1.0}) {
     const NonDimensional coarse = solve_hemisphere(250, ka), fine = solve_hemisphere(1000, ka);
     const auto& h = heave.at(ka);
@@ -77,7 +60,7 @@ TEST(Hemisphere, AgreesWithHulmeAndTheErrorFallsUnderRefinement) {
 
 TEST(Hemisphere, ShorterWavesNeedTheFinerMesh) {
   // At ka = 2 the damping is small (b33 = 0.1031): 1.0 % high at 1000 panels, 0.6 % at 1600.
-  const auto heave = hulme("hulme1982_hemisphere_heave.csv"), surge = hulme("hulme1982_hemisphere_surge.csv");
+  const auto heave = test::hulme_table("hulme1982_hemisphere_heave.csv"), surge = test::hulme_table("hulme1982_hemisphere_surge.csv");
   const NonDimensional r = solve_hemisphere(1600, 2.0);
   EXPECT_NEAR(r.a33 / heave.at(2.0)[1], 1.0, 0.01);
   EXPECT_NEAR(r.b33 / heave.at(2.0)[2], 1.0, 0.01);
@@ -112,7 +95,7 @@ TEST(Hemisphere, AgreesWithHulmeFromLongToShortWaves) {
   // all give 0.00109 and 0.00812 (and the long-wave limit X1 = (V + A11(0)) omega^2 / (g a^2) = pi ka,
   // b11 = 3 ka X1^2 / 8 pi, gives 0.0012 at ka = 0.1 before the depth attenuation): checked against
   // them in BemEnergy.
-  const auto heave = hulme("hulme1982_hemisphere_heave.csv"), surge = hulme("hulme1982_hemisphere_surge.csv");
+  const auto heave = test::hulme_table("hulme1982_hemisphere_heave.csv"), surge = test::hulme_table("hulme1982_hemisphere_surge.csv");
   for (Real ka : {0.1, 0.2, 0.5, 1.4, 2.5, 3.0}) {
     const NonDimensional r = solve_hemisphere(2500, ka, nullptr, 0.75);
     EXPECT_NEAR(r.a33 / heave.at(ka)[1], 1.0, 0.01) << "ka " << ka;
@@ -129,7 +112,7 @@ TEST(Hemisphere, ProductionQuadratureIsAMinorPartOfTheError) {
   // four panel diameters and 4 or 64 nearer, against exact Rankine formulas and 64 points on every
   // pair. At ka = 2 on 400 panels it is 0.03-0.29 %, an eighth or less of each coefficient's error
   // against Hulme (0.3-2.3 %, the flat panels' geometry): under a quarter of it, tested.
-  const auto heave = hulme("hulme1982_hemisphere_heave.csv"), surge = hulme("hulme1982_hemisphere_surge.csv");
+  const auto heave = test::hulme_table("hulme1982_hemisphere_heave.csv"), surge = test::hulme_table("hulme1982_hemisphere_surge.csv");
   MeshDensity d;
   d.target_panels = 400;
   const Mesh m = generate_sphere({}, d);
