@@ -73,7 +73,7 @@ seaload_module(hydrodb
   SOURCES src/hydrodb/hydrodb_netcdf.cpp src/hydrodb/hydrodb_csv.cpp src/hydrodb/hydrodb_wamit.cpp
   DEPS seaload_core PkgConfig::NETCDF)
 seaload_module(bem
-  SOURCES src/bem/solver.cpp src/bem/influence.cpp src/bem/dense_lu.cpp src/bem/mode_shapes.cpp
+  SOURCES src/bem/solver.cpp src/bem/influence.cpp src/bem/dense_lu.cpp src/bem/mode_shapes.cpp src/bem/solver_surface.cpp
   DEPS seaload_green seaload_mesh seaload_hydrodb OpenMP::OpenMP_CXX PkgConfig::OPENBLAS)
 seaload_module(structure
   SOURCES src/structure/calculix.cpp src/structure/calculix_files.cpp src/structure/mapping.cpp src/structure/modes_files.cpp src/structure/section_loads.cpp

@@ -2,13 +2,14 @@
 // radiation problems, no lid), on the full mesh and with both symmetry planes; the split into
 // wave-term evaluation, assembly, factorisation and post-processing, the Rankine matrices (once
 // per mesh), Green-function evaluations per second, and the memory estimate.
-// Run: build/bench/bench_bem [panels ...]
+// Run: build/bench/bench_bem [--solver-surface] [panels ...]
 #include <sys/resource.h>
 
 #include <chrono>
 #include <complex>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 #include "seaload/bem/solver.hpp"
@@ -46,10 +47,13 @@ double peak_rss_mib() {
 
 int main(int argc, char** argv) {
   std::vector<int> sizes = {576, 1296, 2304, 4096};
-  if (argc > 1) {
-    sizes.clear();
-    for (int i = 1; i < argc; ++i) sizes.push_back(std::atoi(argv[i]));
+  bool solver_surface = false;  // --solver-surface: BemOptions::refine_waterline and mean_surface
+  std::vector<int> given;
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "--solver-surface") solver_surface = true;
+    else given.push_back(std::atoi(argv[i]));
   }
+  if (!given.empty()) sizes = given;
   std::printf("%7s %5s %9s | %9s %9s %9s %9s %9s | %10s %8s %9s %9s\n", "panels", "subpb", "rankine_s", "wave_s", "assembly", "lu_s",
               "post_s", "total_s", "Mevals/s", "LU_GF/s", "est_MiB", "rss_MiB");
   for (int n : sizes) {
@@ -61,6 +65,7 @@ int main(int argc, char** argv) {
       o.headings_rad = {0.0};
       o.remove_irregular_frequencies = false;
       o.use_symmetry = symmetric;
+      o.refine_waterline = o.mean_surface = solver_surface;
       const auto t0 = std::chrono::steady_clock::now();
       const BemSolver solver(m, o);
       const double rankine = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -92,14 +92,16 @@ Mesh split_panels(const Mesh& m, bool waterline_only) {
 
 using Coefficients = std::array<Real, 4>;  // a33, b33, a11, b11 (Hulme's non-dimensional form)
 
-std::vector<Coefficients> solve(const Mesh& m, bool reference, const std::vector<Real>& kas) {
+std::vector<Coefficients> solve(const Mesh& m, bool reference, const std::vector<Real>& kas, bool solver_surface = false) {
   BemOptions o;
   o.headings_rad = {};
   o.remove_irregular_frequencies = false;
   o.reference_quadrature = reference;
+  o.refine_waterline = o.mean_surface = solver_surface;
   const BemSolver solver(m, o);
   std::vector<Coefficients> out;
-  std::fprintf(stderr, "  %zu panels%s\n", m.faces.size(), reference ? ", reference quadrature" : "");
+  std::fprintf(stderr, "  %zu panels%s%s\n", m.faces.size(), reference ? ", reference quadrature" : "",
+               solver_surface ? ", waterline refined, mean surface" : "");
   for (Real ka : kas) {
     const Real w = std::sqrt(ka * o.water.gravity), scale = o.water.density * 2 * pi / 3;
     const FrequencyResult r = solver.solve(w);
@@ -138,7 +140,8 @@ int main(int argc, char** argv) {
   for (const Case& c : cases) {
     std::fprintf(stderr, "%s\n", c.name);
     const std::vector<Coefficients> production = solve(c.mesh, false, kas), reference = solve(c.mesh, true, kas),
-                                    waterline = solve(split_panels(c.mesh, true), false, kas);
+                                    waterline = solve(split_panels(c.mesh, true), false, kas),
+                                    surface = solve(c.mesh, false, kas, true);
     std::vector<Coefficients> limit(kas.size(), Coefficients{NAN, NAN, NAN, NAN});
     if (c.limit) {
       const Mesh four = split_panels(c.mesh, false);
@@ -150,20 +153,21 @@ int main(int argc, char** argv) {
             for (int q = 0; q < 4; ++q) limit[k][q] = richardson(p1[l][q], p4[l][q], p16[l][q]);
     }
     std::printf("\n%s, %zu panels: errors in %% of Hulme\n", c.name, c.mesh.faces.size());
-    std::printf("%4s %4s | %8s | %10s %14s %10s | %10s\n", "ka", "", "total", "quadrature", "discretisation", "geometry",
-                "waterline");
-    Real worst = 0;
+    std::printf("%4s %4s | %8s | %10s %14s %10s | %10s | %8s\n", "ka", "", "total", "quadrature", "discretisation", "geometry",
+                "waterline", "surface");
+    Real worst = 0, worst_surface = 0;
     for (size_t k = 0; k < kas.size(); ++k) {
       const Real ka = kas[k];
       const Real exact[4] = {heave.at(ka)[3], heave.at(ka)[4], surge.at(ka)[1], surge.at(ka)[2]};
       for (int q = 0; q < 4; ++q) {
         const Real pct = 100 / exact[q];
         worst = std::max(worst, std::abs(production[k][q] - exact[q]) * pct);
-        std::printf("%4.1f %4s | %+8.3f | %+10.3f %+14.3f %+10.3f | %+10.3f\n", ka, names[q], (production[k][q] - exact[q]) * pct,
+        worst_surface = std::max(worst_surface, std::abs(surface[k][q] - exact[q]) * pct);
+        std::printf("%4.1f %4s | %+8.3f | %+10.3f %+14.3f %+10.3f | %+10.3f | %+8.3f\n", ka, names[q], (production[k][q] - exact[q]) * pct,
                     (production[k][q] - reference[k][q]) * pct, (reference[k][q] - limit[k][q]) * pct,
-                    (limit[k][q] - exact[q]) * pct, (production[k][q] - waterline[k][q]) * pct);
+                    (limit[k][q] - exact[q]) * pct, (production[k][q] - waterline[k][q]) * pct, (surface[k][q] - exact[q]) * pct);
       }
     }
-    std::printf("worst total %.3f %%\n", worst);
+    std::printf("worst total %.3f %%, with the solver surface (BemOptions::refine_waterline, mean_surface) %.3f %%\n", worst, worst_surface);
   }
 }

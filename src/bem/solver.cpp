@@ -9,6 +9,7 @@
 
 #include "bem/dense_lu.hpp"
 #include "bem/influence.hpp"
+#include "bem/solver_surface.hpp"
 #include "seaload/core/errors.hpp"
 #include "seaload/core/numerics.hpp"
 #include "seaload/core/progress.hpp"
@@ -59,18 +60,25 @@ double bem_memory_estimate(long long n, int subproblems) {
 struct BemSolver::Impl {
   BemOptions o;
   int nb = 0, nl = 0, n = 0;  // stored body panels, stored lid panels, unknowns per sub-problem
+  // The body's unknowns in the stored part (bem/solver_surface.hpp): nu of them, each a panel or
+  // one of a waterline panel's strips, with its panel and its share of the panel's area.
+  int nu = 0;
+  std::vector<int> parent;
+  std::vector<Real> share;
   // The symmetry group as sign vectors (identity first) and the characters chi[s][g] of the
   // sub-problems: s even/odd in y (and x).
   std::vector<Vec3> group;
   std::vector<std::vector<Real>> chi;
   std::vector<std::vector<FlatPanel>> panels, images;  // [g][j], j over body then lid panels
   std::vector<std::vector<FlatPanel>> bottom_images;   // [g][j] in finite depth: images in the sea bed
+  std::vector<std::vector<FlatPanel>> unknown_panels, unknown_images, unknown_bottom;  // the same over the unknowns [g][u]
   bool finite_depth() const { return std::isfinite(o.water.depth); }
   std::vector<Eigen::MatrixXd> rankine_source, rankine_normal;  // per sub-problem, n x n
   // Full body surface, index g * nb + j.
   std::vector<Vec3> centroids, normals;
   std::vector<Real> areas;
   Eigen::MatrixXd dof_normals;  // full body panels x dofs: the normal velocity of each mode
+  Eigen::MatrixXd unknown_dof_normals;  // the same at the body unknowns (index g * nu + u): the radiation conditions
   // Generalised modes given as fields: (grad u)^T n at each panel (panels x 3 per mode, zero for
   // the others), the variation of u . n over the panel for the Froude-Krylov force.
   Eigen::MatrixXd mode_gradient_normal;
@@ -82,9 +90,29 @@ struct BemSolver::Impl {
   int groups() const { return static_cast<int>(group.size()); }
   int full() const { return groups() * nb; }
 
-  std::vector<Collocation> collocations;  // the stored panels' centroids and normals
-  SourcePanel source(int g, int j) const {
+  std::vector<Collocation> collocations;  // the stored unknowns' centroids and normals
+  SourcePanel source(int g, int u) const {  // unknown u (body, then lid) of reflection g
+    return {&unknown_panels[g][u], &unknown_images[g][u], u >= nu, finite_depth() ? &unknown_bottom[g][u] : nullptr};
+  }
+  SourcePanel panel_source(int g, int j) const {  // panel j of reflection g
     return {&panels[g][j], &images[g][j], j >= nb, finite_depth() ? &bottom_images[g][j] : nullptr};
+  }
+
+  // Full-surface panel values (groups x nb rows) at the body unknowns (groups x nu rows): a strip
+  // takes its panel's.
+  Eigen::MatrixXcd at_unknowns(const Eigen::MatrixXcd& v) const {
+    if (nu == nb) return v;
+    Eigen::MatrixXcd out(groups() * nu, v.cols());
+    for (int g = 0; g < groups(); ++g)
+      for (int u = 0; u < nu; ++u) out.row(g * nu + u) = v.row(g * nb + parent[u]);
+    return out;
+  }
+  // A sub-problem's unknown values (nu rows) as its panels' (nb rows): the area-weighted mean of the strips.
+  Eigen::MatrixXcd at_panels(const Eigen::MatrixXcd& v) const {
+    if (nu == nb) return v;
+    Eigen::MatrixXcd out = Eigen::MatrixXcd::Zero(nb, v.cols());
+    for (int u = 0; u < nu; ++u) out.row(parent[u]) += share[u] * v.row(u);
+    return out;
   }
 
   // Rankine matrices of every sub-problem for image sign +1 (the free-surface Green function's
@@ -114,15 +142,17 @@ struct BemSolver::Impl {
       }
   }
 
-  // Projection of full-surface values on sub-problem s (rows of the stored body panels), and back.
+  // Projection of full-surface values (panels or unknowns) on sub-problem s (the stored part's rows).
   Eigen::MatrixXcd project(const Eigen::MatrixXcd& v, int s) const {
-    Eigen::MatrixXcd out = Eigen::MatrixXcd::Zero(nb, v.cols());
-    for (int g = 0; g < groups(); ++g) out += (chi[s][g] / groups()) * v.middleRows(g * nb, nb);
+    const int rows = static_cast<int>(v.rows()) / groups();
+    Eigen::MatrixXcd out = Eigen::MatrixXcd::Zero(rows, v.cols());
+    for (int g = 0; g < groups(); ++g) out += (chi[s][g] / groups()) * v.middleRows(g * rows, rows);
     return out;
   }
 
-  // Body potentials for the normal velocities v (full surface x problems), given per sub-problem
-  // the source matrix S (count x count) and the LU of the system matrix.
+  // Body potentials at the panels (full surface x problems) for the normal velocities v at the
+  // unknowns (full surface x problems), given per sub-problem the source matrix S (count x count)
+  // and the LU of the system matrix.
   template <class LU>
   Eigen::MatrixXcd potentials(const Eigen::MatrixXcd& v, const std::vector<Eigen::MatrixXcd>& S, const std::vector<LU>& lu) const {
     Eigen::MatrixXcd phi = Eigen::MatrixXcd::Zero(full(), v.cols());
@@ -132,32 +162,38 @@ struct BemSolver::Impl {
       Eigen::MatrixXcd part;
       if (o.formulation == BemFormulation::potential) {
         // L phi = -S v (v zero on the lid).
-        part = lu[s].solve(-matrix_product(S[s].leftCols(nb), vs)).topRows(nb);
+        part = lu[s].solve(-matrix_product(S[s].leftCols(nu), vs)).topRows(nu);
       } else {
         // L sigma = v, phi = S sigma.
         part = matrix_product(S[s], lu[s].solve(vs));
       }
+      part = at_panels(part);
       for (int g = 0; g < groups(); ++g) phi.middleRows(g * nb, nb) += chi[s][g] * part;
     }
     return phi;
   }
 
-  // The transpose of that map applied to l (full surface x functionals): psi with
-  // l^T phi = psi^T v for every v, so a functional of any problem's potentials is a dot product
-  // with its normal velocities (one transposed solve per functional instead of one per problem).
+  // The transpose of the map from panel normal velocities v (full surface x problems, taken at
+  // the unknowns by at_unknowns) to panel potentials, applied to l (full surface x functionals):
+  // psi with l^T phi = psi^T v for every v, so a functional of any problem's potentials is a dot
+  // product with its normal velocities (one transposed solve per functional instead of one per problem).
   template <class LU>
   Eigen::MatrixXcd transposed_potentials(const Eigen::MatrixXcd& l, const std::vector<Eigen::MatrixXcd>& S, const std::vector<LU>& lu) const {
     Eigen::MatrixXcd psi = Eigen::MatrixXcd::Zero(full(), l.cols());
     for (int s = 0; s < groups(); ++s) {
-      Eigen::MatrixXcd ls = Eigen::MatrixXcd::Zero(S[s].rows(), l.cols());  // the transpose of phi's expansion from the part
-      for (int g = 0; g < groups(); ++g) ls.topRows(nb) += chi[s][g] * l.middleRows(g * nb, nb);
-      if (ls.norm() == 0) continue;
+      Eigen::MatrixXcd lp = Eigen::MatrixXcd::Zero(nb, l.cols());  // the transpose of phi's expansion from the part
+      for (int g = 0; g < groups(); ++g) lp += chi[s][g] * l.middleRows(g * nb, nb);
+      if (lp.norm() == 0) continue;
+      Eigen::MatrixXcd ls = Eigen::MatrixXcd::Zero(S[s].rows(), l.cols());
+      for (int u = 0; u < nu; ++u) ls.row(u) = share[u] * lp.row(parent[u]);  // at_panels' transpose
       Eigen::MatrixXcd part;
       if (o.formulation == BemFormulation::potential)
-        part = -transposed_product(S[s].leftCols(nb), lu[s].solve_transposed(ls));  // (-L^{-1} S)^T
+        part = -transposed_product(S[s].leftCols(nu), lu[s].solve_transposed(ls));  // (-L^{-1} S)^T
       else
         part = lu[s].solve_transposed(transposed_product(S[s], ls));  // (S L^{-1})^T
-      for (int g = 0; g < groups(); ++g) psi.middleRows(g * nb, nb) += (chi[s][g] / groups()) * part;  // project's transpose
+      Eigen::MatrixXcd summed = Eigen::MatrixXcd::Zero(nb, l.cols());  // at_unknowns' transpose
+      for (int u = 0; u < nu; ++u) summed.row(parent[u]) += part.row(u);
+      for (int g = 0; g < groups(); ++g) psi.middleRows(g * nb, nb) += (chi[s][g] / groups()) * summed;  // project's transpose
     }
     return psi;
   }
@@ -178,7 +214,7 @@ struct BemSolver::Impl {
       const Collocation x{points[static_cast<size_t>(i)], Vec3::UnitZ()};
       for (int g = 0; g < groups(); ++g)
         for (int j = 0; j < nb; ++j) {
-          const SourcePanel p = source(g, j);
+          const SourcePanel p = panel_source(g, j);
           const Influence<Real> r = rankine_influence(x, p, 1.0, BemFormulation::potential, false, o.reference_quadrature);
           const Influence<Complex> w =
               wave_influence(x, p, K, BemFormulation::potential, false, depth.get(), evaluations, o.reference_quadrature);
@@ -199,7 +235,7 @@ struct BemSolver::Impl {
   // Neumann problem is unique), so (phi, phi') = 0 at every frequency.
   void add_diagonal(Eigen::MatrixXcd& L) const {
     if (o.formulation != BemFormulation::potential) return;
-    for (int i = 0; i < L.rows(); ++i) L(i, i) += i < nb ? 2 * pi : -4 * pi;
+    for (int i = 0; i < L.rows(); ++i) L(i, i) += i < nu ? 2 * pi : -4 * pi;
   }
 
   // omega -> infinity in finite depth: phi = 0 on z = 0 and dphi/dz = 0 on z = -h make an infinite
@@ -212,10 +248,10 @@ struct BemSolver::Impl {
     const Real h = o.water.depth;
     const int G = groups();
 #pragma omp parallel for schedule(dynamic, 4)
-    for (int j = 0; j < nb; ++j)
+    for (int j = 0; j < nu; ++j)
       for (int g = 0; g < G; ++g) {
-        const FlatPanel& p = panels[g][j];
-        for (int i = 0; i < nb; ++i) {
+        const FlatPanel& p = unknown_panels[g][j];
+        for (int i = 0; i < nu; ++i) {
           const Vec3& x = collocations[i].point;
           Real source = 0, normal = 0, last_source = 0, last_normal = 0;
           for (int n = 1; n <= far_images; ++n) {
@@ -251,7 +287,7 @@ struct BemSolver::Impl {
 
   Eigen::MatrixXd added_mass_limit(Real image_sign) const {
     std::vector<Eigen::MatrixXd> Sr, Lr;
-    rankine_matrices(image_sign, nb, Sr, Lr);
+    rankine_matrices(image_sign, nu, Sr, Lr);
     if (finite_depth()) add_far_images(Sr, Lr);
     std::vector<Eigen::MatrixXcd> S(groups());
     std::vector<Eigen::MatrixXcd> L(groups());
@@ -262,7 +298,7 @@ struct BemSolver::Impl {
       add_diagonal(L[s]);
       lu.emplace_back(L[s]);
     }
-    const Eigen::MatrixXcd phi = potentials(dof_normals.cast<Complex>(), S, lu);
+    const Eigen::MatrixXcd phi = potentials(unknown_dof_normals.cast<Complex>(), S, lu);
     // A_kj = -rho Int phi_j n_k dS (the potentials are real in both limits).
     const Eigen::MatrixXd weighted = dof_normals.transpose() * Eigen::Map<const Eigen::VectorXd>(areas.data(), full()).asDiagonal();
     return -o.water.density * (weighted * phi.real());
@@ -314,8 +350,15 @@ BemSolver::BemSolver(const Mesh& wetted, const BemOptions& options, std::vector<
 
   m.nb = static_cast<int>(stored.faces.size());
   m.nl = static_cast<int>(stored.lid_faces.size());
-  m.n = m.nb + m.nl;
   if (m.nb == 0) throw InputError("the wetted mesh has no panels");
+  // The solver surface for the potential formulation (the source formulation, first order, is
+  // kept on the mesh's flat panels as the independent check).
+  const bool potential = options.formulation == BemFormulation::potential;
+  SolverSurface surface = solver_surface(stored, potential && options.refine_waterline, potential && options.mean_surface);
+  m.nu = static_cast<int>(surface.unknowns.size());
+  m.n = m.nu + m.nl;
+  m.parent = std::move(surface.parent);
+  m.share = std::move(surface.share);
   const double need = bem_memory_estimate(m.n, G);
   const double limit = options.max_memory_bytes > 0 ? options.max_memory_bytes : available_memory_bytes();
   if (limit > 0 && need > limit)
@@ -323,23 +366,28 @@ BemSolver::BemSolver(const Mesh& wetted, const BemOptions& options, std::vector<
                      std::to_string(G) + " sub-problems, more than the " + gib(limit) +
                      (options.max_memory_bytes > 0 ? " allowed by --max-memory" : " of memory available") +
                      ": use a coarser mesh or its symmetry");
-  std::vector<FlatPanel> base;
-  for (const Face& f : stored.faces) base.push_back(panel_of(stored, f));
+  std::vector<FlatPanel>& base = surface.faces;
+  std::vector<FlatPanel>& unknowns = surface.unknowns;
   for (const Face& f : stored.lid_faces) base.push_back(panel_of(stored, f));
-  for (int g = 0; g < G; ++g) {
-    std::vector<FlatPanel> p, im;
-    for (const FlatPanel& b : base) {
-      p.push_back(g == 0 ? b : reflected(b, m.group[g]));
-      im.push_back(reflected(p.back(), Vec3(1, 1, -1)));
+  unknowns.insert(unknowns.end(), surface.lid.begin(), surface.lid.end());
+  // Per symmetry reflection g: the panels, their free-surface images and (finite depth) sea-bed images.
+  auto reflections = [&](const std::vector<FlatPanel>& stored_panels, std::vector<std::vector<FlatPanel>>& panels,
+                         std::vector<std::vector<FlatPanel>>& images, std::vector<std::vector<FlatPanel>>& bottom_images) {
+    for (int g = 0; g < G; ++g) {
+      std::vector<FlatPanel> p, im, bottom;
+      for (const FlatPanel& b : stored_panels) {
+        p.push_back(g == 0 ? b : reflected(b, m.group[g]));
+        im.push_back(reflected(p.back(), Vec3(1, 1, -1)));
+        if (m.finite_depth()) bottom.push_back(reflected_in_horizontal_plane(p.back(), -options.water.depth));
+      }
+      panels.push_back(std::move(p));
+      images.push_back(std::move(im));
+      bottom_images.push_back(std::move(bottom));
     }
-    std::vector<FlatPanel> bottom;
-    if (m.finite_depth())
-      for (const FlatPanel& q : p) bottom.push_back(reflected_in_horizontal_plane(q, -options.water.depth));
-    m.panels.push_back(std::move(p));
-    m.images.push_back(std::move(im));
-    m.bottom_images.push_back(std::move(bottom));
-  }
-  for (const FlatPanel& p : m.panels[0]) m.collocations.push_back({p.centroid, p.normal});
+  };
+  reflections(base, m.panels, m.images, m.bottom_images);
+  reflections(unknowns, m.unknown_panels, m.unknown_images, m.unknown_bottom);
+  for (const FlatPanel& p : m.unknown_panels[0]) m.collocations.push_back({p.centroid, p.normal});
   for (int g = 0; g < G; ++g)
     for (int j = 0; j < m.nb; ++j) {
       m.centroids.push_back(m.panels[g][j].centroid);
@@ -362,6 +410,16 @@ BemSolver::BemSolver(const Mesh& wetted, const BemOptions& options, std::vector<
     for (int i = 0; i < F; ++i) m.dof_normals(i, 6 + k) = modes[k].displacement[i].dot(m.normals[i]);
     m.names.push_back(modes[k].name);
   }
+  // At the unknowns, from their own geometry: a generalised mode with its panel's displacement.
+  m.unknown_dof_normals.resize(G * m.nu, m.dof_normals.cols());
+  for (int g = 0; g < G; ++g)
+    for (int u = 0; u < m.nu; ++u) {
+      const FlatPanel& q = m.unknown_panels[g][u];
+      const int row = g * m.nu + u;
+      m.unknown_dof_normals.block<1, 3>(row, 0) = q.normal.transpose();
+      m.unknown_dof_normals.block<1, 3>(row, 3) = (q.centroid - options.reference_point).cross(q.normal).transpose();
+      for (size_t k = 0; k < modes.size(); ++k) m.unknown_dof_normals(row, 6 + static_cast<long>(k)) = modes[k].displacement[g * m.nb + m.parent[u]].dot(q.normal);
+    }
   m.mode_gradient_normal = Eigen::MatrixXd::Zero(F, 3 * static_cast<long>(modes.size()));
   for (size_t k = 0; k < modes.size(); ++k) {
     if (!modes[k].field) continue;
@@ -544,9 +602,9 @@ FrequencyResult BemSolver::solve(Real omega, const std::vector<IncidentWave>& wa
   out.incident_potential = std::move(incident.incident_potential);
   out.incident_moment = std::move(incident.incident_moment);
   // All right-hand sides at once: radiation (n_j) and diffraction (-dphi0/dn).
-  Eigen::MatrixXcd v(F, D + H);
-  v.leftCols(D) = m.dof_normals.cast<Complex>();
-  v.rightCols(H) = -incident_normal;
+  Eigen::MatrixXcd v(G * m.nu, D + H);
+  v.leftCols(D) = m.unknown_dof_normals.cast<Complex>();
+  v.rightCols(H) = m.at_unknowns(-incident_normal);
   const Eigen::MatrixXcd phi = m.potentials(v, S, lu);
   if (functionals.size()) {
     if (functionals.cols() != F)

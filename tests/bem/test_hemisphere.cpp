@@ -111,7 +111,8 @@ TEST(Hemisphere, ProductionQuadratureIsAMinorPartOfTheError) {
   // The quadrature part of the error budget (README, bench/bench_bem_accuracy): one point beyond
   // four panel diameters and 4 or 64 nearer, against exact Rankine formulas and 64 points on every
   // pair. At ka = 2 on 400 panels it is 0.03-0.29 %, an eighth or less of each coefficient's error
-  // against Hulme (0.3-2.3 %, the flat panels' geometry): under a quarter of it, tested.
+  // against Hulme (0.3-2.3 %, the flat panels' geometry): under a quarter of it, tested. On the
+  // mesh's own flat panels, the budget's setting (the solver surface's error is smaller).
   const auto heave = test::hulme_table("hulme1982_hemisphere_heave.csv"), surge = test::hulme_table("hulme1982_hemisphere_surge.csv");
   MeshDensity d;
   d.target_panels = 400;
@@ -119,6 +120,7 @@ TEST(Hemisphere, ProductionQuadratureIsAMinorPartOfTheError) {
   BemOptions o;
   o.headings_rad = {0.0};
   o.remove_irregular_frequencies = false;
+  o.refine_waterline = o.mean_surface = false;
   const Real w = std::sqrt(2.0 * o.water.gravity), scale = o.water.density * 2 * pi / 3;
   const FrequencyResult production = solve_frequency(m, w, o);
   o.reference_quadrature = true;

@@ -152,7 +152,8 @@ TEST(FlexibleModes, BreathingSphereMatchesTheImageSolution) {
   // mean over the sphere is its value at the centre (it is harmonic inside): A = 4 pi rho a^3
   // (1 -+ a / 2d), the next terms O((a/d)^4). Newman's restoring of the mode is
   // -rho g Int (n_z + 3 z / a) dS = 12 pi rho g a d. The panels enclose a slightly smaller sphere:
-  // a is the radius of the polyhedron's volume (the flux of u through it is then 4 pi a^2 exactly).
+  // a is the radius of the polyhedron's volume (the flux of u through it is then 4 pi a^2 exactly):
+  // the solve is on the polyhedron itself (BemOptions::mean_surface off).
   // Measured at 1200 panels: A(inf) +0.06 %, A(0) +0.05 %, the wet frequency +0.04 %.
   const Real d = 5;
   SphereParameters p;
@@ -164,6 +165,7 @@ TEST(FlexibleModes, BreathingSphereMatchesTheImageSolution) {
   BemOptions o;
   o.headings_rad = {pi};
   o.reference_point = Vec3(0, 0, -d);
+  o.mean_surface = false;
   const BemSolver probe(sphere, o);
   GeneralizedMode breathing{"breathing", {}, {}};
   ModeShapesAtPanels shapes;

@@ -51,6 +51,15 @@ struct BemOptions {
   // takes one point beyond four panel diameters and four or 64 nearer (256 points change the
   // hemisphere's coefficients by less than 0.001 %). Some 20x slower.
   bool reference_quadrature = false;
+  // The surface solved on (potential formulation; bem/solver_surface.hpp), from the smooth surface
+  // through the mesh's vertices and their normals: the two rows of wall quads below the waterline
+  // solved as two strips each across the depth (about 8 % more unknowns at 2300 panels), and every
+  // panel corner moved to the smooth surface's mean height over its panels (no volume deficit).
+  // Results stay per mesh panel, the forces integrated over the mesh's panels (as its hydrostatics).
+  // Off, the mesh's flat panels are the surface, as in other constant-panel codes. Off by default
+  // until the encounter-frequency grid meets it (README, "Error budget on a given mesh").
+  bool refine_waterline = false;
+  bool mean_surface = false;
 };
 
 // A generalised (flexible) mode: the displacement per unit modal amplitude at the body panel
