@@ -24,6 +24,7 @@
 #include "seaload/mesh/generators.hpp"
 #include "seaload/mesh/io.hpp"
 #include "seaload/mesh/operations.hpp"
+#include "gdf_hemisphere.hpp"
 #include "hulme_table.hpp"
 
 using namespace seaload;
@@ -31,28 +32,6 @@ using namespace seaload;
 namespace {
 
 using Table = std::map<Real, std::vector<Real>>;
-
-// A hemisphere as a mesh tool writes it: `rings` rings in polar angle from the pole to the
-// waterline, 4 x rings panels round each, the pole ring of quads with a repeated corner; written
-// as a GDF and read back as a user's file is.
-Mesh gdf_hemisphere(int rings) {
-  Mesh g;
-  const int around = 4 * rings;
-  g.vertices.push_back(Vec3(0, 0, -1));
-  for (int i = 1; i <= rings; ++i)
-    for (int j = 0; j < around; ++j) {
-      const Real theta = 0.5 * pi * i / rings, phi = 2 * pi * j / around;
-      g.vertices.push_back(Vec3(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), -std::cos(theta)));
-    }
-  auto vertex = [&](int i, int j) { return i == 0 ? 0 : 1 + (i - 1) * around + j % around; };
-  for (int i = 0; i < rings; ++i)
-    for (int j = 0; j < around; ++j) g.faces.push_back({vertex(i, j), vertex(i, j + 1), vertex(i + 1, j + 1), vertex(i + 1, j)});
-  std::stringstream file;
-  write_gdf(g, file);
-  Mesh m = read_gdf(file, "hemisphere.gdf");
-  prepare_wetted_mesh(m, "hemisphere.gdf", false);
-  return m;
-}
 
 // Every panel (or those with a corner in the free surface) split in four flat panels of the same
 // plane: edge midpoints and the centre.
@@ -134,7 +113,7 @@ int main(int argc, char** argv) {
     MeshDensity d;
     d.target_panels = target;
     cases.push_back({"seaload sphere", generate_sphere({}, d), !quick && target == 1296});
-    cases.push_back({"GDF, degenerate pole quads", gdf_hemisphere(target == 1296 ? 18 : 24), !quick && target == 1296});
+    cases.push_back({"GDF, degenerate pole quads", test::gdf_hemisphere(target == 1296 ? 18 : 24), !quick && target == 1296});
   }
   const char* names[4] = {"a33", "b33", "a11", "b11"};
   for (const Case& c : cases) {

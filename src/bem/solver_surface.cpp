@@ -149,21 +149,21 @@ SolverSurface solver_surface(const Mesh& mesh, bool refine_waterline, bool mean_
     }
   }
 
-  // The waterline band: quads of the wall (within 20 degrees of vertical) whose top lies within
-  // 1.5 waterline-panel heights (the mean height of the quads with an edge in the free surface) of it.
+  // The waterline band: panels of the wall (within 20 degrees of vertical) whose top lies within
+  // 1.5 waterline-panel heights (the mean height of the panels with an edge in the free surface) of it.
   const Real steep_wall = std::sin(20 * pi / 180);
   Real waterline_height = 0;
-  int waterline_quads = 0;
+  int waterline_panels = 0;
   std::vector<Real> top(mesh.faces.size(), -std::numeric_limits<Real>::infinity());
   for (size_t fi = 0; fi < mesh.faces.size(); ++fi) {
     Real bottom = std::numeric_limits<Real>::infinity();
     for (const Vec3& c : smooth[fi].corner) top[fi] = std::max(top[fi], c.z()), bottom = std::min(bottom, c.z());
-    if (smooth[fi].corner.size() == 4 && waterline_edge[fi] >= 0) {
+    if (waterline_edge[fi] >= 0) {
       waterline_height += top[fi] - bottom;
-      ++waterline_quads;
+      ++waterline_panels;
     }
   }
-  if (waterline_quads) waterline_height /= waterline_quads;
+  if (waterline_panels) waterline_height /= waterline_panels;
 
   // The refined panels as corner points: the mesh's vertices, then the strips' new corners
   // (shared by neighbouring strips: the same edge gives bit-identical points from both faces).
@@ -195,14 +195,31 @@ SolverSurface solver_surface(const Mesh& mesh, bool refine_waterline, bool mean_
       if (known.isZero()) known = normals[fi][k];
       else if (known.dot(normals[fi][k]) < 1 - 1e-12) crease[f[k]] = 1;
     }
-    const bool in_band = refine_waterline && n == 4 && waterline_quads && top[fi] > -1.5 * waterline_height &&
+    const bool in_band = refine_waterline && waterline_panels && top[fi] > -1.5 * waterline_height &&
                          std::abs(flat[fi].normal.z()) < steep_wall;
     if (!in_band) {
       refined.push_back({index, params, std::vector<int>(f.begin(), f.begin() + n)});
       continue;
     }
-    // Two strips parallel to the edge in the free surface (else the top edge): corners e, e+1 on
-    // it, the edges e+1 -> e+2 and e+3 -> e split at their midpoints.
+    auto midpoint = [&](int a, int b, Param& param) {  // of the edge between corners a and b, on the smooth surface
+      param = {0.5 * (params[a][0] + params[b][0]), 0.5 * (params[a][1] + params[b][1])};
+      return point_of(smooth[fi].at(param), (normals[fi][a] + normals[fi][b]).normalized());
+    };
+    if (n == 3) {
+      // A triangle: its two edges of the most depth split at their midpoints, a quad and a triangle.
+      int e = 0;
+      auto depth = [&](int k) { return std::abs(smooth[fi].corner[k].z() - smooth[fi].corner[(k + 1) % 3].z()); };
+      for (int k = 1; k < 3; ++k)
+        if (depth(k) < depth(e)) e = k;
+      const int c0 = e, c1 = (e + 1) % 3, c2 = (e + 2) % 3;
+      Param m12, m20;
+      const int p12 = midpoint(c1, c2, m12), p20 = midpoint(c2, c0, m20);
+      refined.push_back({index, {params[c0], params[c1], m12, m20}, {f[c0], f[c1], p12, p20}});
+      refined.push_back({index, {m20, m12, params[c2]}, {p20, p12, f[c2]}});
+      continue;
+    }
+    // A quad: two strips parallel to the edge in the free surface (else the top edge): corners e,
+    // e+1 on it, the edges e+1 -> e+2 and e+3 -> e split at their midpoints.
     int e = waterline_edge[fi];
     if (e < 0) {
       e = 0;
@@ -210,10 +227,8 @@ SolverSurface solver_surface(const Mesh& mesh, bool refine_waterline, bool mean_
         if (smooth[fi].corner[k].z() + smooth[fi].corner[(k + 1) % 4].z() > smooth[fi].corner[e].z() + smooth[fi].corner[(e + 1) % 4].z()) e = k;
     }
     const int c0 = e, c1 = (e + 1) % 4, c2 = (e + 2) % 4, c3 = (e + 3) % 4;
-    const Param m12 = {0.5 * (params[c1][0] + params[c2][0]), 0.5 * (params[c1][1] + params[c2][1])};
-    const Param m30 = {0.5 * (params[c3][0] + params[c0][0]), 0.5 * (params[c3][1] + params[c0][1])};
-    const int p12 = point_of(smooth[fi].at(m12), (normals[fi][c1] + normals[fi][c2]).normalized());
-    const int p30 = point_of(smooth[fi].at(m30), (normals[fi][c3] + normals[fi][c0]).normalized());
+    Param m12, m30;
+    const int p12 = midpoint(c1, c2, m12), p30 = midpoint(c3, c0, m30);
     refined.push_back({index, {params[c0], params[c1], m12, m30}, {f[c0], f[c1], p12, p30}});
     refined.push_back({index, {m30, m12, params[c2], params[c3]}, {p30, p12, f[c2], f[c3]}});
   }

@@ -2,10 +2,14 @@
 // reciprocity. 250 and 1000 panels here (the fast suite); the refinement shows the error falling.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <cstdio>
+#include <vector>
 
 #include "seaload/bem/solver.hpp"
 #include "seaload/mesh/generators.hpp"
+#include "gdf_hemisphere.hpp"
 #include "hulme_table.hpp"
 
 using namespace seaload;
@@ -133,4 +137,45 @@ TEST(Hemisphere, ProductionQuadratureIsAMinorPartOfTheError) {
     EXPECT_LT(std::abs(a / a_ref - 1), 0.25 * std::abs(a / scale / a_hulme[k] - 1)) << k;
     EXPECT_LT(std::abs(b / b_ref - 1), 0.25 * std::abs(b / (scale * w) / b_hulme[k] - 1)) << k;
   }
+}
+
+TEST(Hemisphere, SolverSurfaceErrorFallsAtSecondOrderAtKa2) {
+  // With the solver surface (BemOptions::refine_waterline, mean_surface) on the hemisphere as mesh
+  // tools write it (12, 18, 24 rings: 576, 1296, 2304 panels, h ~ 1 / rings; no lid), the worst
+  // error over a33, b33, a11, b11 at ka = 2 against Hulme: measured 0.36, 0.14, 0.077 %, order
+  // 2.27 and 2.13 (flat panels: 0.61 % at 1296 panels, b33's order 1.3). a33 and b11 each fall at
+  // order 1.9-2.4; b33 is within 0.03 % (Hulme's fourth digit) on all three; a11 falls at order
+  // 1.2-1.4 (0.12, 0.074, 0.050 %: the waterline's r ln r, halved rows or not). Tested: the worst's
+  // order and a33's and b11's >= 1.8 between successive meshes, the worst within 0.3 % at 1296
+  // and 0.15 % at 2304 panels.
+  const auto heave = test::hulme_table("hulme1982_hemisphere_heave.csv"), surge = test::hulme_table("hulme1982_hemisphere_surge.csv");
+  const Real ka = 2.0;
+  const Real exact[4] = {heave.at(ka)[3], heave.at(ka)[4], surge.at(ka)[1], surge.at(ka)[2]};
+  const std::vector<int> rings = {12, 18, 24};
+  std::vector<std::array<Real, 5>> error;  // a33, b33, a11, b11, worst
+  for (int n : rings) {
+    BemOptions o;
+    o.headings_rad = {};
+    o.remove_irregular_frequencies = false;
+    o.refine_waterline = o.mean_surface = true;
+    const Real w = std::sqrt(ka * o.water.gravity), scale = o.water.density * 2 * pi / 3;
+    const FrequencyResult r = solve_frequency(test::gdf_hemisphere(n), w, o);
+    const Real got[4] = {r.added_mass(2, 2) / scale, r.radiation_damping(2, 2) / (scale * w), r.added_mass(0, 0) / scale,
+                         r.radiation_damping(0, 0) / (scale * w)};
+    std::array<Real, 5> e{};
+    for (int q = 0; q < 4; ++q) {
+      e[q] = std::abs(got[q] / exact[q] - 1);
+      e[4] = std::max(e[4], e[q]);
+    }
+    error.push_back(e);
+    std::printf("%d rings: errors a33 %.4f %%, b33 %.4f %%, a11 %.4f %%, b11 %.4f %%\n", n, 100 * e[0], 100 * e[1], 100 * e[2], 100 * e[3]);
+  }
+  for (int q : {4, 0, 3})
+    for (size_t k = 0; k + 1 < rings.size(); ++k) {
+      const Real order = std::log(error[k][q] / error[k + 1][q]) / std::log(static_cast<Real>(rings[k + 1]) / rings[k]);
+      std::printf("%s: order %.2f from %d to %d rings\n", q == 4 ? "worst" : q == 0 ? "a33" : "b11", order, rings[k], rings[k + 1]);
+      EXPECT_GE(order, 1.8) << q << " from " << rings[k] << " rings";
+    }
+  EXPECT_LT(error[1][4], 0.003);
+  EXPECT_LT(error[2][4], 0.0015);
 }
