@@ -292,12 +292,16 @@ bool refine(Grid& grid, const EncounterGridOptions& options, Real finest, const 
       if (i > 0) split[i - 1] = true;
       if (i + 1 < ids.size()) split[i] = true;
     }
-  // New nodes at the frequencies met nearest the intervals' midpoints (those waves become exact;
-  // an interval no wave is met in needs none), never closer than `finest` to another node.
+  // New nodes at the frequencies met nearest the intervals' midpoints (those waves become exact),
+  // or at the midpoint of an interval no wave is met in (the grid serves other headings and
+  // speeds too: without it a resonance between two such nodes stayed unresolved, the SWATH-B
+  // hull's leave-one-out error 2.2 at 400 panels against the tolerance 0.01), never closer than
+  // `finest` to another node.
   std::vector<Real> added;
   for (size_t i = 0; i + 1 < ids.size(); ++i) {
     const Real a = grid.nodes[ids[i]].w, b = grid.nodes[ids[i + 1]].w;
-    const Real node = split[i] ? grid.met_near(0.5 * (a + b), a + finest, b - finest) : 0;
+    Real node = split[i] ? grid.met_near(0.5 * (a + b), a + finest, b - finest) : 0;
+    if (split[i] && node == 0 && b - a > 2 * finest) node = 0.5 * (a + b);
     if (node > 0) added.push_back(node);
   }
   const long count = static_cast<long>(added.size());

@@ -129,8 +129,12 @@ TEST(BemLimits, HemisphereAddedMassAtZeroAndInfiniteFrequency) {
 }
 
 TEST(BemEnergy, FarFieldDampingEqualsPressureDamping) {
-  // The power radiated to infinity (Kochin functions) equals the work of the damping force.
-  const BemSolver solver(hemisphere(800), BemOptions{});
+  // The power radiated to infinity (Kochin functions) equals the work of the damping force. Pitch
+  // about a point below the centre: about the centre a sphere radiates nothing (both are noise,
+  // 1e-7 of the surge damping).
+  BemOptions o;
+  o.reference_point = Vec3(0, 0, -0.5);
+  const BemSolver solver(hemisphere(800), o);
   for (Real ka : {0.1, 0.4, 1.0, 2.0}) {
     const FrequencyResult r = solver.solve(std::sqrt(ka * default_gravity));
     const Eigen::MatrixXd far = solver.far_field_damping(r);

@@ -56,10 +56,9 @@ struct BemOptions {
   // solved as two strips each across the depth (about 8 % more unknowns at 2300 panels), and every
   // panel corner moved to the smooth surface's mean height over its panels (no volume deficit).
   // Results stay per mesh panel, the forces integrated over the mesh's panels (as its hydrostatics).
-  // Off, the mesh's flat panels are the surface, as in other constant-panel codes. Off by default
-  // until the encounter-frequency grid meets it (README, "Error budget on a given mesh").
-  bool refine_waterline = false;
-  bool mean_surface = false;
+  // Off, the mesh's flat panels are the surface, as in other constant-panel codes.
+  bool refine_waterline = true;
+  bool mean_surface = true;
 };
 
 // A generalised (flexible) mode: the displacement per unit modal amplitude at the body panel
