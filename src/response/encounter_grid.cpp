@@ -295,13 +295,14 @@ bool refine(Grid& grid, const EncounterGridOptions& options, Real finest, const 
   // New nodes at the frequencies met nearest the intervals' midpoints (those waves become exact),
   // or at the midpoint of an interval no wave is met in (the grid serves other headings and
   // speeds too: without it a resonance between two such nodes stayed unresolved, the SWATH-B
-  // hull's leave-one-out error 2.2 at 400 panels against the tolerance 0.01), never closer than
+  // hull's leave-one-out error 2.2 at 400 panels against the tolerance 0.01) while the nodes are
+  // fewer than the frequencies met (never more solves than the exact method), never closer than
   // `finest` to another node.
   std::vector<Real> added;
   for (size_t i = 0; i + 1 < ids.size(); ++i) {
     const Real a = grid.nodes[ids[i]].w, b = grid.nodes[ids[i + 1]].w;
     Real node = split[i] ? grid.met_near(0.5 * (a + b), a + finest, b - finest) : 0;
-    if (split[i] && node == 0 && b - a > 2 * finest) node = 0.5 * (a + b);
+    if (split[i] && node == 0 && b - a > 2 * finest && ids.size() + added.size() < grid.met.size()) node = 0.5 * (a + b);
     if (node > 0) added.push_back(node);
   }
   const long count = static_cast<long>(added.size());
