@@ -179,3 +179,42 @@ TEST(Hemisphere, SolverSurfaceErrorFallsAtSecondOrderAtKa2) {
   EXPECT_LT(error[1][4], 0.003);
   EXPECT_LT(error[2][4], 0.0015);
 }
+
+TEST(Hemisphere, SameMeshAccuracyWithTheSolverSurface) {
+  // The default solver (the solver surface on) on seaload's own spheres and on GDF hemispheres as
+  // mesh tools write them, at about 1300 and 2300 panels (no lid): the worst error over a33, b33,
+  // a11, b11 and ka 0.4-2 against Hulme, measured 0.18 / 0.14 % (own 1248 / GDF 1296) and
+  // 0.10 / 0.077 % (own 2292 / GDF 2304), where the mesh's flat panels give 0.79 / 0.61 / 0.43 /
+  // 0.33 % (bench/bench_bem_accuracy). Tested: 0.3 % and 0.15 %.
+  const auto heave = test::hulme_table("hulme1982_hemisphere_heave.csv"), surge = test::hulme_table("hulme1982_hemisphere_surge.csv");
+  struct Case {
+    Mesh mesh;
+    Real bound;
+  };
+  std::vector<Case> cases;
+  for (int target : {1296, 2304}) {
+    MeshDensity d;
+    d.target_panels = target;
+    const Real bound = target == 1296 ? 0.003 : 0.0015;
+    cases.push_back({generate_sphere({}, d), bound});
+    cases.push_back({test::gdf_hemisphere(target == 1296 ? 18 : 24), bound});
+  }
+  for (const Case& c : cases) {
+    BemOptions o;
+    o.headings_rad = {};
+    o.remove_irregular_frequencies = false;
+    const BemSolver solver(c.mesh, o);
+    const Real scale = o.water.density * 2 * pi / 3;
+    Real worst = 0;
+    for (Real ka : {0.4, 0.8, 1.2, 1.6, 2.0}) {
+      const Real w = std::sqrt(ka * o.water.gravity);
+      const FrequencyResult r = solver.solve(w);
+      const Real got[4] = {r.added_mass(2, 2) / scale, r.radiation_damping(2, 2) / (scale * w), r.added_mass(0, 0) / scale,
+                           r.radiation_damping(0, 0) / (scale * w)};
+      const Real exact[4] = {heave.at(ka)[3], heave.at(ka)[4], surge.at(ka)[1], surge.at(ka)[2]};
+      for (int q = 0; q < 4; ++q) worst = std::max(worst, std::abs(got[q] / exact[q] - 1));
+    }
+    std::printf("%zu panels: worst %.3f %%\n", c.mesh.faces.size(), 100 * worst);
+    EXPECT_LT(worst, c.bound) << c.mesh.faces.size() << " panels";
+  }
+}
