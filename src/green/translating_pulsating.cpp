@@ -139,22 +139,32 @@ Terms k_integral(Real c, Real s_dir, Real X, Real Y, Real V, Real omega, Real U,
 // Int_{-pi}^{pi} per_direction(th) dth: 16-point Gauss on 64 parts below tau = 1/4; beyond it
 // the directions with 1 + 4 tau cos th < 0 have no real root, and at the edge th* the two roots
 // meet and the integrand goes like 1/sqrt|th - th*|: th = th* -+ (length) u^2 on each side.
+// Near 1/4 (0.2 to 0.3) the roots meet, or nearly, close to the direction against the motion,
+// phi = 0 from it, where 1 + 4 tau cos th = 1 - 4 tau cos phi ~ (1 - 4 tau) + 2 tau phi^2: maps
+// that cancel its 1/sqrt (the integral grows like ln(1/|1 - 4 tau|) as tau -> 1/4).
 // `parts` scales the numbers of Gauss parts (direction_parts).
 template <class F>
 Terms direction_integral(Real tau, Real U, const F& per_direction, int parts) {
   const Real t = std::abs(tau);
   if (t < 0.2) return gauss(-pi, pi, 16 * parts, per_direction);
+  const Real back = U > 0 ? pi : 0.0;  // the direction against the motion (th taken mod 2 pi)
   if (t < 0.25) {
-    // Near tau = 1/4 the roots nearly meet at the direction against the motion (cos th = -1 for
-    // U > 0): 1 + 4 tau cos th ~ (1 - 4 tau) + 2 tau phi^2, phi the angle from it. phi = a sinh(v),
-    // a = sqrt((1 - 4 tau) / (2 tau)), makes 1 / sqrt of it smooth; on 0.6 rad each side of it.
-    const Real back = U > 0 ? pi : 0.0, a = std::sqrt((1 - 4 * t) / (2 * t)), span = 0.6, top = std::asinh(span / a);
+    // Roots nearly meeting at phi = 0: phi = a sinh(v), a = sqrt((1 - 4 tau) / (2 tau)), makes
+    // 1 / sqrt((1 - 4 tau) + 2 tau phi^2) smooth; on 0.6 rad each side of it.
+    const Real a = std::sqrt((1 - 4 * t) / (2 * t)), span = 0.6, top = std::asinh(span / a);
     auto graded = [&](Real sign) {
       return gauss(0, top, 8 * parts, [&](Real v) { return Terms(per_direction(back + sign * a * std::sinh(v)) * (a * std::cosh(v))); });
     };
-    Terms total = graded(1) + graded(-1);  // back + phi and back - phi (th taken mod 2 pi)
-    const Real from = back + span, to = back + 2 * pi - span;
-    return total + gauss(from, to, 12 * parts, per_direction);
+    return graded(1) + graded(-1) + gauss(back + span, back + 2 * pi - span, 12 * parts, per_direction);
+  }
+  if (t < 0.3) {
+    // Roots meeting at phi* (cos phi* = 1 / (4 tau)), none for |phi| < phi*: phi = phi* sin(u)
+    // inside, phi = phi* cosh(v) outside out to phi* + 0.6, make 1/sqrt|phi^2 - phi*^2| smooth.
+    const Real edge = std::acos(1 / (4 * t)), span = edge + 0.6, top = std::acosh(span / edge);
+    Terms total = gauss(-0.5 * pi, 0.5 * pi, 8 * parts, [&](Real u) { return Terms(per_direction(back + edge * std::sin(u)) * (edge * std::cos(u))); });
+    for (Real sign : {1.0, -1.0})
+      total += gauss(0, top, 8 * parts, [&](Real v) { return Terms(per_direction(back + sign * edge * std::cosh(v)) * (edge * std::sinh(v))); });
+    return total + gauss(back + span, back + 2 * pi - span, 12 * parts, per_direction);
   }
   const Real edge = std::acos(-1 / (4 * std::abs(tau)));
   const Real critical = U > 0 ? edge : pi - edge;  // U < 0 mirrors the directions
@@ -184,8 +194,8 @@ int direction_parts(Real X, Real Y, Real V) {
 
 void check_domain(Real V, Real omega, Real U, Real gravity, const char* name) {
   const Real tau = U * omega / gravity;
-  if (!(V < 0) || !(omega > 0) || !(std::abs(tau) <= 2) || std::abs(std::abs(tau) - 0.25) < 1e-3)
-    throw NumericalError(std::string(name) + ": needs V < 0, omega > 0 and |U omega / g| <= 2 but not within 0.001 of 1/4, found V = " +
+  if (!(V < 0) || !(omega > 0) || !(std::abs(tau) <= 2) || std::abs(std::abs(tau) - 0.25) < 1e-8)
+    throw NumericalError(std::string(name) + ": needs V < 0, omega > 0 and |U omega / g| <= 2 but not within 1e-8 of 1/4 (where it grows like ln(1/|1 - 4 tau|)), found V = " +
                          std::to_string(V) + ", tau = " + std::to_string(tau));
 }
 

@@ -66,7 +66,7 @@ TEST(TranslatingPulsating, TendsToTheZeroSpeedValueAsTheSpeedVanishes) {
     EXPECT_LT(std::abs(h.value - h0.value), 2e-3 * std::abs(h0.value)) << p.X << " " << p.Y << " " << p.V;
     EXPECT_GT(std::abs(h.value - h0.value), 0.0);
   }
-  EXPECT_THROW(translating_pulsating_reference(1, 0, -1, omega, 0.2505 * g / omega, g), NumericalError);  // at 1/4
+  EXPECT_THROW(translating_pulsating_reference(1, 0, -1, omega, 0.250000005 * g / omega, g), NumericalError);  // at 1/4
   EXPECT_THROW(translating_pulsating_reference(1, 0, 0, omega, 0, g), NumericalError);
 }
 
@@ -169,8 +169,10 @@ TEST(TranslatingPulsating, TheClosedFormInWavenumberAgreesWithTheReference) {
   // Value, gradient and d2/dx2 to 1e-6 of the largest, below, near and above tau = 1/4, at zero
   // speed and for a body going astern (the same directions: this checks the wavenumber integrals).
   const Real omega = 2.0;
-  for (Real tau : {0.0, 0.24, 0.26, 0.8, -0.15})
-    for (const Point& p : {points[0], points[1]}) {
+  for (Real tau : {0.0, 0.24, 0.25 - 1e-6, 0.25 + 1e-6, 0.26, 0.8, -0.15, -0.25 - 1e-6})
+    for (int i : {0, 1}) {
+      if (i == 1 && std::abs(std::abs(tau) - 0.25) < 1e-3) continue;  // one point within 1e-6 of 1/4 (the slowest)
+      const Point& p = points[i];
       const Real U = tau * g / omega;
       const TranslatingPulsatingTerm r = translating_pulsating_reference(p.X, p.Y, p.V, omega, U, g);
       const TranslatingPulsatingTerm f = translating_pulsating(p.X, p.Y, p.V, omega, U, g);
@@ -179,4 +181,31 @@ TEST(TranslatingPulsating, TheClosedFormInWavenumberAgreesWithTheReference) {
       EXPECT_LT((f.gradient - r.gradient).norm(), 1e-6 * scale) << "tau " << tau << " at " << p.X << " " << p.Y << " " << p.V;
       EXPECT_LT(std::abs(f.d2_dx2 - r.d2_dx2), 1e-6 * scale) << "tau " << tau << " at " << p.X << " " << p.Y << " " << p.V;
     }
+}
+
+TEST(TranslatingPulsating, NearAQuarterItGrowsLikeTheLogOfTheDistanceFromIt) {
+  // Where tau = U omega / g -> 1/4 the two roots of each direction meet against the motion and
+  // H = A ln(1 / |1 - 4 tau|) + B, B jumping across 1/4 but A the same on both sides: the change
+  // per decade of |tau - 1/4| (A ln 10) converges to one value from below and from above.
+  // Measured at (1, 0.5, -0.5), omega 3: (1.923 + 3.296i) per decade from 1e-5 to 1e-8 below, and
+  // above (1.920 + 3.290i), (1.922 + 3.295i), (1.923 + 3.295i); doubling the directions' Gauss
+  // parts changes H by <= 2.4e-6 down to 1e-8 from 1/4. Tested: the decade 1e-6 -> 1e-7 on both
+  // sides within 0.2 % of each other and of the decade 1e-7 -> 1e-8. A body going astern is the
+  // mirror image, H(X, Y, V; -U) = H(-X, Y, V; U).
+  const Real omega = 3.0;
+  for (const Point& p : {Point{1.0, 0.5, -0.5}, points[1]}) {
+    auto H = [&](Real tau) { return translating_pulsating(p.X, p.Y, p.V, omega, tau * g / omega, g).value; };
+    for (Real side : {-1.0, 1.0}) {
+      const Complex decade6 = H(0.25 + side * 1e-7) - H(0.25 + side * 1e-6), decade7 = H(0.25 + side * 1e-8 * 1.0000001) - H(0.25 + side * 1e-7);
+      const Complex other = H(0.25 - side * 1e-7) - H(0.25 - side * 1e-6);
+      EXPECT_LT(std::abs(decade7 - decade6), 2e-3 * std::abs(decade6)) << side << " at " << p.X;
+      EXPECT_LT(std::abs(other - decade6), 2e-3 * std::abs(decade6)) << side << " at " << p.X;
+    }
+    for (Real tau : {0.25 + 1e-6, 0.25 - 1e-4}) {
+      const TranslatingPulsatingTerm ahead = translating_pulsating(-p.X, p.Y, p.V, omega, tau * g / omega, g),
+                                     astern = translating_pulsating(p.X, p.Y, p.V, omega, -tau * g / omega, g);
+      EXPECT_LT(std::abs(astern.value - ahead.value), 1e-9 * std::abs(ahead.value)) << tau;
+      EXPECT_LT(std::abs(astern.gradient[0] + ahead.gradient[0]), 1e-9 * ahead.gradient.norm()) << tau;
+    }
+  }
 }

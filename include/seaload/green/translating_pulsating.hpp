@@ -27,9 +27,10 @@ struct TranslatingPulsatingTerm {
 // Slow reference evaluator by direct quadrature over th and k (real roots subtracted on windows
 // symmetric about them, close ones together, complex ones near the axis as an arctangent; the
 // 1/sqrt singularity where the roots meet taken away by th = th* + c u^2; just below 1/4, where
-// they nearly meet against the motion, the directions graded by a sinh there), for V < 0 and
-// |tau| = |U omega / g| <= 2 except within 0.001 of 1/4. About 0.1-0.3 s; for tests and for
-// checking faster forms; NumericalError outside that domain.
+// they nearly meet against the motion, the directions graded by a sinh there; just above it, by
+// a sine between the meeting directions and a cosh beyond), for V < 0 and |tau| = |U omega / g|
+// <= 2 except within 1e-8 of 1/4, where H grows like ln(1 / |1 - 4 tau|). About 0.1-0.3 s; for
+// tests and for checking faster forms; NumericalError outside that domain.
 TranslatingPulsatingTerm translating_pulsating_reference(Real X, Real Y, Real V, Real omega, Real U, Real gravity);
 
 // Faster evaluator, the same domain: the wavenumber integral in closed form. With
