@@ -52,7 +52,7 @@ void add_solve_command(CLI::App& app) {
   struct Options {
     std::string mesh, modes, omega, periods, wavenumbers, headings = "180", ref = "0,0,0", depth = "inf", out, formulation = "potential";
     double rho = default_water_density, g = default_gravity, max_memory_gib = 0;
-    bool no_lid = false, no_symmetry = false, limits = false;
+    bool no_lid = false, no_symmetry = false, flat_panels = false, limits = false;
   };
   auto o = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("solve", "Radiation and diffraction: added mass, damping and exciting forces");
@@ -69,6 +69,8 @@ void add_solve_command(CLI::App& app) {
   cmd->add_option("--modes", o->modes, "Generalised modes: CSV x,y,z,NAME_ux,NAME_uy,NAME_uz,... at the panel centroids");
   cmd->add_flag("--no-lid", o->no_lid, "Keep the irregular frequencies (no interior free-surface lid)");
   cmd->add_flag("--no-symmetry", o->no_symmetry, "Solve a symmetric full mesh without its symmetry");
+  cmd->add_flag("--flat-panels", o->flat_panels,
+                "Solve on the mesh's flat panels as they are (default: the smooth surface through its vertices, the waterline rows refined)");
   cmd->add_flag("--limits", o->limits, "Also the added mass at zero and infinite frequency (limits.csv; in finite depth infinite frequency only)");
   cmd->add_option("--max-memory", o->max_memory_gib, "Refuse meshes needing more memory than this, GiB (default: the available RAM)")
       ->check(CLI::PositiveNumber);
@@ -87,6 +89,7 @@ void add_solve_command(CLI::App& app) {
     b.formulation = enum_from_string<BemFormulation>(o->formulation, "--formulation");
     b.remove_irregular_frequencies = !o->no_lid;
     b.use_symmetry = !o->no_symmetry;
+    b.refine_waterline = b.mean_surface = !o->flat_panels;
     b.max_memory_bytes = o->max_memory_gib * 1024.0 * 1024 * 1024;
     for (Real h : headings_deg) b.headings_rad.push_back(h * pi / 180);
     std::error_code ec;

@@ -87,6 +87,7 @@ BemOptions bem_options(const Study& st) {
   b.reference_point = st.hydrostatics.reference_point;
   b.formulation = hs.formulation;
   b.remove_irregular_frequencies = hs.lid;
+  b.refine_waterline = b.mean_surface = hs.solver_surface;
   b.use_symmetry = hs.symmetry;
   b.max_memory_bytes = hs.max_memory_gib * 1024.0 * 1024 * 1024;
   for (Real h : hs.headings_deg) b.headings_rad.push_back(h * pi / 180);

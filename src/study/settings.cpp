@@ -122,7 +122,8 @@ nlohmann::json hydrodynamics_json(const HydrodynamicsSettings& h, Real depth, co
     return out;
   }
   return {{"omega", h.omega}, {"headings_deg", h.headings_deg}, {"depth", length_or_inf(depth)}, {"lid", h.lid},
-          {"symmetry", h.symmetry}, {"formulation", enum_name(h.formulation)}, {"max_memory_gib", h.max_memory_gib}};
+          {"symmetry", h.symmetry}, {"solver_surface", h.solver_surface}, {"formulation", enum_name(h.formulation)},
+          {"max_memory_gib", h.max_memory_gib}};
 }
 
 nlohmann::json responses_json(const ResponsesSettings& r) {

@@ -234,6 +234,7 @@ HydrodynamicsSettings read_hydrodynamics(Section& s, const fs::path& base, Real&
   depth = s.number_or("depth", depth, Range::positive());  // m, or inf (the default)
   h.lid = s.boolean_or("lid", h.lid);
   h.symmetry = s.boolean_or("symmetry", h.symmetry);
+  h.solver_surface = s.boolean_or("solver_surface", h.solver_surface);
   h.formulation = s.enum_or("formulation", h.formulation);
   if (h.formulation == BemFormulation::source && h.lid)
     s.fail("formulation", "'source' works without the lid only: add 'lid = false' (or use the potential formulation)");

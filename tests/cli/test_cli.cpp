@@ -221,6 +221,9 @@ TEST(Cli, SolveWritesRadiationAndExcitationTables) {
   seaload::test::write_text(dir / "rhino.gdf", rhino.str());
   ASSERT_EQ(run_seaload("solve " + (dir / "rhino.gdf").string() + " --omega 1:2:2 --headings 180,90 -o " + (dir / "rhino").string()).status, 0);
   EXPECT_EQ(read_file(dir / "rhino" / "radiation.csv"), rad);
+  // On the mesh's flat panels as they are (its sides not split at the waterline): other numbers.
+  ASSERT_EQ(run_seaload("solve " + (dir / "box.gdf").string() + " --omega 1:2:2 --headings 180,90 --flat-panels -o " + (dir / "flat").string()).status, 0);
+  EXPECT_NE(read_file(dir / "flat" / "radiation.csv"), rad);
   // Periods in any order, the lid off; wavenumbers with the limits.
   EXPECT_EQ(run_seaload("solve " + (dir / "box.gdf").string() + " --periods 3,6 --no-lid -o " + out).status, 0);
   EXPECT_EQ(run_seaload("solve " + (dir / "box.gdf").string() + " --wavenumbers 0.5,1 --limits -o " + out).status, 0);

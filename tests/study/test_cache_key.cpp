@@ -88,6 +88,7 @@ TEST(CacheKey, EverySettingOfTheSolveChangesIt) {
       {&StudyText::hydrodynamics, "depth", "40.0", ""},
       {&StudyText::hydrodynamics, "lid", "true", ""},
       {&StudyText::hydrodynamics, "symmetry", "false", ""},
+      {&StudyText::hydrodynamics, "solver_surface", "false", ""},
       {&StudyText::hydrodynamics, "formulation", "\"source\"", ""},
       {&StudyText::hydrodynamics, "max_memory_gib", "4.0", ""},
   };

@@ -89,6 +89,7 @@ struct HydrodynamicsSettings {
   std::vector<Real> omega;                  // rad/s, increasing
   std::vector<Real> headings_deg = {180.0};
   bool lid = true;                          // irregular-frequency removal
+  bool solver_surface = true;               // BemOptions::refine_waterline and mean_surface (false: the mesh's flat panels)
   bool symmetry = true;                     // symmetric sub-problems when the mesh allows
   BemFormulation formulation = BemFormulation::potential;
   Real max_memory_gib = 0;                  // 0: the available memory
