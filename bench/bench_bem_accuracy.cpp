@@ -69,7 +69,7 @@ Mesh split_panels(const Mesh& m, bool waterline_only) {
   return out;
 }
 
-using Coefficients = std::array<Real, 4>;  // a33, b33, a11, b11 (Hulme's non-dimensional form)
+using Coefficients = test::HemisphereCoefficients;
 
 std::vector<Coefficients> solve(const Mesh& m, bool reference, const std::vector<Real>& kas, bool solver_surface = false) {
   BemOptions o;
@@ -82,10 +82,7 @@ std::vector<Coefficients> solve(const Mesh& m, bool reference, const std::vector
   std::fprintf(stderr, "  %zu panels%s%s\n", m.faces.size(), reference ? ", reference quadrature" : "",
                solver_surface ? ", waterline refined, mean surface" : "");
   for (Real ka : kas) {
-    const Real w = std::sqrt(ka * o.water.gravity), scale = o.water.density * 2 * pi / 3;
-    const FrequencyResult r = solver.solve(w);
-    out.push_back({r.added_mass(2, 2) / scale, r.radiation_damping(2, 2) / (scale * w), r.added_mass(0, 0) / scale,
-                   r.radiation_damping(0, 0) / (scale * w)});
+    out.push_back(test::hemisphere_coefficients(solver.solve(std::sqrt(ka * o.water.gravity)), o.water.density));
   }
   return out;
 }
@@ -137,7 +134,7 @@ int main(int argc, char** argv) {
     Real worst = 0, worst_surface = 0;
     for (size_t k = 0; k < kas.size(); ++k) {
       const Real ka = kas[k];
-      const Real exact[4] = {heave.at(ka)[3], heave.at(ka)[4], surge.at(ka)[1], surge.at(ka)[2]};
+      const test::HemisphereCoefficients exact = test::hulme_coefficients(heave, surge, ka);
       for (int q = 0; q < 4; ++q) {
         const Real pct = 100 / exact[q];
         worst = std::max(worst, std::abs(production[k][q] - exact[q]) * pct);

@@ -150,7 +150,7 @@ TEST(Hemisphere, SolverSurfaceErrorFallsAtSecondOrderAtKa2) {
   // and 0.15 % at 2304 panels.
   const auto heave = test::hulme_table("hulme1982_hemisphere_heave.csv"), surge = test::hulme_table("hulme1982_hemisphere_surge.csv");
   const Real ka = 2.0;
-  const Real exact[4] = {heave.at(ka)[3], heave.at(ka)[4], surge.at(ka)[1], surge.at(ka)[2]};
+  const test::HemisphereCoefficients exact = test::hulme_coefficients(heave, surge, ka);
   const std::vector<int> rings = {12, 18, 24};
   std::vector<std::array<Real, 5>> error;  // a33, b33, a11, b11, worst
   for (int n : rings) {
@@ -158,10 +158,8 @@ TEST(Hemisphere, SolverSurfaceErrorFallsAtSecondOrderAtKa2) {
     o.headings_rad = {};
     o.remove_irregular_frequencies = false;
     o.refine_waterline = o.mean_surface = true;
-    const Real w = std::sqrt(ka * o.water.gravity), scale = o.water.density * 2 * pi / 3;
-    const FrequencyResult r = solve_frequency(test::gdf_hemisphere(n), w, o);
-    const Real got[4] = {r.added_mass(2, 2) / scale, r.radiation_damping(2, 2) / (scale * w), r.added_mass(0, 0) / scale,
-                         r.radiation_damping(0, 0) / (scale * w)};
+    const test::HemisphereCoefficients got =
+        test::hemisphere_coefficients(solve_frequency(test::gdf_hemisphere(n), std::sqrt(ka * o.water.gravity), o), o.water.density);
     std::array<Real, 5> e{};
     for (int q = 0; q < 4; ++q) {
       e[q] = std::abs(got[q] / exact[q] - 1);
@@ -204,14 +202,10 @@ TEST(Hemisphere, SameMeshAccuracyWithTheSolverSurface) {
     o.headings_rad = {};
     o.remove_irregular_frequencies = false;
     const BemSolver solver(c.mesh, o);
-    const Real scale = o.water.density * 2 * pi / 3;
     Real worst = 0;
     for (Real ka : {0.4, 0.8, 1.2, 1.6, 2.0}) {
-      const Real w = std::sqrt(ka * o.water.gravity);
-      const FrequencyResult r = solver.solve(w);
-      const Real got[4] = {r.added_mass(2, 2) / scale, r.radiation_damping(2, 2) / (scale * w), r.added_mass(0, 0) / scale,
-                           r.radiation_damping(0, 0) / (scale * w)};
-      const Real exact[4] = {heave.at(ka)[3], heave.at(ka)[4], surge.at(ka)[1], surge.at(ka)[2]};
+      const test::HemisphereCoefficients got = test::hemisphere_coefficients(solver.solve(std::sqrt(ka * o.water.gravity)), o.water.density),
+                                         exact = test::hulme_coefficients(heave, surge, ka);
       for (int q = 0; q < 4; ++q) worst = std::max(worst, std::abs(got[q] / exact[q] - 1));
     }
     std::printf("%zu panels: worst %.3f %%\n", c.mesh.faces.size(), 100 * worst);
