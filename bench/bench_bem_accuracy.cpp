@@ -100,26 +100,15 @@ int main(int argc, char** argv) {
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
   const Table heave = test::hulme_table("hulme1982_hemisphere_heave.csv"), surge = test::hulme_table("hulme1982_hemisphere_surge.csv");
   const std::vector<Real> kas = {0.4, 0.8, 1.2, 1.6, 2.0}, limit_kas = {0.4, 1.2, 2.0};
-  struct Case {
-    const char* name;
-    Mesh mesh;
-    bool limit;
-  };
-  std::vector<Case> cases;
-  for (int target : {1296, 2304}) {
-    MeshDensity d;
-    d.target_panels = target;
-    cases.push_back({"seaload sphere", generate_sphere({}, d), !quick && target == 1296});
-    cases.push_back({"GDF, degenerate pole quads", test::gdf_hemisphere(target == 1296 ? 18 : 24), !quick && target == 1296});
-  }
+  const std::vector<test::ComparisonMesh> cases = test::same_mesh_comparison();
   const char* names[4] = {"a33", "b33", "a11", "b11"};
-  for (const Case& c : cases) {
+  for (const test::ComparisonMesh& c : cases) {
     std::fprintf(stderr, "%s\n", c.name);
     const std::vector<Coefficients> production = solve(c.mesh, false, kas), reference = solve(c.mesh, true, kas),
                                     waterline = solve(split_panels(c.mesh, true), false, kas),
                                     surface = solve(c.mesh, false, kas, true);
     std::vector<Coefficients> limit(kas.size(), Coefficients{NAN, NAN, NAN, NAN});
-    if (c.limit) {
+    if (!quick && c.coarse) {  // the flat-panel limit for the ~1300-panel meshes only
       const Mesh four = split_panels(c.mesh, false);
       const std::vector<Coefficients> p1 = solve(c.mesh, false, limit_kas), p4 = solve(four, false, limit_kas),
                                       p16 = solve(split_panels(four, false), false, limit_kas);

@@ -5,7 +5,9 @@
 #pragma once
 #include <cmath>
 #include <sstream>
+#include <vector>
 
+#include "seaload/mesh/generators.hpp"
 #include "seaload/mesh/io.hpp"
 #include "seaload/mesh/operations.hpp"
 
@@ -28,6 +30,24 @@ inline Mesh gdf_hemisphere(int rings) {
   Mesh m = read_gdf(file, "hemisphere.gdf");
   prepare_wetted_mesh(m, "hemisphere.gdf", false);
   return m;
+}
+
+// The meshes of the same-mesh comparison (README, "Error budget on a given mesh"): seaload's own
+// sphere and the GDF at about 1300 panels, then at about 2300.
+struct ComparisonMesh {
+  const char* name;
+  Mesh mesh;
+  bool coarse;  // the ~1300-panel pair
+};
+inline std::vector<ComparisonMesh> same_mesh_comparison() {
+  std::vector<ComparisonMesh> out;
+  for (int target : {1296, 2304}) {
+    MeshDensity d;
+    d.target_panels = target;
+    out.push_back({"seaload sphere", generate_sphere({}, d), target == 1296});
+    out.push_back({"GDF, degenerate pole quads", gdf_hemisphere(target == 1296 ? 18 : 24), target == 1296});
+  }
+  return out;
 }
 
 }  // namespace seaload::test

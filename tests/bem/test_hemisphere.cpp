@@ -185,19 +185,7 @@ TEST(Hemisphere, SameMeshAccuracyWithTheSolverSurface) {
   // 0.10 / 0.077 % (own 2292 / GDF 2304), where the mesh's flat panels give 0.79 / 0.61 / 0.43 /
   // 0.33 % (bench/bench_bem_accuracy). Tested: 0.3 % and 0.15 %.
   const auto heave = test::hulme_table("hulme1982_hemisphere_heave.csv"), surge = test::hulme_table("hulme1982_hemisphere_surge.csv");
-  struct Case {
-    Mesh mesh;
-    Real bound;
-  };
-  std::vector<Case> cases;
-  for (int target : {1296, 2304}) {
-    MeshDensity d;
-    d.target_panels = target;
-    const Real bound = target == 1296 ? 0.003 : 0.0015;
-    cases.push_back({generate_sphere({}, d), bound});
-    cases.push_back({test::gdf_hemisphere(target == 1296 ? 18 : 24), bound});
-  }
-  for (const Case& c : cases) {
+  for (const test::ComparisonMesh& c : test::same_mesh_comparison()) {
     BemOptions o;
     o.headings_rad = {};
     o.remove_irregular_frequencies = false;
@@ -209,6 +197,6 @@ TEST(Hemisphere, SameMeshAccuracyWithTheSolverSurface) {
       for (int q = 0; q < 4; ++q) worst = std::max(worst, std::abs(got[q] / exact[q] - 1));
     }
     std::printf("%zu panels: worst %.3f %%\n", c.mesh.faces.size(), 100 * worst);
-    EXPECT_LT(worst, c.bound) << c.mesh.faces.size() << " panels";
+    EXPECT_LT(worst, c.coarse ? 0.003 : 0.0015) << c.mesh.faces.size() << " panels";
   }
 }
