@@ -2,7 +2,7 @@
 // radiation problems, no lid), on the full mesh and with both symmetry planes; the split into
 // wave-term evaluation, assembly, factorisation and post-processing, the Rankine matrices (once
 // per mesh), Green-function evaluations per second, and the memory estimate.
-// Run: build/bench/bench_bem [--solver-surface] [panels ...]
+// Run: build/bench/bench_bem [--flat-panels] [panels ...]
 #include <sys/resource.h>
 
 #include <chrono>
@@ -47,10 +47,10 @@ double peak_rss_mib() {
 
 int main(int argc, char** argv) {
   std::vector<int> sizes = {576, 1296, 2304, 4096};
-  bool solver_surface = false;  // --solver-surface: BemOptions::refine_waterline and mean_surface
+  bool flat_panels = false;  // --flat-panels: BemOptions::refine_waterline and mean_surface off
   std::vector<int> given;
   for (int i = 1; i < argc; ++i) {
-    if (std::string(argv[i]) == "--solver-surface") solver_surface = true;
+    if (std::string(argv[i]) == "--flat-panels") flat_panels = true;
     else given.push_back(std::atoi(argv[i]));
   }
   if (!given.empty()) sizes = given;
@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
       o.headings_rad = {0.0};
       o.remove_irregular_frequencies = false;
       o.use_symmetry = symmetric;
-      o.refine_waterline = o.mean_surface = solver_surface;
+      o.refine_waterline = o.mean_surface = !flat_panels;
       const auto t0 = std::chrono::steady_clock::now();
       const BemSolver solver(m, o);
       const double rankine = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -76,7 +76,7 @@ int main(int argc, char** argv) {
       const FrequencyResult r = solver.solve(3.0);
       const SolveTiming& t = r.timing;
       const double total = t.wave_term + t.assembly + t.factorization + t.post_processing;
-      const double unknowns = static_cast<double>(m.faces.size()) / solver.symmetry_subproblems();
+      const double unknowns = solver.unknowns_per_subproblem();
       const double lu_rate = solver.symmetry_subproblems() * 8.0 / 3 * unknowns * unknowns * unknowns / t.factorization / 1e9;
       std::printf("%7zu %5d %9.3f | %9.3f %9.3f %9.3f %9.3f %9.3f | %10.1f %8.1f %9.0f %9.0f   A33 = %.6g\n", m.faces.size(),
                   solver.symmetry_subproblems(), rankine, t.wave_term, t.assembly, t.factorization, t.post_processing, total,

@@ -713,6 +713,7 @@ std::vector<Mat3> BemSolver::panel_second_moments() const {
 const Eigen::MatrixXd& BemSolver::dof_normals() const { return impl_->dof_normals; }
 int BemSolver::lid_panel_count() const { return impl_->nl * impl_->groups(); }
 int BemSolver::symmetry_subproblems() const { return impl_->groups(); }
+int BemSolver::unknowns_per_subproblem() const { return impl_->n; }
 double BemSolver::memory_estimate_bytes() const { return bem_memory_estimate(impl_->n, impl_->groups()); }
 
 HydroDatabase make_hydro_database(const BemSolver& solver, const BemOptions& o, const std::vector<FrequencyResult>& results) {

@@ -194,6 +194,7 @@ class BemSolver {
   std::vector<Mat3> panel_second_moments() const;
   int lid_panel_count() const;       // on the full surface
   int symmetry_subproblems() const;  // 1, 2 or 4
+  int unknowns_per_subproblem() const;  // body unknowns (a waterline strip each) and lid panels of one sub-problem
   double memory_estimate_bytes() const;
 
  private:
