@@ -20,7 +20,7 @@ namespace seaload {
 // Source formulation: phi = sum sigma_j Int_j G, solved for the source densities from the normal
 // velocities (Hess & Smith 1964). Potential formulation: Green's second identity,
 // 2 pi phi_i - sum_j phi_j Int_j dG/dn_xi = -sum_j (dphi/dn)_j Int_j G, solved for the potentials
-// directly. Measured on a sphere in unbounded fluid (A33 = 0.5 rho V): source 3.9 % / 2.4 % high
+// directly. Measured on a sphere in unbounded fluid (A33 = 0.5 rho V; flat panels): source 3.9 % / 2.4 % high
 // at 400 / 1600 panels (first order), potential 1.3 % / 0.35 % low (second order, the
 // inscribed volume's deficit): the potential formulation is the default.
 enum class BemFormulation { potential, source };
