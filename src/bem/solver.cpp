@@ -69,9 +69,9 @@ struct BemSolver::Impl {
   // sub-problems: s even/odd in y (and x).
   std::vector<Vec3> group;
   std::vector<std::vector<Real>> chi;
-  std::vector<std::vector<FlatPanel>> panels, images;  // [g][j], j over body then lid panels
+  std::vector<std::vector<FlatPanel>> panels, images;  // [g][j], j over the body panels (the outputs' geometry)
   std::vector<std::vector<FlatPanel>> bottom_images;   // [g][j] in finite depth: images in the sea bed
-  std::vector<std::vector<FlatPanel>> unknown_panels, unknown_images, unknown_bottom;  // the same over the unknowns [g][u]
+  std::vector<std::vector<FlatPanel>> unknown_panels, unknown_images, unknown_bottom;  // the same over the unknowns [g][u], body then lid
   bool finite_depth() const { return std::isfinite(o.water.depth); }
   std::vector<Eigen::MatrixXd> rankine_source, rankine_normal;  // per sub-problem, n x n
   // Full body surface, index g * nb + j.
@@ -94,8 +94,8 @@ struct BemSolver::Impl {
   SourcePanel source(int g, int u) const {  // unknown u (body, then lid) of reflection g
     return {&unknown_panels[g][u], &unknown_images[g][u], u >= nu, finite_depth() ? &unknown_bottom[g][u] : nullptr};
   }
-  SourcePanel panel_source(int g, int j) const {  // panel j of reflection g
-    return {&panels[g][j], &images[g][j], j >= nb, finite_depth() ? &bottom_images[g][j] : nullptr};
+  SourcePanel panel_source(int g, int j) const {  // body panel j of reflection g
+    return {&panels[g][j], &images[g][j], false, finite_depth() ? &bottom_images[g][j] : nullptr};
   }
 
   // Full-surface panel values (groups x nb rows) at the body unknowns (groups x nu rows): a strip
@@ -366,9 +366,7 @@ BemSolver::BemSolver(const Mesh& wetted, const BemOptions& options, std::vector<
                      std::to_string(G) + " sub-problems, more than the " + gib(limit) +
                      (options.max_memory_bytes > 0 ? " allowed by --max-memory" : " of memory available") +
                      ": use a coarser mesh or its symmetry");
-  std::vector<FlatPanel>& base = surface.faces;
   std::vector<FlatPanel>& unknowns = surface.unknowns;
-  for (const Face& f : stored.lid_faces) base.push_back(panel_of(stored, f));
   unknowns.insert(unknowns.end(), surface.lid.begin(), surface.lid.end());
   // Per symmetry reflection g: the panels, their free-surface images and (finite depth) sea-bed images.
   auto reflections = [&](const std::vector<FlatPanel>& stored_panels, std::vector<std::vector<FlatPanel>>& panels,
@@ -385,7 +383,7 @@ BemSolver::BemSolver(const Mesh& wetted, const BemOptions& options, std::vector<
       bottom_images.push_back(std::move(bottom));
     }
   };
-  reflections(base, m.panels, m.images, m.bottom_images);
+  reflections(surface.faces, m.panels, m.images, m.bottom_images);
   reflections(unknowns, m.unknown_panels, m.unknown_images, m.unknown_bottom);
   for (const FlatPanel& p : m.unknown_panels[0]) m.collocations.push_back({p.centroid, p.normal});
   for (int g = 0; g < G; ++g)
