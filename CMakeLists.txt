@@ -82,7 +82,7 @@ seaload_module(hydrostatics
   SOURCES src/hydrostatics/hydrostatics.cpp src/hydrostatics/mass.cpp
   DEPS seaload_mesh)
 seaload_module(response
-  SOURCES src/response/motions.cpp src/response/sectional_loads.cpp src/response/forward_speed.cpp src/response/encounter_grid.cpp src/response/viscous.cpp
+  SOURCES src/response/motions.cpp src/response/sectional_loads.cpp src/response/forward_speed.cpp src/response/encounter_grid.cpp src/response/translating_pulsating_motions.cpp src/response/viscous.cpp
           src/response/flexible.cpp src/response/stress.cpp src/response/sea_state.cpp
           src/response/motion_model.cpp src/response/named_responses.cpp
   DEPS seaload_bem seaload_hydrodb seaload_hydrostatics)

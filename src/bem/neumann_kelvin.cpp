@@ -235,12 +235,15 @@ FrequencyResult BemSolver::solve_translating_pulsating(Real omega, Real U, const
   // Forces on mode k: -Int p n_k dS, p = -rho (i w + W . grad) phi (n into the fluid).
   const Eigen::VectorXd area = Eigen::Map<const Eigen::VectorXd>(m.areas.data(), F);
   const Eigen::MatrixXcd weighted = (m.dof_normals.transpose() * area.asDiagonal()).cast<Complex>();
-  const Eigen::MatrixXcd force = o.water.density * (weighted * (iw * phi + convective));
+  const Eigen::MatrixXcd pressure = -o.water.density * (iw * phi + convective);
+  const Eigen::MatrixXcd force = -weighted * pressure;
   // Radiation per unit displacement: F = w^2 A - i w B.
   out.added_mass = force.leftCols(D).real() / (omega * omega);
   out.radiation_damping = -force.leftCols(D).imag() / omega;
   out.radiation_potential = phi.leftCols(D) / iw;
   out.diffraction_potential = phi.rightCols(H);
+  out.radiation_pressure = pressure.leftCols(D);
+  out.diffraction_pressure = pressure.rightCols(H);
   FrequencyResult incident = incident_integrals(waves);
   out.incident_potential = std::move(incident.incident_potential);
   out.incident_moment = std::move(incident.incident_moment);

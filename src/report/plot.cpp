@@ -194,23 +194,24 @@ class PlotSession {
     pls_->lsty(1);
     pls_->width(1.0);
   }
-  void legend(const std::vector<Entry>& entries, PLFLT x, PLFLT y) {
+  // `text`: the page's text scale (spacing and box shrink with the characters).
+  void legend(const std::vector<Entry>& entries, PLFLT x, PLFLT y, Real text = 1) {
     pls_->vpor(0.0, 1.0, 0.0, 1.0);
     pls_->wind(0.0, 1.0, 0.0, 1.0);
     size_t longest = 0;
     for (const auto& e : entries) longest = std::max(longest, e.text.size());
-    const PLFLT step = 0.035, width = 0.07 + 0.0085 * static_cast<PLFLT>(longest);
+    const PLFLT step = 0.035 * text, width = (0.07 + 0.0085 * static_cast<PLFLT>(longest)) * text;
     PLFLT bx[4] = {x - 0.01, x + width, x + width, x - 0.01};
     PLFLT by[4] = {y + 0.02, y + 0.02, y - step * static_cast<PLFLT>(entries.size()) + 0.01, y - step * static_cast<PLFLT>(entries.size()) + 0.01};
     pls_->col0(0);
     pls_->fill(4, bx, by);
     pls_->col0(1);
     for (const Entry& e : entries) {
-      Curve sample{"", {x, x + 0.04}, {y, y}, 0, e.line_style, e.marker, e.marker_size};
-      if (e.marker > 0) sample.x = {x + 0.02}, sample.y = {y};
+      Curve sample{"", {x, x + 0.04 * text}, {y, y}, 0, e.line_style, e.marker, e.marker_size};
+      if (e.marker > 0) sample.x = {x + 0.02 * text}, sample.y = {y};
       draw(sample, e.colour);
       pls_->col0(1);
-      pls_->ptex(x + 0.05, y, 1.0, 0.0, 0.0, plot_text(e.text).c_str());
+      pls_->ptex(x + 0.05 * text, y, 1.0, 0.0, 0.0, plot_text(e.text).c_str());
       y -= step;
     }
   }
@@ -253,9 +254,10 @@ namespace {
 
 // One frame of line plots in the viewport (x0, x1, y0, y1) with a grid, labels and a legend at
 // (legend_x, legend_y) in page coordinates (none when legend_x < 0); the y range from y_min (or 0 when
-// y_min is not given) to the largest value with a margin.
+// y_min is not given) to the largest value with a margin; `text` scales the characters (which
+// PLplot sizes by the page's height).
 void draw_frame(PlotSession& pls, const std::vector<Curve>& curves, const PlotLabels& labels, const std::array<PLFLT, 4>& viewport,
-                std::optional<std::pair<Real, Real>> y_range, PLFLT legend_x, PLFLT legend_y) {
+                std::optional<std::pair<Real, Real>> y_range, PLFLT legend_x, PLFLT legend_y, Real text = 1) {
   if (curves.empty()) throw InputError("no curves to plot");
   Real xmin = 1e300, xmax = -1e300, ymax = 0;
   for (const Curve& c : curves)
@@ -272,7 +274,7 @@ void draw_frame(PlotSession& pls, const std::vector<Curve>& curves, const PlotLa
     xmin -= pad;
     xmax += pad;
   }
-  pls->schr(0, 0.9);
+  pls->schr(0, 0.9 * text);
   pls->col0(1);
   pls->vpor(viewport[0], viewport[1], viewport[2], viewport[3]);
   pls->wind(xmin, xmax, y0, y1);
@@ -288,8 +290,8 @@ void draw_frame(PlotSession& pls, const std::vector<Curve>& curves, const PlotLa
     pls.draw(curves[i], colour);
     entries.push_back({colour, curves[i].label, curves[i].line_style, curves[i].marker, curves[i].marker_size});
   }
-  pls->schr(0, 0.7);
-  if (legend_x >= 0) pls.legend(entries, legend_x, legend_y);
+  pls->schr(0, 0.7 * text);
+  if (legend_x >= 0) pls.legend(entries, legend_x, legend_y, text);
 }
 
 }  // namespace
@@ -323,6 +325,36 @@ void plot_amplitude_and_phase(const std::vector<TransferFunctionAxis>& columns, 
   pls->schr(0, 1.0);
   pls->col0(1);
   pls->ptex(0.5, 0.95, 1.0, 0.0, 0.5, plot_text(title).c_str());
+  pls.finish();
+}
+
+void plot_curve_panels(const std::vector<CurvePanel>& panels, int columns, const std::string& title, const std::vector<Curve>& legend,
+                       const fs::path& file) {
+  if (panels.empty()) throw InputError("no panels to plot");
+  const int n = static_cast<int>(panels.size()), across = std::clamp(columns, 1, n), down = (n + across - 1) / across;
+  // Each frame about as large as plot_amplitude_and_phase's, its text as large on the page.
+  const int width = 1000 * across + 800, height = 700 * down + 200;
+  const Real text = std::min<Real>(1, 1400.0 / height);
+  PlotSession pls(file, width, height);
+  // Rows below a title band of 130 px; in each row the frame leaves room for its title above and
+  // its x label below; the frames on the left 78 % of the page, the legend right of them.
+  const PLFLT band = 130.0 / height, row = (1 - band - 20.0 / height) / down, column = 0.78 / across;
+  for (int k = 0; k < n; ++k) {
+    const int r = k / across, c = k % across;
+    const PLFLT top = 1 - band - r * row, x0 = 0.06 + c * column;
+    draw_frame(pls, panels[k].curves, panels[k].labels, {x0, x0 + column - 0.05, top - 0.78 * row, top - 0.12 * row}, std::nullopt, -1, 0,
+               text);
+  }
+  std::vector<PlotSession::Entry> entries;
+  for (size_t i = 0; i < legend.size(); ++i)
+    entries.push_back({legend[i].colour < 0 ? 1 : PlotSession::curve_colour(legend[i], i), legend[i].label, legend[i].line_style});
+  pls->schr(0, 0.7 * text);
+  if (!entries.empty()) pls.legend(entries, 0.85, 1 - band, text);
+  pls->vpor(0.0, 1.0, 0.0, 1.0);
+  pls->wind(0.0, 1.0, 0.0, 1.0);
+  pls->schr(0, 1.0 * text);
+  pls->col0(1);
+  pls->ptex(0.5, 1 - 0.55 * band, 1.0, 0.0, 0.5, plot_text(title).c_str());
   pls.finish();
 }
 

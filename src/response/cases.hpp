@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "seaload/bem/solver.hpp"
+#include "seaload/response/forward_speed.hpp"
 #include "seaload/response/motions.hpp"
 #include "seaload/response/sectional_loads.hpp"
 
@@ -26,6 +27,12 @@ struct CasePotentials {
   std::shared_ptr<const std::vector<Vec3>> surface_points;
   Eigen::VectorXcd surface_scattered;
   std::shared_ptr<const Eigen::MatrixXcd> surface_radiated;
+  // At speed by the translating-pulsating solve: the pressures -rho (i w + W . grad) phi of the
+  // radiation potentials per unit displacement (panels x dofs) and of the scattered wave (panels),
+  // the speed's own; the sectional loads integrate these instead of correcting `radiation` and
+  // `diffraction` (which then hold that solve's potentials) by the m-terms.
+  std::shared_ptr<const Eigen::MatrixXcd> radiation_pressure;
+  Eigen::VectorXcd diffraction_pressure;
   bool empty() const { return !radiation; }
 };
 
@@ -56,6 +63,14 @@ struct MotionCase {
   Eigen::VectorXcd excitation;          // at speed
   CasePotentials potentials;
 };
+
+// The waves met at every (omega0, heading) at speed U, each distinct one once (as solved:
+// frequency, direction, wavenumber): index [f][h].
+struct MetWaves {
+  std::vector<Encounter> waves;
+  std::vector<std::vector<size_t>> index;
+};
+MetWaves collect_waves(const WaterProperties& water, const std::vector<Real>& omega0, const std::vector<Real>& headings, Real U);
 
 struct Environment {
   Real speed = 0;

@@ -154,6 +154,24 @@ std::vector<Complex> rational_poles(const std::vector<Real>& z, const Eigen::Mat
   return poles;
 }
 
+MetWaves collect_waves(const WaterProperties& water, const std::vector<Real>& omega0, const std::vector<Real>& headings, Real U) {
+  MetWaves out;
+  std::map<std::tuple<Real, Real, Real, Real>, size_t> index;
+  out.index.assign(omega0.size(), {});
+  for (size_t f = 0; f < omega0.size(); ++f)
+    for (Real heading : headings) {
+      const Encounter e = encounter(omega0[f], heading, U, water.gravity, water.depth);
+      const auto key = std::make_tuple(e.solve_omega, e.wave.wavenumber, e.wave.direction_rad, e.wave.omega0);
+      auto it = index.find(key);
+      if (it == index.end()) {
+        it = index.emplace(key, out.waves.size()).first;
+        out.waves.push_back(e);
+      }
+      out.index[f].push_back(it->second);
+    }
+  return out;
+}
+
 }  // namespace detail
 
 namespace {
@@ -371,36 +389,13 @@ void check_interpolation(const BemSolver& solver, Grid& grid, const Probes& prob
   grid.sort();
 }
 
-// The waves met at every (omega0, heading) at speed U, each distinct one once (as solved:
-// frequency, direction, wavenumber): index [f][h].
-struct MetWaves {
-  std::vector<Encounter> waves;
-  std::vector<std::vector<size_t>> index;
-};
-MetWaves collect_waves(const WaterProperties& water, const std::vector<Real>& omega0, const std::vector<Real>& headings, Real U) {
-  MetWaves out;
-  std::map<std::tuple<Real, Real, Real, Real>, size_t> index;
-  out.index.assign(omega0.size(), {});
-  for (size_t f = 0; f < omega0.size(); ++f)
-    for (Real heading : headings) {
-      const Encounter e = encounter(omega0[f], heading, U, water.gravity, water.depth);
-      const auto key = std::make_tuple(e.solve_omega, e.wave.wavenumber, e.wave.direction_rad, e.wave.omega0);
-      auto it = index.find(key);
-      if (it == index.end()) {
-        it = index.emplace(key, out.waves.size()).first;
-        out.waves.push_back(e);
-      }
-      out.index[f].push_back(it->second);
-    }
-  return out;
-}
 
 // The distinct solve frequencies of the waves at the speeds, increasing.
 std::vector<Real> frequencies_met(const WaterProperties& water, const std::vector<Real>& omega0, const std::vector<Real>& headings,
                                   const std::vector<Real>& speeds) {
   std::vector<Real> w;
   for (Real U : speeds)
-    for (const Encounter& e : collect_waves(water, omega0, headings, U).waves) w.push_back(e.solve_omega);
+    for (const Encounter& e : detail::collect_waves(water, omega0, headings, U).waves) w.push_back(e.solve_omega);
   std::sort(w.begin(), w.end());
   w.erase(std::unique(w.begin(), w.end()), w.end());
   return w;
@@ -519,7 +514,7 @@ EncounterGrid::EncounterGrid(const BemSolver& solver, const std::vector<Real>& o
   Grid& grid = m.grid;
   EncounterGridReport& report = m.report;
   grid.met = frequencies_met(o.water, omega0, headings, speeds);
-  for (Real U : speeds) report.waves += static_cast<int>(collect_waves(o.water, omega0, headings, U).waves.size());
+  for (Real U : speeds) report.waves += static_cast<int>(detail::collect_waves(o.water, omega0, headings, U).waves.size());
   const Real finest = finest_spacing(omega0, options);
   const bool adaptive = initial_nodes(grid, options, finest, seed, o.water.density, report);
   const Real rational_tolerance = 0.1 * options.tolerance;
@@ -546,7 +541,7 @@ MotionRaos EncounterGrid::motions(const std::vector<Real>& omega0, const std::ve
   const std::vector<GridNode>& nodes = m.grid.nodes;
   const std::vector<Real>& w_nodes = m.report.nodes;
   auto t0 = Clock::now();
-  const MetWaves met = collect_waves(o.water, omega0, headings, U);
+  const detail::MetWaves met = detail::collect_waves(o.water, omega0, headings, U);
   std::vector<IncidentWave> waves;
   for (const Encounter& e : met.waves) {
     const Real tolerance = 1e-9 * w_nodes.back();

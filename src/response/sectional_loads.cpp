@@ -171,16 +171,19 @@ CutLoads::CutLoads(const HydroDatabase& db, const MotionRaos& motions, const Mot
       const detail::CasePotentials& p = c.potentials;
       const Real w = c.w, w0 = c.wave.omega0;
       const Complex iw(0, w);
-      // The part's radiation force per unit displacement, Z_P = rho W phi at zero speed, with the
-      // m-terms and Tuck's theorem applied to the part's panels as to the whole body's.
-      const Eigen::MatrixXcd radiation_force = detail::radiation_force_at_speed(rho * (W * *p.radiation), w, U);
+      // The part's radiation force per unit displacement: from the translating-pulsating solve's
+      // pressures -W p, else Z_P = rho W phi at zero speed with the m-terms and Tuck's theorem
+      // applied to the part's panels as to the whole body's.
+      const Eigen::MatrixXcd radiation_force =
+          p.radiation_pressure ? Eigen::MatrixXcd(-W * *p.radiation_pressure) : detail::radiation_force_at_speed(rho * (W * *p.radiation), w, U);
       // Diffraction (pressure -i w rho phi_D) and Froude-Krylov (-i omega0 rho phi_I, its moment
       // over each panel included).
       Eigen::Matrix<Complex, 6, 1> froude_krylov = Complex(0, w0 * rho) * (W * p.incident);
       for (size_t i : panels)
         froude_krylov.tail<3>() += Complex(0, w0 * rho) * complex_cross(p.incident_moment.row(i).transpose(), pp.normal[i].cast<Complex>());
       const Eigen::VectorXcd scattered = values_row < 0 ? Eigen::VectorXcd(W * p.diffraction) : Eigen::VectorXcd(p.diffraction_values.segment(values_row, 6));
-      const Eigen::VectorXcd diffraction = forward_speed_diffraction(Complex(0, w * rho) * scattered, w, U);
+      const Eigen::VectorXcd diffraction = p.radiation_pressure ? Eigen::VectorXcd(-W * p.diffraction_pressure)
+                                                                : forward_speed_diffraction(Complex(0, w * rho) * scattered, w, U);
       // The cut carries the part's inertia minus the external forces: load = L x - F_wave + drag.
       Case& out = cases_[f][h];
       out.per_motion = -w * w * inertia - radiation_force + restoring;
@@ -245,6 +248,19 @@ Eigen::VectorXcd panel_pressures(const HydroDatabase& db, const MotionRaos& moti
   // Everything in the frame of the problem solved, conjugated back at the end.
   const Eigen::VectorXcd final_xi = motions.motion[f].row(static_cast<long>(h)).transpose();
   const Eigen::VectorXcd xi = c.conjugated ? Eigen::VectorXcd(final_xi.conjugate()) : final_xi;
+  const Vec3& r = db.rotation_center;
+  const long n = static_cast<long>(pp.area.size());
+  auto hydrostatic = [&](Eigen::VectorXcd p) {  // - rho g u_z
+    for (long i = 0; i < n; ++i) {
+      const Vec3 d = pp.centroid[static_cast<size_t>(i)] - r;
+      p[i] -= rho * g * (xi[2] + xi[3] * d.y() - xi[4] * d.x());
+    }
+    return c.conjugated ? Eigen::VectorXcd(p.conjugate()) : p;
+  };
+  // The incident wave's pressure -i omega0 rho phi_I (its convective part turns i w into i omega0
+  // exactly), and from the translating-pulsating solve the disturbance's, the speed's own.
+  const Eigen::VectorXcd incident = Complex(0, -c.wave.omega0 * rho) * c.potentials.incident;
+  if (c.potentials.radiation_pressure) return hydrostatic(incident + c.potentials.diffraction_pressure + *c.potentials.radiation_pressure * xi);
   Eigen::VectorXcd scattered = c.potentials.diffraction;
   if (scattered.size() == 0) {
     // Motions from the encounter-frequency grid carry functionals of the scattered wave only.
@@ -252,12 +268,9 @@ Eigen::VectorXcd panel_pressures(const HydroDatabase& db, const MotionRaos& moti
     if (!detail::same_panels(*solver, pp)) throw InputError("panel pressures need the solver the database was solved with (its panels differ)");
     scattered = solver->solve(w, {c.wave}, 0).diffraction_potential.col(0);
   }
-  // p = -i omega0 rho phi_I - rho (i w - U d/dx)(phi_D + sum_j Phi_j xi_j) - rho g u_z: the
-  // incident wave's convective part turns i w into i omega0 exactly.
+  // p = -i omega0 rho phi_I - rho (i w - U d/dx)(phi_D + sum_j Phi_j xi_j) - rho g u_z.
   const Eigen::VectorXcd disturbance = scattered + detail::radiation_potential_at_speed(*c.potentials.radiation, w, U) * xi;
-  Eigen::VectorXcd p = Complex(0, -c.wave.omega0 * rho) * c.potentials.incident - Complex(0, w * rho) * disturbance;
-  const Vec3& r = db.rotation_center;
-  const long n = static_cast<long>(pp.area.size());
+  Eigen::VectorXcd p = incident - Complex(0, w * rho) * disturbance;
   if (U != 0) {
     // The normal derivatives from the body conditions: -dphi_I/dn and sum_j xi_j dPhi_j/dn.
     Eigen::MatrixXcd normals(n, 6);
@@ -270,11 +283,7 @@ Eigen::VectorXcd panel_pressures(const HydroDatabase& db, const MotionRaos& moti
     dn += detail::radiation_potential_at_speed(normals, w, U) * xi;
     p += rho * U * Eigen::VectorXcd(bem_detail::SurfaceGradient(pp.centroid, pp.normal, pp.area).derivative(0, disturbance, dn));
   }
-  for (long i = 0; i < n; ++i) {
-    const Vec3 d = pp.centroid[static_cast<size_t>(i)] - r;
-    p[i] -= rho * g * (xi[2] + xi[3] * d.y() - xi[4] * d.x());
-  }
-  return c.conjugated ? Eigen::VectorXcd(p.conjugate()) : p;
+  return hydrostatic(p);
 }
 
 Vec6 still_water_sectional_load(const HydroDatabase& db, const std::vector<MassItem>& mass_items, const Cut& cut) {

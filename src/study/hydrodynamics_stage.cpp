@@ -64,7 +64,10 @@ std::vector<Cut> study_cuts(const Study& st) {
 bool keeps_encounter_grid(const Study& st) {
   return !st.searches.empty() || st.operability || (st.design && !st.design->polars.empty());
 }
-bool uses_encounter_grid(const Study& st) { return !moving_speeds(st).empty() || keeps_encounter_grid(st); }
+bool uses_encounter_grid(const Study& st) {
+  const bool encounter_at_speed = st.hydrodynamics && (st.hydrodynamics->forward_speed == ForwardSpeedMethod::encounter || st.hydrodynamics->compare_forward_speed);
+  return (encounter_at_speed && !moving_speeds(st).empty()) || keeps_encounter_grid(st);
+}
 
 std::vector<Vec3> study_surface_points(const Study& st) {
   std::vector<Vec3> out;

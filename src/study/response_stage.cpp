@@ -3,9 +3,14 @@
 // (the statistics' layout), plots against frequency and wavelength, and their peaks in summary.json.
 #include <algorithm>
 #include <cmath>
+#include <array>
 #include <filesystem>
+#include <iomanip>
+#include <map>
+#include <sstream>
 
 #include "seaload/core/errors.hpp"
+#include "seaload/core/files.hpp"
 #include "seaload/core/numerics.hpp"
 #include "seaload/hydrodb/hydrodb.hpp"
 #include "seaload/response/forward_speed.hpp"
@@ -133,52 +138,81 @@ std::pair<std::vector<Real>, std::vector<Real>> grid_waves(const Study& st, cons
   return {headings, speeds};
 }
 
-// The motions at every speed: zero speed from the database, the other speeds from one
+// The motions at the study's speeds above 0 by the encounter-frequency method, from one
 // encounter-frequency grid (kept for the searches when the study has any).
-void solve_motions_over_speeds(StudyContext& ctx, nlohmann::json& r) {
+std::vector<MotionRaos> encounter_motions(StudyContext& ctx, nlohmann::json& r) {
   const HydroDatabase& db = *ctx.database;
-  const std::vector<Real> moving = moving_speeds(ctx.study);
   std::vector<MotionRaos> at_speed;
-  if (uses_encounter_grid(ctx.study)) {
-    if (!ctx.solver) ctx.solver = std::make_unique<BemSolver>(*ctx.mesh, bem_options(ctx.study), ctx.modes);
-    // The grid's seed comes from the hydrodynamics stage when it solved; a cached database (or one
-    // read from a file) has no factorisations, so its frequencies are solved here the same way:
-    // the grid, and so the results, do not depend on the cache.
-    if (ctx.grid_seed.empty() && ctx.study.encounter_grid.method == EncounterGridMethod::interpolated)
-      solve_database(*ctx.solver, db.omega, grid_functionals(ctx.study, *ctx.solver), &ctx.grid_seed, grid_field_points(ctx.study, *ctx.solver));
-    const auto [headings, speeds] = grid_waves(ctx.study, db);
-    ctx.grid = std::make_unique<EncounterGrid>(*ctx.solver, db.omega, headings, speeds, *ctx.model, ctx.study.encounter_grid, ctx.grid_seed,
-                                               study_cuts(ctx.study), study_surface_points(ctx.study));
-    ctx.grid_seed.clear();
-    EncounterGridReport grid = ctx.grid->report();
-    for (Real U : moving) at_speed.push_back(ctx.grid->motions(db.omega, db.wave_direction, U, &grid));
-    if (!keeps_encounter_grid(ctx.study)) {
-      ctx.grid.reset();
-      ctx.solver.reset();  // its matrices are not needed after the grid
-    }
-    nlohmann::json poles = nlohmann::json::array();
-    for (Complex p : grid.poles) poles.push_back({p.real(), p.imag()});
-    r["encounter_grid"] = {{"method", enum_name(ctx.study.encounter_grid.method)},
-                           {"panel_solves", grid.panel_solves},
-                           {"waves", grid.waves},
-                           {"encounter_frequencies", grid.frequencies},
-                           {"nodes_rad_s", grid.nodes},
-                           {"refinements", grid.refinements},
-                           {"database_nodes", grid.seeded_nodes},
-                           {"poles_rad_s", poles},
-                           {"leave_one_out_error", grid.leave_one_out_error},
-                           {"check_frequencies_rad_s", grid.check_frequencies},
-                           {"check_radiation_error", grid.check_radiation_error},
-                           {"check_diffraction_error", grid.check_diffraction_error},
-                           {"seconds", {{"panel_solves", grid.panel_seconds}, {"interpolation", grid.interpolation_seconds},
-                                        {"equations_of_motion", grid.motion_seconds}}}};
+  if (!ctx.solver) ctx.solver = std::make_unique<BemSolver>(*ctx.mesh, bem_options(ctx.study), ctx.modes);
+  // The grid's seed comes from the hydrodynamics stage when it solved; a cached database (or one
+  // read from a file) has no factorisations, so its frequencies are solved here the same way:
+  // the grid, and so the results, do not depend on the cache.
+  if (ctx.grid_seed.empty() && ctx.study.encounter_grid.method == EncounterGridMethod::interpolated)
+    solve_database(*ctx.solver, db.omega, grid_functionals(ctx.study, *ctx.solver), &ctx.grid_seed, grid_field_points(ctx.study, *ctx.solver));
+  const auto [headings, speeds] = grid_waves(ctx.study, db);
+  ctx.grid = std::make_unique<EncounterGrid>(*ctx.solver, db.omega, headings, speeds, *ctx.model, ctx.study.encounter_grid, ctx.grid_seed,
+                                             study_cuts(ctx.study), study_surface_points(ctx.study));
+  ctx.grid_seed.clear();
+  EncounterGridReport grid = ctx.grid->report();
+  for (Real U : moving_speeds(ctx.study)) at_speed.push_back(ctx.grid->motions(db.omega, db.wave_direction, U, &grid));
+  if (!keeps_encounter_grid(ctx.study)) {
+    ctx.grid.reset();
+    ctx.solver.reset();  // its matrices are not needed after the grid
   }
+  nlohmann::json poles = nlohmann::json::array();
+  for (Complex p : grid.poles) poles.push_back({p.real(), p.imag()});
+  r["encounter_grid"] = {{"method", enum_name(ctx.study.encounter_grid.method)},
+                         {"panel_solves", grid.panel_solves},
+                         {"waves", grid.waves},
+                         {"encounter_frequencies", grid.frequencies},
+                         {"nodes_rad_s", grid.nodes},
+                         {"refinements", grid.refinements},
+                         {"database_nodes", grid.seeded_nodes},
+                         {"poles_rad_s", poles},
+                         {"leave_one_out_error", grid.leave_one_out_error},
+                         {"check_frequencies_rad_s", grid.check_frequencies},
+                         {"check_radiation_error", grid.check_radiation_error},
+                         {"check_diffraction_error", grid.check_diffraction_error},
+                         {"seconds", {{"panel_solves", grid.panel_seconds}, {"interpolation", grid.interpolation_seconds},
+                                      {"equations_of_motion", grid.motion_seconds}}}};
+  return at_speed;
+}
+
+// The same by the translating-pulsating source: a solver of its own (the source formulation for
+// the struts, no lid, no fore-aft symmetry) on the database's panels.
+std::vector<MotionRaos> translating_pulsating_motions(StudyContext& ctx, nlohmann::json& r) {
+  const HydroDatabase& db = *ctx.database;
+  BemOptions options = bem_options(ctx.study);
+  options.formulation = BemFormulation::source;
+  options.remove_irregular_frequencies = false;
+  options.use_fore_aft_symmetry = false;
+  const BemSolver solver(*ctx.mesh, options, ctx.modes);
+  TranslatingPulsatingReport report;
+  std::vector<MotionRaos> at_speed;
+  for (Real U : moving_speeds(ctx.study))
+    at_speed.push_back(solve_motions_translating_pulsating(solver, db.omega, db.wave_direction, U, *ctx.model, &report, db.panels.centroid));
+  r["translating_pulsating"] = {{"panel_solves", report.panel_solves},
+                                {"panels", solver.panel_centroids().size()},
+                                {"seconds", {{"panel_solves", report.panel_seconds}, {"equations_of_motion", report.motion_seconds}}}};
+  return at_speed;
+}
+
+// The motions at every speed: zero speed from the database, the others by the study's
+// forward-speed method; returns those of the other method when the study compares them.
+std::vector<MotionRaos> solve_motions_over_speeds(StudyContext& ctx, nlohmann::json& r) {
+  const HydrodynamicsSettings& h = *ctx.study.hydrodynamics;
+  const bool translating_pulsating = h.forward_speed == ForwardSpeedMethod::translating_pulsating;
+  std::vector<MotionRaos> encounter, translating;
+  if (uses_encounter_grid(ctx.study)) encounter = encounter_motions(ctx, r);
+  if (translating_pulsating || h.compare_forward_speed) translating = translating_pulsating_motions(ctx, r);
+  std::vector<MotionRaos>& at_speed = translating_pulsating ? translating : encounter;
   auto next = at_speed.begin();
   for (Real speed_kn : ctx.study.speeds_kn) {
-    MotionRaos motions = speed_kn == 0 ? solve_motions(db, *ctx.model) : std::move(*next++);
+    MotionRaos motions = speed_kn == 0 ? solve_motions(*ctx.database, *ctx.model) : std::move(*next++);
     r["drag_iterations"][format_number(speed_kn, 4) + " kn"] = motions.drag_iterations;
     ctx.motions_by_speed.push_back(std::move(motions));
   }
+  return h.compare_forward_speed ? std::move(translating_pulsating ? encounter : translating) : std::vector<MotionRaos>();
 }
 
 // Every response over the speeds, in the order first met.
@@ -368,7 +402,101 @@ std::vector<HtmlText> write_response(StudyContext& ctx, const ResponseOverSpeeds
   return {resp.name, Html{html_label(resp.plot_unit)}, peak_text, html_link(csv, csv), html_link(png, "plot")};
 }
 
-void write_responses(StudyContext& ctx, nlohmann::json& r) {
+// compare_forward_speed: heave, pitch and the cuts' loads at each speed above 0 by both
+// forward-speed methods, a figure per speed (a frame per response, a colour per heading, a line
+// style per method), their CSV, and per response and heading each method's peak and their
+// largest difference over the frequencies.
+void write_forward_speed_comparison(StudyContext& ctx, std::vector<MotionRaos>& compared, const std::vector<Real>& heading_deg,
+                                    nlohmann::json& r) {
+  const ForwardSpeedMethod mine = ctx.study.hydrodynamics->forward_speed;
+  const ForwardSpeedMethod other = mine == ForwardSpeedMethod::encounter ? ForwardSpeedMethod::translating_pulsating : ForwardSpeedMethod::encounter;
+  const std::string method[2] = {enum_name(mine), enum_name(other)};
+  std::vector<std::string> names = {"heave", "pitch"};
+  for (const CutRequest& c : ctx.study.responses->requests.cuts)
+    for (const std::string& component : c.components) names.push_back(c.cut.name + "_" + component);
+  const std::vector<Real>& omega = ctx.database->omega;
+  const std::vector<size_t> headings_shown = plotted_headings(heading_deg);
+  ctx.page.heading("Forward speed: the two methods");
+  ctx.page.paragraph(HtmlText("Heave, pitch and the sectional loads at each speed above 0 by the study's forward-speed method (" + method[0] +
+                              ", solid) and by the other (" + method[1] +
+                              ", dashed), with the same mass model, drag and fins. The encounter-frequency method takes the zero-speed Green "
+                              "function at the encounter frequency with the uniform stream's m-terms; the translating-pulsating source solves the "
+                              "Neumann-Kelvin problem itself (the speed's own waves, Brard's waterline integral for the struts). Per response and "
+                              "heading each method's peak and their largest difference over the frequencies as a share of the study's method's peak:"));
+  Table table{{{"response", ""}, {"speed", "kn"}, {"heading", "deg"}, {"peak, " + method[0], ""}, {"peak, " + method[1], ""},
+               {"largest difference / peak", "%"}},
+              {}};
+  std::filesystem::create_directories(ctx.report.file("forward_speed"));
+  size_t k = 0;
+  for (size_t v = 0; v < ctx.study.speeds_kn.size(); ++v) {
+    if (ctx.study.speeds_kn[v] == 0) continue;
+    const std::string speed = format_number(ctx.study.speeds_kn[v], 4);
+    const std::vector<NamedResponse> by[2] = {ctx.responses->evaluate(ctx.motions_by_speed[v], names), ctx.responses->evaluate(compared[k++], names)};
+    std::vector<CurvePanel> panels;
+    std::ostringstream csv;
+    csv << "response,unit,speed_kn,heading_deg,omega";
+    for (const std::string& m : method) csv << ",amplitude_" << m << ",phase_deg_" << m;
+    csv << "\n" << std::setprecision(8);
+    // Each response by both methods and its largest amplitude; those that vanish by symmetry (below
+    // 1e-6 of the largest of their unit) are left out.
+    std::vector<std::array<const NamedResponse*, 2>> responses;
+    std::map<std::string, Real> largest_of_unit;
+    for (const std::string& name : names) {
+      std::array<const NamedResponse*, 2> x;
+      for (int m = 0; m < 2; ++m) x[m] = &*std::find_if(by[m].begin(), by[m].end(), [&](const NamedResponse& n) { return n.name == name; });
+      responses.push_back(x);
+      for (const Eigen::VectorXcd& value : x[0]->value) largest_of_unit[x[0]->unit] = std::max(largest_of_unit[x[0]->unit], value.cwiseAbs().maxCoeff());
+    }
+    for (const std::array<const NamedResponse*, 2>& x : responses) {
+      Real largest = 0;
+      for (const Eigen::VectorXcd& value : x[0]->value) largest = std::max(largest, value.cwiseAbs().maxCoeff());
+      if (largest < 1e-6 * largest_of_unit[x[0]->unit]) continue;
+      const std::string& name = x[0]->name;
+      CurvePanel panel{{name, "wave frequency ω (rad/s)", "amplitude (" + x[0]->plot_unit + ")"}, {}};
+      for (size_t h = 0; h < heading_deg.size(); ++h) {
+        const long column = static_cast<long>(h);
+        Real peak[2] = {0, 0}, difference = 0;
+        for (size_t f = 0; f < omega.size(); ++f) {
+          csv << name << "," << x[0]->unit << "," << speed << "," << heading_deg[h] << "," << omega[f];
+          for (int m = 0; m < 2; ++m) {
+            const Complex value = x[m]->value[f][column];
+            peak[m] = std::max(peak[m], std::abs(value));
+            csv << "," << std::abs(value) << "," << std::arg(value) * 180 / pi;
+          }
+          csv << "\n";
+          difference = std::max(difference, std::abs(std::abs(x[0]->value[f][column]) - std::abs(x[1]->value[f][column])));
+        }
+        const Real share = peak[0] > 0 ? 100 * difference / peak[0] : 0;
+        r["forward_speed_comparison"].push_back({{"response", name}, {"speed_kn", ctx.study.speeds_kn[v]}, {"heading_deg", heading_deg[h]},
+                                                 {"peak_" + method[0], peak[0]}, {"peak_" + method[1], peak[1]},
+                                                 {"largest_difference_percent", share}});
+        table.rows.push_back({name, speed, format_number(heading_deg[h], 4), format_number(x[0]->plot_scale * peak[0], 4) + " " + x[0]->plot_unit,
+                              format_number(x[1]->plot_scale * peak[1], 4) + " " + x[1]->plot_unit, format_number(share, 3)});
+        const auto shown = std::find(headings_shown.begin(), headings_shown.end(), h);
+        if (shown == headings_shown.end()) continue;
+        for (int m = 0; m < 2; ++m) {
+          Curve curve{"", omega, {}, static_cast<int>(shown - headings_shown.begin()), m == 0 ? 1 : 3};
+          for (size_t f = 0; f < omega.size(); ++f) curve.y.push_back(x[m]->plot_scale * std::abs(x[m]->value[f][column]));
+          panel.curves.push_back(std::move(curve));
+        }
+      }
+      panels.push_back(std::move(panel));
+    }
+    std::vector<Curve> legend;
+    for (size_t c = 0; c < headings_shown.size(); ++c)
+      legend.push_back({"heading " + format_number(heading_deg[headings_shown[c]], 4) + " deg", {}, {}, static_cast<int>(c), 1});
+    for (int m = 0; m < 2; ++m) legend.push_back({method[m], {}, {}, -1, m == 0 ? 1 : 3});
+    const std::string stem = "forward_speed/methods_" + speed + "kn";
+    write_file_atomically(ctx.report.file(stem + ".csv"), [&](std::ostream& os) { os << csv.str(); });
+    plot_curve_panels(panels, 4, ctx.study.vessel->name + " at " + speed + " kn: " + method[0] + " (solid) and " + method[1] + " (dashed)",
+                      legend, ctx.report.file(stem + ".png"));
+    ctx.page.figure(stem + ".png", "heave, pitch and sectional loads at " + speed + " kn by both forward-speed methods");
+    ctx.page.paragraph(HtmlText("Both methods' amplitudes and phases: ") << html_link(stem + ".csv", stem + ".csv") << ".");
+  }
+  ctx.page.table(table);
+}
+
+void write_responses(StudyContext& ctx, std::vector<MotionRaos>& compared, nlohmann::json& r) {
   const HydroDatabase& db = *ctx.database;
   std::vector<Real> heading_deg, lambda_over_l;
   for (Real b : db.wave_direction) heading_deg.push_back(b * 180 / pi);
@@ -379,8 +507,12 @@ void write_responses(StudyContext& ctx, nlohmann::json& r) {
   ctx.page.paragraph(HtmlText("Transfer functions per metre of wave amplitude against the wave frequency ")
                      << Html{"ω<sub>0</sub>"} << ", phases relative to the incident wave at the origin (time factor "
                      << Html{"e<sup>+iω<sub>e</sub>t</sup>"} << " at the encounter frequency " << omega_e
-                     << "; a response lags the wave by -phase). Forward speed by the encounter-frequency method (zero-speed Green function at "
-                     << omega_e << ", m-terms and Tuck's theorem, for the whole body and for each cut's part alike). "
+                     << "; a response lags the wave by -phase). "
+                     << (ctx.study.hydrodynamics->forward_speed == ForwardSpeedMethod::encounter
+                             ? HtmlText("Forward speed by the encounter-frequency method (zero-speed Green function at ")
+                                   << omega_e << ", m-terms and Tuck's theorem, for the whole body and for each cut's part alike). "
+                             : HtmlText("Forward speed by the translating-pulsating source (the Neumann-Kelvin problem at ")
+                                   << omega_e << ", the uniform stream's m-terms, Brard's waterline integral; the cuts integrate its panel pressures). ")
                      << HtmlText("Motions about " +
                               ctx.study.settings["hydrostatics"]["reference_point"].dump() +
                               " m, sectional loads in body axes on the part the cut's normal points to. Wavelength λ against the vessel's "
@@ -416,6 +548,7 @@ void write_responses(StudyContext& ctx, nlohmann::json& r) {
   for (const CutRequest& c : ctx.study.responses->requests.cuts)
     if (std::find(c.components.begin(), c.components.end(), "Mx") != c.components.end())
       ctx.page.figure("raos/" + c.cut.name + "_Mx.png", c.cut.name + " Mx RAO");
+  if (!compared.empty()) write_forward_speed_comparison(ctx, compared, heading_deg, r);
 }
 
 }  // namespace
@@ -488,8 +621,8 @@ void run_response_stage(StudyContext& ctx) {
   requests.vessel_length = waterline_length(*ctx.mesh);
   ctx.responses = std::make_unique<ResponseSet>(*ctx.database, *ctx.model, st.vessel->mass->items, requests);
   model_results(ctx, r);
-  solve_motions_over_speeds(ctx, r);
-  write_responses(ctx, r);
+  std::vector<MotionRaos> compared = solve_motions_over_speeds(ctx, r);
+  write_responses(ctx, compared, r);
 }
 
 }  // namespace seaload::detail

@@ -123,7 +123,7 @@ nlohmann::json hydrodynamics_json(const HydrodynamicsSettings& h, Real depth, co
   }
   return {{"omega", h.omega}, {"headings_deg", h.headings_deg}, {"depth", length_or_inf(depth)}, {"lid", h.lid},
           {"symmetry", h.symmetry}, {"solver_surface", h.solver_surface}, {"formulation", enum_name(h.formulation)},
-          {"max_memory_gib", h.max_memory_gib}};
+          {"max_memory_gib", h.max_memory_gib}, {"forward_speed", enum_name(h.forward_speed)}, {"compare_forward_speed", h.compare_forward_speed}};
 }
 
 nlohmann::json responses_json(const ResponsesSettings& r) {

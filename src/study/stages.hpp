@@ -131,7 +131,8 @@ std::pair<std::string, Real> response_plot_unit(StudyContext& ctx, const std::st
 BemOptions bem_options(const Study& study);
 // The study's non-zero speeds (m/s).
 std::vector<Real> moving_speeds(const Study& study);
-// Whether the study needs the encounter-frequency grid (a speed above 0, a [[search]] or polars),
+// Whether the study needs the encounter-frequency grid (a speed above 0 by the encounter-frequency
+// method or compared with it, a [[search]] or polars),
 // and whether the grid outlives the response stage (searches and polars use it).
 bool uses_encounter_grid(const Study& study);
 bool keeps_encounter_grid(const Study& study);

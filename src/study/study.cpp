@@ -239,6 +239,10 @@ HydrodynamicsSettings read_hydrodynamics(Section& s, const fs::path& base, Real&
   if (h.formulation == BemFormulation::source && h.lid)
     s.fail("formulation", "'source' works without the lid only: add 'lid = false' (or use the potential formulation)");
   h.max_memory_gib = s.number_or("max_memory_gib", 0.0, Range::non_negative());
+  h.forward_speed = s.enum_or("forward_speed", h.forward_speed);
+  if (h.forward_speed == ForwardSpeedMethod::translating_pulsating && std::isfinite(depth))
+    s.fail("forward_speed", "'translating-pulsating' is for deep water: leave out 'depth' (or use 'encounter')");
+  h.compare_forward_speed = s.boolean_or("compare_forward_speed", h.compare_forward_speed);
   s.finish();
   return h;
 }
@@ -707,6 +711,30 @@ void check_modal_requests(const Study& st) {
       throw InputError("[[responses.points]] '" + p.name + "' gives modal_displacement but the study has no [modes]");
 }
 
+// What the translating-pulsating forward speed and the comparison of the methods apply to: the
+// [speeds] above 0, the RAOs alone (a panel solve per encounter frequency met: the searches,
+// polars and operability evaluate any heading and speed on the encounter-frequency grid).
+void check_forward_speed(const Section& top, const Study& st) {
+  if (!st.hydrodynamics || !st.hydrodynamics->database.empty()) return;
+  const HydrodynamicsSettings& h = *st.hydrodynamics;
+  const bool tp = h.forward_speed == ForwardSpeedMethod::translating_pulsating;
+  if (!tp && !h.compare_forward_speed) return;
+  const std::string what = tp ? "forward_speed = \"translating-pulsating\"" : "compare_forward_speed = true";
+  if (!st.responses || st.speeds_kn.back() == 0)
+    throw InputError("[hydrodynamics] " + what + " applies to the motions at speed: it needs [responses] and a [speeds] speed above 0", top.where("hydrodynamics"));
+  if (!st.searches.empty() || st.operability || (st.design && !st.design->polars.empty()))
+    throw InputError("[hydrodynamics] " + what + ": the [[search]], [operability] and [design] polars take any heading and speed from the "
+                     "encounter-frequency grid; with the translating-pulsating source (a panel solve per encounter frequency met) a study "
+                     "gives the [speeds] RAOs only: leave those sections out",
+                     top.where("hydrodynamics"));
+  for (const ResponsePoint& p : st.responses->requests.points)
+    for (const std::string& q : p.quantities)
+      if (q.rfind("disturbed_", 0) == 0)
+        throw InputError("[[responses.points]] '" + p.name + "': " + q + " at speed needs the encounter-frequency grid (the disturbed surface "
+                         "of the translating-pulsating source is not computed): leave it out with [hydrodynamics] " + what,
+                         top.where("hydrodynamics"));
+}
+
 // The sections of a study with a vessel.
 void read_vessel_sections(Section& top, Section& vessel, Study& st, const fs::path& base) {
   st.vessel = read_vessel(vessel, st.name, base);
@@ -744,6 +772,7 @@ void read_vessel_sections(Section& top, Section& vessel, Study& st, const fs::pa
     for (size_t k = 0; k + 1 < st.searches.size(); ++k)
       if (st.searches[k].name == st.searches.back().name) s.fail("name", "'" + st.searches.back().name + "' names another search too");
   }
+  check_forward_speed(top, st);
   read_hydrostatics(top, st);
 }
 

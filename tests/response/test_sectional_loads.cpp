@@ -361,3 +361,42 @@ TEST(SectionalLoads, AtSpeedThePartsStillAddUpToTheEquationsOfMotion) {
   for (size_t f = 0; f < rest.size(); ++f)
     EXPECT_LT((again[f] - rest[f]).cwiseAbs().maxCoeff(), 1e-9 * rest[f].cwiseAbs().maxCoeff()) << "frequency " << f;
 }
+
+TEST(SectionalLoads, FromTheTranslatingPulsatingSolve) {
+  // The 6 x 2 x 1 m box solved by the translating-pulsating source (the source formulation with
+  // Brard's waterline integral, no lid), k0 L 0.9 from 135 deg: at U = 0 its motions, a cut's
+  // loads and the panel pressures are those of the zero-speed solve of the same formulation
+  // (within 2e-3 of the largest; measured 1.2e-5, 1.9e-4, 3.2e-4: the Green functions' numerics),
+  // and at Fn 0.2 the two sides of a cut still add up to the equations of motion (1e-6): the cuts
+  // integrate the pressures the body's forces are made of.
+  const BoxParameters p = test::box_6x2x1();
+  const Mesh box = test::box_mesh(p, 150);
+  BemOptions o;
+  o.formulation = BemFormulation::source;
+  o.remove_irregular_frequencies = false;
+  o.headings_rad = {0.75 * pi};
+  // The database's solver takes the fore-aft symmetry (its panels in another order), the
+  // translating-pulsating one cannot.
+  const BemSolver zero_speed(box, o);
+  const HydroDatabase db = make_hydro_database(zero_speed, o, {zero_speed.solve(1.2)});
+  o.use_fore_aft_symmetry = false;
+  const BemSolver solver(box, o);
+  const Hydrostatics hs = compute_hydrostatics(box);
+  const std::vector<MassItem> items = box_masses(p, hs.water.density * hs.volume, -0.3);
+  const Stability s = compute_stability(hs, combine_mass_items(items));
+  const MotionModel model = rigid(s.mass_matrix, s.restoring);
+  const MotionRaos rest = solve_motions(db, model);
+  const MotionRaos zero = solve_motions_translating_pulsating(solver, db.omega, db.wave_direction, 0.0, model, nullptr, db.panels.centroid);
+  EXPECT_LT((zero.motion[0] - rest.motion[0]).cwiseAbs().maxCoeff(), 2e-3 * rest.motion[0].cwiseAbs().maxCoeff());
+  const Cut cut{"fore", {Vec3(1.1, 0, 0), Vec3(1, 0, 0)}, {}};
+  const auto expected = sectional_loads(db, rest, model, items, cut), loads = sectional_loads(db, zero, model, items, cut);
+  EXPECT_LT((loads[0] - expected[0]).cwiseAbs().maxCoeff(), 2e-3 * largest(expected));
+  const Eigen::VectorXcd expected_pressure = panel_pressures(db, rest, 0, 0), pressure = panel_pressures(db, zero, 0, 0);
+  EXPECT_LT((pressure - expected_pressure).cwiseAbs().maxCoeff(), 2e-3 * expected_pressure.cwiseAbs().maxCoeff());
+  const Real U = 0.2 * std::sqrt(db.water.gravity * p.length);
+  const MotionRaos at_speed = solve_motions_translating_pulsating(solver, db.omega, db.wave_direction, U, model, nullptr, db.panels.centroid);
+  const auto a = sectional_loads(db, at_speed, model, items, cut);
+  const auto b = sectional_loads(db, at_speed, model, items, {"aft", {cut.plane.point, -cut.plane.normal}, {}});
+  EXPECT_LT((a[0] + b[0]).cwiseAbs().maxCoeff(), 1e-6 * largest(a));
+  EXPECT_GT((a[0] - loads[0]).cwiseAbs().maxCoeff(), 0.05 * largest(a));  // the speed matters
+}

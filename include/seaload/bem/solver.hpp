@@ -131,6 +131,10 @@ struct FrequencyResult {
   // and, as for the functionals, f (body panels x points) with phi_D(x) = f^T dphi0/dn the
   // scattered potential there of ANY incident wave at this frequency.
   Eigen::MatrixXcd field_radiation, field_diffraction;
+  // From the translating-pulsating solve: the pressures its forces integrate, -rho (i w + W . grad) phi,
+  // at the body panels: of the radiation potentials per unit displacement (panels x dofs) and of
+  // the scattered waves (panels x waves).
+  Eigen::MatrixXcd radiation_pressure, diffraction_pressure;
   SolveTiming timing;
 };
 

@@ -44,6 +44,16 @@ struct TransferFunctionAxis {
 void plot_amplitude_and_phase(const std::vector<TransferFunctionAxis>& columns, const std::string& title, const std::string& y_label,
                               const std::filesystem::path& file, const std::vector<Curve>& legend = {});
 
+// Line plots in a grid of frames, `columns` across and as many rows as needed, each frame its
+// own labels (title, axes with units) and curves, one legend for all in the right margin (as
+// plot_amplitude_and_phase's) and the title above.
+struct CurvePanel {
+  PlotLabels labels;
+  std::vector<Curve> curves;
+};
+void plot_curve_panels(const std::vector<CurvePanel>& panels, int columns, const std::string& title, const std::vector<Curve>& legend,
+                       const std::filesystem::path& file);
+
 // A polar plot over heading: each curve's x the heading (deg, 0 following seas, 180 head seas at
 // the top, 90 from starboard on the right), y the radius, mirrored to the other side when
 // `mirror` (a hull symmetric about its centreplane); rings labelled in `radius_label`.

@@ -154,6 +154,38 @@ std::vector<MotionRaos> solve_motions_at_speeds(const BemSolver& solver, const s
                                                 EncounterGridReport* report = nullptr, const std::vector<FrequencyResult>& seed = {},
                                                 const std::vector<Cut>& cuts = {}, const std::vector<Vec3>& surface_points = {});
 
+// A study's forward-speed method: the encounter-frequency method above, or the Neumann-Kelvin
+// problem with the translating-pulsating source (solve_motions_translating_pulsating).
+enum class ForwardSpeedMethod { encounter, translating_pulsating };
+template <>
+struct EnumNames<ForwardSpeedMethod> {
+  static const std::vector<std::pair<ForwardSpeedMethod, const char*>>& list() {
+    static const std::vector<std::pair<ForwardSpeedMethod, const char*>> v = {{ForwardSpeedMethod::encounter, "encounter"},
+                                                                            {ForwardSpeedMethod::translating_pulsating, "translating-pulsating"}};
+    return v;
+  }
+};
+
+struct TranslatingPulsatingReport {
+  int panel_solves = 0;  // one per distinct encounter frequency met
+  double panel_seconds = 0, motion_seconds = 0;
+};
+
+// Motions at speed U (m/s) by the Neumann-Kelvin problem with the translating-pulsating source
+// and the uniform stream's m-terms (m5 = U n3, m6 = -U n2; Sun, Yao & Ye 2018):
+// BemSolver::solve_translating_pulsating once per distinct encounter frequency met, the waves met
+// there diffracted in the same solve, so the added mass, damping and exciting forces are the
+// speed's own, not corrections of the zero-speed ones; the cases carry the panel pressures for
+// CutLoads and panel_pressures. The solver: deep water, use_fore_aft_symmetry = false, the source
+// formulation for a surface-piercing body. Waves met at negative encounter frequency are solved
+// turned and conjugated back as above. `report` (when given) gains the solves and their time.
+// `panel_centroids`: the database's panels (e.g. solved with the fore-aft symmetry, whose panel
+// order differs), the order the cases' panel values take; empty: the solver's.
+MotionRaos solve_motions_translating_pulsating(const BemSolver& solver, const std::vector<Real>& omega0,
+                                               const std::vector<Real>& headings_rad, Real speed, const MotionModel& model,
+                                               TranslatingPulsatingReport* report = nullptr,
+                                               const std::vector<Vec3>& panel_centroids = {});
+
 // One speed (the grid's defaults).
 MotionRaos solve_motions_at_speed(const BemSolver& solver, const std::vector<Real>& omega0, const std::vector<Real>& headings_rad,
                                   Real speed, const MotionModel& model, const EncounterGridOptions& grid = {},

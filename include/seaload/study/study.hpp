@@ -93,6 +93,11 @@ struct HydrodynamicsSettings {
   bool symmetry = true;                     // symmetric sub-problems when the mesh allows
   BemFormulation formulation = BemFormulation::potential;
   Real max_memory_gib = 0;                  // 0: the available memory
+  // The [speeds] above 0: by the encounter-frequency method, or by a translating-pulsating panel
+  // solve per encounter frequency met (deep water; the source formulation, no lid, no fore-aft
+  // symmetry of its own solver); compare_forward_speed: the other method too, drawn with it.
+  ForwardSpeedMethod forward_speed = ForwardSpeedMethod::encounter;
+  bool compare_forward_speed = false;
 };
 
 // [responses]: what transfer functions to compute from the database and the mass model.
