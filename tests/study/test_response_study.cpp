@@ -8,6 +8,7 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <set>
 
 #include "seaload/core/files.hpp"
 #include "seaload/environment/contour.hpp"
@@ -125,6 +126,71 @@ span = 0.6
   EXPECT_EQ(fore.speed_kn(), (std::vector<Real>{0.0, 3.0}));
   for (size_t h = 0; h < 2; ++h)
     for (size_t w = 0; w < 4; ++w) EXPECT_NEAR(fore.amplitude_grid()[1][h][w], aft.amplitude_grid()[1][h][w], 1e-6 * (fore.amplitude_grid()[1][h][w] + 1));
+}
+
+TEST(ResponseStudy, ForwardSpeedByTheTranslatingPulsatingSourceComparedWithTheEncounterMethod) {
+  // The box at 2 kn in head seas by the translating-pulsating source (two panel solves), the
+  // encounter-frequency method beside it: the RAOs at speed are the source's, the cut still
+  // balanced across it, and the report compares the two (figure, CSV, summary).
+  test::TempDir dir;
+  std::string study = box_study;
+  study.replace(study.find("panels = 300"), 12, "panels = 150");
+  study.replace(study.find("roll_damping_fraction = 0.1\n"), 28, "");
+  const std::string waves = "omega = [0.5, 1.5, 2.5, 3.5]\nheadings_deg = [180, 135]";
+  study.replace(study.find(waves), waves.size(),
+                "omega = [1.5, 2.0]\nheadings_deg = [180]\nforward_speed = \"translating-pulsating\"\ncompare_forward_speed = true");
+  test::write_text(dir / "s.toml", study + "[speeds]\nknots = [0.0, 2.0]\n");
+  const Study s = load_study(dir / "s.toml");
+  EXPECT_EQ(s.hydrodynamics->forward_speed, ForwardSpeedMethod::translating_pulsating);
+  EXPECT_EQ(s.settings["hydrodynamics"]["forward_speed"], "translating-pulsating");
+  run_study(s, {dir / "out", {}});
+  const auto summary = nlohmann::json::parse(read_file(dir / "out" / "summary.json"));
+  const nlohmann::json& r = summary["results"]["responses"];
+  EXPECT_EQ(r["translating_pulsating"]["panel_solves"], 2);
+  EXPECT_EQ(r["encounter_grid"]["panel_solves"], 2);
+  // heave, pitch and the cuts' non-zero components in head seas, each by both methods
+  std::set<std::string> compared;
+  for (const nlohmann::json& row : r["forward_speed_comparison"]) {
+    compared.insert(row["response"].get<std::string>());
+    EXPECT_GT(row["peak_translating-pulsating"].get<Real>(), 0);
+    EXPECT_GT(row["peak_encounter"].get<Real>(), 0);
+  }
+  for (const char* name : {"heave", "pitch", "midship_fore_Fx", "midship_fore_Fz", "midship_fore_My"}) EXPECT_EQ(compared.count(name), 1u) << name;
+  EXPECT_EQ(compared.count("midship_fore_Fy"), 0u);  // zero by symmetry in head seas
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "forward_speed" / "methods_2kn.png"));
+  const std::string csv = read_file(dir / "out" / "forward_speed" / "methods_2kn.csv");
+  EXPECT_EQ(csv.rfind("response,unit,speed_kn,heading_deg,omega,amplitude_translating-pulsating,phase_deg_translating-pulsating,"
+                      "amplitude_encounter,phase_deg_encounter\n", 0), 0u);
+  // The RAO table at 2 kn holds the translating-pulsating heave of the comparison.
+  const TransferFunction heave = read_transfer_function(dir / "out" / "raos" / "heave.csv");
+  for (const nlohmann::json& row : r["forward_speed_comparison"]) {
+    if (row["response"] == "heave") {
+      EXPECT_NEAR(std::max(heave.amplitude_grid()[1][0][0], heave.amplitude_grid()[1][0][1]), row["peak_translating-pulsating"].get<Real>(), 1e-6);
+    }
+  }
+  const TransferFunction fore = read_transfer_function(dir / "out" / "raos" / "midship_fore_My.csv");
+  const TransferFunction aft = read_transfer_function(dir / "out" / "raos" / "midship_aft_My.csv");
+  for (size_t w = 0; w < 2; ++w) EXPECT_NEAR(fore.amplitude_grid()[1][0][w], aft.amplitude_grid()[1][0][w], 1e-6 * fore.amplitude_grid()[1][0][w]);
+}
+
+TEST(ResponseStudy, TheTranslatingPulsatingForwardSpeedIsRefusedWhereItCannotApply) {
+  test::TempDir dir;
+  auto refused = [&](const std::string& hydrodynamics, const std::string& more, std::vector<std::string> words) {
+    std::string study = box_study;
+    study.replace(study.find("headings_deg = [180, 135]"), 25, "headings_deg = [180, 135]\n" + hydrodynamics);
+    test::write_text(dir / "x.toml", study + more);
+    test::expect_input_error([&] { load_study(dir / "x.toml"); }, words);
+  };
+  const std::string moving = "[speeds]\nknots = [0.0, 5.0]\n";
+  refused("forward_speed = \"strip\"", moving, {"forward_speed", "strip", "encounter", "translating-pulsating"});
+  refused("forward_speed = \"translating-pulsating\"\ndepth = 50.0", moving, {"forward_speed", "deep water"});
+  refused("forward_speed = \"translating-pulsating\"", "", {"translating-pulsating", "[speeds]", "above 0"});
+  refused("compare_forward_speed = true", "", {"compare_forward_speed", "[speeds]"});
+  std::string disturbed = box_study;
+  disturbed.replace(disturbed.find("\"relative_motion\""), 17, "\"disturbed_relative_motion\"");
+  disturbed.replace(disturbed.find("headings_deg = [180, 135]"), 25, "headings_deg = [180, 135]\nforward_speed = \"translating-pulsating\"");
+  test::write_text(dir / "x.toml", disturbed + moving);
+  test::expect_input_error([&] { load_study(dir / "x.toml"); }, {"bow", "disturbed_relative_motion", "encounter-frequency grid"});
 }
 
 TEST(ResponseStudy, TheEncounterGridAndItsResultsDoNotDependOnTheCache) {
