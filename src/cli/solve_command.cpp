@@ -153,7 +153,7 @@ void add_solve_command(CLI::App& app) {
   cmd->add_option("--speed-kn", o->speed_kn, "Forward speed, kn (radiation.csv and excitation.csv per wave met, no hydrodb.nc)")
       ->capture_default_str();
   cmd->add_option("--forward-speed", o->forward_speed,
-                  "encounter (the zero-speed Green function at the encounter frequency) or translating-pulsating (submerged bodies)")
+                  "encounter (the zero-speed Green function at the encounter frequency) or translating-pulsating (the Neumann-Kelvin problem; a surface-piercing body with --formulation source)")
       ->check(CLI::IsMember({"encounter", "translating-pulsating"}))
       ->capture_default_str();
   cmd->add_option("--steady-flow", o->steady_flow, "translating-pulsating: the m-terms of the uniform-stream or of the double-body flow")

@@ -23,9 +23,12 @@ namespace fs = std::filesystem;
 namespace seaload::detail {
 
 std::string hydrodynamics_cache_key(const Study& st, const Mesh& mesh, const std::vector<GeneralizedMode>& modes) {
+  // The forward-speed method is not a setting of the database's solves.
+  nlohmann::json hydrodynamics = st.settings["hydrodynamics"];
+  for (const char* key : {"forward_speed", "compare_forward_speed"}) hydrodynamics.erase(key);
   std::ostringstream s;
   s << std::setprecision(17) << version() << " " << git_commit() << "\n"
-    << st.settings["hydrodynamics"].dump() << "\n" << st.settings["hydrostatics"].dump() << "\n"
+    << hydrodynamics.dump() << "\n" << st.settings["hydrostatics"].dump() << "\n"
     << mesh.symmetry.about_x0 << mesh.symmetry.about_y0 << "\n";
   if (!modes.empty()) {
     const Mesh full = expand_symmetry(mesh);

@@ -92,8 +92,9 @@ TEST(CacheKey, EverySettingOfTheSolveChangesIt) {
       {&StudyText::hydrodynamics, "formulation", "\"source\"", ""},
       {&StudyText::hydrodynamics, "max_memory_gib", "4.0", ""},
   };
-  // A database from a file is read, never cached: its keys have no case.
-  const std::set<std::string> not_solve_settings = {"database"};
+  // A database from a file is read, never cached: its keys have no case; nor the forward-speed
+  // method's (the database is the zero-speed solves either way).
+  const std::set<std::string> not_solve_settings = {"database", "forward_speed", "compare_forward_speed"};
   for (Section StudyText::*section : {&StudyText::generator, &StudyText::hydrostatics, &StudyText::hydrodynamics})
     for (const std::string& k : valid_keys(base, section)) {
       if (not_solve_settings.count(k)) continue;
