@@ -129,7 +129,7 @@ span = 0.6
 }
 
 TEST(ResponseStudy, ForwardSpeedByTheTranslatingPulsatingSourceComparedWithTheEncounterMethod) {
-  // The box at 2 kn in head seas by the translating-pulsating source (two panel solves), the
+  // The box at 5 kn in head seas by the translating-pulsating source (two panel solves), the
   // encounter-frequency method beside it: the RAOs at speed are the source's, the cut still
   // balanced across it, and the report compares the two (figure, CSV, summary).
   test::TempDir dir;
@@ -139,7 +139,7 @@ TEST(ResponseStudy, ForwardSpeedByTheTranslatingPulsatingSourceComparedWithTheEn
   const std::string waves = "omega = [0.5, 1.5, 2.5, 3.5]\nheadings_deg = [180, 135]";
   study.replace(study.find(waves), waves.size(),
                 "omega = [1.5, 2.0]\nheadings_deg = [180]\nforward_speed = \"translating-pulsating\"\ncompare_forward_speed = true");
-  test::write_text(dir / "s.toml", study + "[speeds]\nknots = [0.0, 2.0]\n");
+  test::write_text(dir / "s.toml", study + "[speeds]\nknots = [0.0, 5.0]\n");
   const Study s = load_study(dir / "s.toml");
   EXPECT_EQ(s.hydrodynamics->forward_speed, ForwardSpeedMethod::translating_pulsating);
   EXPECT_EQ(s.settings["hydrodynamics"]["forward_speed"], "translating-pulsating");
@@ -157,11 +157,11 @@ TEST(ResponseStudy, ForwardSpeedByTheTranslatingPulsatingSourceComparedWithTheEn
   }
   for (const char* name : {"heave", "pitch", "midship_fore_Fx", "midship_fore_Fz", "midship_fore_My"}) EXPECT_EQ(compared.count(name), 1u) << name;
   EXPECT_EQ(compared.count("midship_fore_Fy"), 0u);  // zero by symmetry in head seas
-  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "forward_speed" / "methods_2kn.png"));
-  const std::string csv = read_file(dir / "out" / "forward_speed" / "methods_2kn.csv");
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "forward_speed" / "methods_5kn.png"));
+  const std::string csv = read_file(dir / "out" / "forward_speed" / "methods_5kn.csv");
   EXPECT_EQ(csv.rfind("response,unit,speed_kn,heading_deg,omega,amplitude_translating-pulsating,phase_deg_translating-pulsating,"
                       "amplitude_encounter,phase_deg_encounter\n", 0), 0u);
-  // The RAO table at 2 kn holds the translating-pulsating heave of the comparison.
+  // The RAO table at 5 kn holds the translating-pulsating heave of the comparison.
   const TransferFunction heave = read_transfer_function(dir / "out" / "raos" / "heave.csv");
   for (const nlohmann::json& row : r["forward_speed_comparison"]) {
     if (row["response"] == "heave") {
