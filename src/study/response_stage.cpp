@@ -467,11 +467,15 @@ void write_forward_speed_comparison(StudyContext& ctx, std::vector<MotionRaos>& 
           difference = std::max(difference, std::abs(std::abs(x[0]->value[f][column]) - std::abs(x[1]->value[f][column])));
         }
         const Real share = peak[0] > 0 ? 100 * difference / peak[0] : 0;
-        r["forward_speed_comparison"].push_back({{"response", name}, {"speed_kn", ctx.study.speeds_kn[v]}, {"heading_deg", heading_deg[h]},
-                                                 {"peak_" + method[0], peak[0]}, {"peak_" + method[1], peak[1]},
-                                                 {"largest_difference_percent", share}});
-        table.rows.push_back({name, speed, format_number(heading_deg[h], 4), format_number(x[0]->plot_scale * peak[0], 4) + " " + x[0]->plot_unit,
-                              format_number(x[1]->plot_scale * peak[1], 4) + " " + x[1]->plot_unit, format_number(share, 3)});
+        // A row per heading where the response does not vanish by symmetry.
+        if (std::max(peak[0], peak[1]) >= 1e-6 * largest_of_unit[x[0]->unit]) {
+          r["forward_speed_comparison"].push_back({{"response", name}, {"speed_kn", ctx.study.speeds_kn[v]}, {"heading_deg", heading_deg[h]},
+                                                   {"peak_" + method[0], peak[0]}, {"peak_" + method[1], peak[1]},
+                                                   {"largest_difference_percent", share}});
+          table.rows.push_back({name, speed, format_number(heading_deg[h], 4),
+                                format_number(x[0]->plot_scale * peak[0], 4) + " " + x[0]->plot_unit,
+                                format_number(x[1]->plot_scale * peak[1], 4) + " " + x[1]->plot_unit, format_number(share, 3)});
+        }
         const auto shown = std::find(headings_shown.begin(), headings_shown.end(), h);
         if (shown == headings_shown.end()) continue;
         for (int m = 0; m < 2; ++m) {
