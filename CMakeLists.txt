@@ -69,6 +69,10 @@ seaload_module(mesh
 seaload_module(green
   SOURCES src/green/rankine.cpp src/green/wave_term.cpp src/green/wave_table.cpp src/green/finite_depth.cpp src/green/translating_pulsating.cpp src/green/translating_pulsating_table.cpp
   DEPS seaload_core OpenMP::OpenMP_CXX)
+# The translating-pulsating evaluator divides complex numbers in its inner loops: inline, with
+# Fortran's range scaling and without C99's infinity and NaN recovery (libgcc's __divdc3 took a
+# fifth of its time; every quotient there is finite).
+set_source_files_properties(src/green/translating_pulsating.cpp PROPERTIES COMPILE_OPTIONS -fcx-fortran-rules)
 seaload_module(hydrodb
   SOURCES src/hydrodb/hydrodb_netcdf.cpp src/hydrodb/hydrodb_csv.cpp src/hydrodb/hydrodb_wamit.cpp
   DEPS seaload_core PkgConfig::NETCDF)

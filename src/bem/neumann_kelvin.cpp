@@ -43,29 +43,32 @@ void BemSolver::Impl::prepare_speed_parts() const {
           throw InputError("the translating-pulsating solve of a surface-piercing body takes the source formulation (a panel corner lies on the free surface at (" +
                            std::to_string(c.x()) + ", " + std::to_string(c.y()) + ", " + std::to_string(c.z()) + "))");
     }
-    // The box of (X, |Y|, V) over every (collocation point, source point) pair: the panels'
-    // quadrature points and centroids, and the waterline's points (zeta = 0).
     speed_box = {1e300, -1e300, 0, 1e300, -1e300};
-    auto extend = [&](const Vec3& q) {
-      for (int i = 0; i < nu; ++i) {
-        const Vec3& x = collocations[i].point;
-        const Real X = x.x() - q.x(), Y = std::abs(x.y() - q.y()), V = x.z() + q.z();
-        speed_box = {std::min(speed_box.x_min, X), std::max(speed_box.x_max, X), std::max(speed_box.y_max, Y),
-                     std::min(speed_box.v_min, V), std::max(speed_box.v_max, V)};
-      }
-    };
-    for (int g = 0; g < groups(); ++g) {
-      for (int j = 0; j < nu; ++j) {
-        const FlatPanel& p = unknown_panels[g][j];
-        extend(p.centroid);
-        for_each_quadrature_point(p, 0, [&](const Vec3& q, Real) { extend(q); });
-      }
-      for (const WaterlineSegment& w : waterline)
-        for_each_waterline_point(w, g, [&](const Vec3& q, Real, Real) { extend(q); });
-    }
+    for_each_speed_pair([&](Real X, Real Y, Real V) {
+      speed_box = {std::min(speed_box.x_min, X), std::max(speed_box.x_max, X), std::max(speed_box.y_max, std::abs(Y)),
+                   std::min(speed_box.v_min, V), std::max(speed_box.v_max, V)};
+    });
     rankine_matrices(-1.0, nu, speed_rankine_source, speed_rankine_normal);
     surface_gradient = std::make_unique<SurfaceGradient>(centroids, normals, areas);
   });
+}
+
+void BemSolver::Impl::for_each_speed_pair(const std::function<void(Real, Real, Real)>& visit) const {
+  auto from = [&](const Vec3& q) {
+    for (int i = 0; i < nu; ++i) {
+      const Vec3& x = collocations[i].point;
+      visit(x.x() - q.x(), x.y() - q.y(), x.z() + q.z());
+    }
+  };
+  for (int g = 0; g < groups(); ++g) {
+    for (int j = 0; j < nu; ++j) {
+      const FlatPanel& p = unknown_panels[g][j];
+      from(p.centroid);
+      for_each_quadrature_point(p, 0, [&](const Vec3& q, Real) { from(q); });
+    }
+    for (const WaterlineSegment& w : waterline)
+      for_each_waterline_point(w, g, [&](const Vec3& q, Real, Real) { from(q); });
+  }
 }
 
 void BemSolver::Impl::prepare_double_body() const {
@@ -124,7 +127,7 @@ FrequencyResult BemSolver::solve_translating_pulsating(Real omega, Real U, const
   out.waves = waves;
   m.prepare_speed_parts();
   auto t0 = std::chrono::steady_clock::now();
-  const TranslatingPulsatingTable table(m.speed_box, omega, U, g);
+  const TranslatingPulsatingTable table(m.speed_box, omega, U, g, [&](const auto& visit) { m.for_each_speed_pair(visit); });
   std::vector<Eigen::MatrixXcd> S(G), L(G);
   for (int s = 0; s < G; ++s) {
     S[s] = m.speed_rankine_source[s].cast<Complex>();

@@ -1,6 +1,7 @@
 // The panel solver's state (BemSolver::Impl), shared by its zero-speed solve (solver.cpp) and
 // the translating-pulsating forward-speed solve (neumann_kelvin.cpp).
 #pragma once
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <vector>
@@ -68,6 +69,9 @@ struct BemSolver::Impl {
   // (InputError from prepare_speed_parts for a body touching the free surface in the potential
   // formulation).
   mutable TranslatingPulsatingBox speed_box;
+  // Visits (X, Y, V) of every pair the solve asks H for: each collocation point against each
+  // stored body unknown's centroid and quadrature points and each waterline point, every reflection.
+  void for_each_speed_pair(const std::function<void(Real, Real, Real)>& visit) const;
   // A surface-piercing body's waterline: the top edge (a, b) of a stored body unknown.
   struct WaterlineSegment {
     int unknown;

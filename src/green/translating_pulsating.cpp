@@ -34,9 +34,10 @@ Terms gauss(Real a, Real b, int pieces, const F& f) {
 }
 
 // The integrand's numerator of direction (c, s_dir) at wavenumber k, zeta = V + i (X c + Y s_dir):
-// k e^{k zeta} (1, ik c, ik s_dir, k, (ik c)^2), for the value, gradient and d2/dx2.
-Terms numerator(Real k, Complex zeta, Real c, Real s_dir) {
-  const Complex e = k * std::exp(k * zeta), ikc(0, k * c), iks(0, k * s_dir);
+// k e^{k zeta} (1, ik c, ik s_dir, k, (ik c)^2), for the value, gradient and d2/dx2; given
+// exponential = e^{k zeta}.
+Terms numerator(Real k, Complex exponential, Real c, Real s_dir) {
+  const Complex e = k * exponential, ikc(0, k * c), iks(0, k * s_dir);
   Terms t;
   t << e, e * ikc, e * iks, e * k, e * ikc * ikc;
   return t;
@@ -45,19 +46,36 @@ Terms numerator(Real k, Complex zeta, Real c, Real s_dir) {
 // The real roots of D = g k - (omega - k s)^2, s = U cos th: of s^2 k^2 - (g + 2 omega s) k +
 // omega^2 = 0, both positive when real, the small one first (stable as s -> 0); one, omega^2/g,
 // when s = 0; none when g + 4 omega s < 0.
-std::vector<Real> real_roots(Real omega, Real s, Real g) {
+// (No heap: it is called for every direction of every evaluation.)
+struct Roots {
+  std::array<Real, 2> k{};
+  int count = 0;
+  size_t size() const { return static_cast<size_t>(count); }
+  bool empty() const { return count == 0; }
+  Real operator[](size_t i) const { return k[i]; }
+  const Real* begin() const { return k.data(); }
+  const Real* end() const { return k.data() + count; }
+};
+Roots real_roots(Real omega, Real s, Real g) {
   const Real disc = g * g + 4 * g * omega * s;
   if (disc < 0) return {};
   const Real q = g + 2 * omega * s + std::sqrt(disc);
-  if (s == 0) return {2 * omega * omega / q};
-  return {2 * omega * omega / q, q / (2 * s * s)};
+  if (s == 0) return {{2 * omega * omega / q, 0}, 1};
+  return {{2 * omega * omega / q, q / (2 * s * s)}, 2};
+}
+
+// z^n, n >= 0 small, by multiplication (std::pow of a complex goes through its logarithm).
+Complex power(Complex z, int n) {
+  Complex out = 1;
+  for (int i = 0; i < n; ++i) out *= z;
+  return out;
 }
 
 // The radiation condition's share of a real root k: -i pi sign(sigma) f(k) / |D'(k)|, sigma =
-// omega - k s the root's frequency in the fluid's frame, D' = g + 2 s sigma.
-Terms radiation_term(Real k, Complex zeta, Real c, Real s_dir, Real omega, Real s, Real g) {
+// omega - k s the root's frequency in the fluid's frame, D' = g + 2 s sigma; exponential = e^{k zeta}.
+Terms radiation_term(Real k, Complex exponential, Real c, Real s_dir, Real omega, Real s, Real g) {
   const Real sigma = omega - k * s, d_prime = g + 2 * s * sigma;
-  return Complex(0, -pi) * (sigma > 0 ? 1.0 : -1.0) * numerator(k, zeta, c, s_dir) / std::abs(d_prime);
+  return Complex(0, -pi) * (sigma > 0 ? 1.0 : -1.0) * numerator(k, exponential, c, s_dir) / std::abs(d_prime);
 }
 
 // The k integral of one direction by quadrature: PV Int_0^inf f(k) / D(k) dk plus the poles'
@@ -65,10 +83,10 @@ Terms radiation_term(Real k, Complex zeta, Real c, Real s_dir, Real omega, Real 
 Terms k_integral(Real c, Real s_dir, Real X, Real Y, Real V, Real omega, Real U, Real g) {
   const Real w = X * c + Y * s_dir, s = U * c;
   const Complex zeta(V, w);
-  auto f = [&](Real k) { return numerator(k, zeta, c, s_dir); };
+  auto f = [&](Real k) { return numerator(k, std::exp(k * zeta), c, s_dir); };
   auto D = [&](Real k) { return g * k - (omega - k * s) * (omega - k * s); };
   const Real k_max = 40 / -V;
-  const std::vector<Real> roots = real_roots(omega, s, g);
+  const Roots roots = real_roots(omega, s, g);
   const Real b = g + 2 * omega * s, disc = g * g + 4 * g * omega * s;
   std::vector<Real> poles;
   for (Real k : roots)
@@ -86,7 +104,7 @@ Terms k_integral(Real c, Real s_dir, Real X, Real Y, Real V, Real omega, Real U,
     return gauss(a, bb, pieces_for(bb - a), [&](Real k) { return Terms(f(k) / D(k)); });
   };
   Terms sum = Terms::Zero();
-  for (Real k : poles) sum += radiation_term(k, zeta, c, s_dir, omega, s, g);
+  for (Real k : poles) sum += radiation_term(k, std::exp(k * zeta), c, s_dir, omega, s, g);
   Real from = 0;
   if (disc < 0 && s != 0) {
     // No real root (1 + 4 tau cos th < 0): D = -s^2 ((k - kr)^2 + ki^2), sharp about kr when ki is
@@ -155,14 +173,17 @@ struct DirectionMap {
 };
 
 // Int_{-pi}^{pi} per_direction(th) dth, adaptively: Gauss-Kronrod 7-15 on intervals bisected,
-// the worst first, until every component's error estimate is below 1e-9 of its integral of |f|.
+// the worst first, until every component's error estimate is below `tolerance` of its integral of
+// |f| (|Re f| + |Im f|: no square root per evaluation).
 // The parts (maps) are split, one first interval between each two, where the integrand changes
 // on a scale far below the interval's (four first intervals each instead: the same to 1e-8, 2.5
 // times the cost):
 // `sharp` directions, each th taken mod 2 pi (where the phase X cos th + Y sin th vanishes the
 // integrand peaks over |V| / R; where cos th = 0 the second root's waves turn fastest).
+Eigen::Matrix<Real, 5, 1> l1(const Terms& f) { return f.real().cwiseAbs() + f.imag().cwiseAbs(); }
+
 template <class F>
-Terms adaptive_direction_integral(const std::vector<DirectionMap>& maps, const std::vector<Real>& sharp, const F& per_direction) {
+Terms adaptive_direction_integral(const std::vector<DirectionMap>& maps, const std::vector<Real>& sharp, Real tolerance, const F& per_direction) {
   struct Interval {
     int map;
     Real a, b;
@@ -182,7 +203,7 @@ Terms adaptive_direction_integral(const std::vector<DirectionMap>& maps, const s
                                             : std::array<Terms, 2>{at(mid - half * gk15_x[i]), at(mid + half * gk15_x[i])};
       out.kronrod += gk15_w[i] * half * (f[0] + f[1]);
       if (i % 2 == 1) gauss_sum += g7_w[i / 2] * half * (f[0] + f[1]);
-      out.magnitude += gk15_w[i] * half * (f[0].cwiseAbs() + f[1].cwiseAbs());
+      out.magnitude += gk15_w[i] * half * (l1(f[0]) + l1(f[1]));
     }
     out.error = out.kronrod - gauss_sum;
     return out;
@@ -210,7 +231,6 @@ Terms adaptive_direction_integral(const std::vector<DirectionMap>& maps, const s
   }
   // Bisect the interval of largest error relative to the integrand's size until all are small
   // (20000 intervals at most: ~1 s; a few hundred at R / |V| up to 100).
-  constexpr Real tolerance = 1e-9;
   constexpr int most_intervals = 20000;
   Eigen::Matrix<Real, 5, 1> scale = Eigen::Matrix<Real, 5, 1>::Zero();
   for (const Interval& i : intervals) scale += i.magnitude;
@@ -290,16 +310,18 @@ std::vector<DirectionMap> direction_maps(Real tau, Real U) {
 // g / (U cos th)^2 and its phase k2 (X cos th + Y sin th) turns ~R / |V| times before e^{k2 V}
 // has died (Chen & Wu 2001: shorter and shorter waves along the track near the free surface).
 // Seen only in a few nodes of an interval, those turns cancel in both rules alike and the
-// estimate misses them (1e-4 of H at R / |V| ~ 250): cuts two turns apart, from k2 |V| = 40 out
-// to where the turns are slow on the scale of the distance from cos th = 0.
-std::vector<Real> short_wave_cuts(Real X, Real Y, Real V, Real omega, Real U, Real g) {
+// estimate misses them (1e-4 of H at R / |V| ~ 250): cuts two turns apart, from where e^{k2 V}
+// is the square of the tolerance (k2 |V| = 41 at 1e-9) out to where the turns are slow on the
+// scale of the distance from cos th = 0.
+std::vector<Real> short_wave_cuts(Real X, Real Y, Real V, Real omega, Real U, Real g, Real tolerance) {
   std::vector<Real> cuts;
   if (U == 0) return cuts;
   auto phase = [&](Real th) {
-    const std::vector<Real> k = real_roots(omega, U * std::cos(th), g);
+    const Roots k = real_roots(omega, U * std::cos(th), g);
     return k.size() < 2 ? 0.0 : k[1] * (X * std::cos(th) + Y * std::sin(th));
   };
-  const Real start = std::asin(std::min(1.0, std::sqrt(g * -V / 40) / std::abs(U)));
+  const Real decayed = 2 * std::log(1 / tolerance);  // k2 |V| there
+  const Real start = std::asin(std::min(1.0, std::sqrt(g * -V / decayed) / std::abs(U)));
   constexpr int most = 4000;  // per side: R / |V| up to ~1000
   for (Real centre : {0.5 * pi, -0.5 * pi})
     for (Real side : {1.0, -1.0}) {
@@ -326,10 +348,11 @@ void check_domain(Real V, Real omega, Real U, Real gravity, const char* name) {
 // e^{z} E1(z), principal branch, without overflow for large |z|: the power series for |z| <= 4
 // and, near the cut (Re z < -|Im z|, where the continued fraction converges slowly), to |z| = 30; the
 // continued fraction in between; the asymptotic series beyond 30 (A&S 5.1.11, 5.1.22, 5.1.51).
-Complex scaled_e1(Complex z) {
+// exponential = e^z (the series needs it; callers have it).
+Complex scaled_e1(Complex z, Complex exponential) {
   if (z == Complex(0)) throw NumericalError("exponential_integral_e1: E1(0) is infinite");
-  const Real r = std::abs(z);
-  if (r <= 4 || (z.real() < -std::abs(z.imag()) && r <= 30)) {
+  const Real r2 = std::norm(z);
+  if (r2 <= 16 || (z.real() < -std::abs(z.imag()) && r2 <= 900)) {
     // E1(z) = -gamma - ln z - sum_{n>=1} (-z)^n / (n n!).
     constexpr Real euler_gamma = 0.57721566490153286;
     Complex term = 1, sum = 0;
@@ -337,19 +360,19 @@ Complex scaled_e1(Complex z) {
       term *= -z / static_cast<Real>(n);
       const Complex add = term / static_cast<Real>(n);
       sum += add;
-      if (std::abs(add) < 1e-17 * std::abs(sum)) break;
+      if (std::norm(add) < 1e-34 * std::norm(sum)) break;
     }
-    return std::exp(z) * (-euler_gamma - std::log(z) - sum);
+    return exponential * (-euler_gamma - std::log(z) - sum);
   }
-  if (r > 30) {
+  if (r2 > 900) {
     // 1/z sum (-1)^n n! / z^n, to the smallest term.
     Complex term = 1, sum = 1;
     for (int n = 1; n < 40; ++n) {
       const Complex next = term * (-static_cast<Real>(n) / z);
-      if (std::abs(next) > std::abs(term)) break;
+      if (std::norm(next) > std::norm(term)) break;
       term = next;
       sum += term;
-      if (std::abs(term) < 1e-17) break;
+      if (std::norm(term) < 1e-34) break;
     }
     return sum / z;
   }
@@ -363,21 +386,25 @@ Complex scaled_e1(Complex z) {
     c = b + a / c;
     const Complex delta = c * d;
     h *= delta;
-    if (std::abs(delta - 1.0) < 1e-16) break;
+    if (std::norm(delta - 1.0) < 1e-32) break;
   }
   return h;
 }
 
 // Int_0^inf e^{k zeta} / (k - kj) dk (Re zeta < 0): e^w E1(w), w = kj zeta, and the residue e^w
 // swept when the path turns from the real axis onto the ray arg k = arg(1 / -zeta): all of it for
-// a root inside that sector, half for one on the real axis (the principal value).
-Complex pole_integral(Complex kj, Complex zeta) {
+// a root inside that sector, half for one on the real axis (the principal value); exponential =
+// e^w. The ray's angle lies in (-pi/2, pi/2), and so must the root's to be inside: the two are
+// compared by their tangents (the ray's is Im zeta / -Re zeta).
+Complex pole_integral(Complex kj, Complex zeta, Complex exponential) {
   const Complex w = kj * zeta;
-  const Complex value = scaled_e1(w);
-  const Real ray = std::arg(-1.0 / zeta), at = std::arg(kj);  // the ray's angle, in (-pi/2, pi/2)
-  if (kj.imag() == 0) return value + Complex(0, pi) * (ray >= 0 ? 1.0 : -1.0) * std::exp(w);
-  if (ray > 0 && at > 0 && at < ray) return value + Complex(0, 2 * pi) * std::exp(w);
-  if (ray < 0 && at < 0 && at > ray) return value - Complex(0, 2 * pi) * std::exp(w);
+  const Complex value = scaled_e1(w, exponential);
+  const Real ray = zeta.imag() / -zeta.real();
+  if (kj.imag() == 0) return value + Complex(0, pi) * (ray >= 0 ? 1.0 : -1.0) * exponential;
+  if (!(kj.real() > 0)) return value;
+  const Real at = kj.imag() / kj.real();
+  if (ray > 0 && at > 0 && at < ray) return value + Complex(0, 2 * pi) * exponential;
+  if (ray < 0 && at < 0 && at > ray) return value - Complex(0, 2 * pi) * exponential;
   return value;
 }
 
@@ -391,16 +418,17 @@ Terms k_closed_form(Real c, Real s_dir, Real X, Real Y, Real V, Real omega, Real
     for (int i = 1; i <= j; ++i) m *= static_cast<Real>(i) / -zeta;
     return m;
   };
-  // P_n = PV Int_0^inf k^n e^{k zeta} / D dk, n = 1, 2, 3.
-  Complex p[3];
-  const std::vector<Real> roots = real_roots(omega, s, g);
+  // P_n = PV Int_0^inf k^n e^{k zeta} / D dk, n = 1, 2, 3; e^{k_j zeta} of the roots.
+  Complex p[3], exponentials[2] = {0, 0};
+  const Roots roots = real_roots(omega, s, g);
   if (s == 0) {
     // D = g (k - K): k^n / (k - K) = k^{n-1} + K k^{n-2} + ... + K^{n-1} + K^n / (k - K).
     const Real K = roots[0];
-    const Complex J = pole_integral(K, zeta);
+    exponentials[0] = std::exp(K * zeta);
+    const Complex J = pole_integral(K, zeta, exponentials[0]);
     for (int n = 1; n <= 3; ++n) {
-      Complex sum = std::pow(K, n) * J;
-      for (int j = 0; j < n; ++j) sum += std::pow(K, n - 1 - j) * moment(j);
+      Complex sum = power(K, n) * J;
+      for (int j = 0; j < n; ++j) sum += power(K, n - 1 - j) * moment(j);
       p[n - 1] = sum / g;
     }
   } else {
@@ -414,11 +442,12 @@ Terms k_closed_form(Real c, Real s_dir, Real X, Real Y, Real V, Real omega, Real
       k1 = Complex(kr, -ki);
       k2 = Complex(kr, ki);
     }
-    const Complex J1 = pole_integral(k1, zeta);
+    exponentials[0] = std::exp(k1 * zeta);
+    const Complex J1 = pole_integral(k1, zeta, exponentials[0]);
     // Int_0^inf k^N e^{k zeta} / (k - k1) dk = sum_{j<N} k1^{N-1-j} moment(j) + k1^N J1.
     auto over_k1 = [&](int N) {
-      Complex out = std::pow(k1, N) * J1;
-      for (int j = 0; j < N; ++j) out += std::pow(k1, N - 1 - j) * moment(j);
+      Complex out = power(k1, N) * J1;
+      for (int j = 0; j < N; ++j) out += power(k1, N - 1 - j) * moment(j);
       return out;
     };
     if (!roots.empty() && k2.real() * -V > 1e3) {
@@ -431,8 +460,9 @@ Terms k_closed_form(Real c, Real s_dir, Real X, Real Y, Real V, Real omega, Real
       }
     } else {
       // k^n / ((k - k1)(k - k2)) = Q_n + (k1^n / (k - k1) - k2^n / (k - k2)) / (k1 - k2).
-      const Complex J2 = pole_integral(k2, zeta);
-      auto fractions = [&](int n) { return (std::pow(k1, n) * J1 - std::pow(k2, n) * J2) / (k1 - k2); };
+      exponentials[1] = std::exp(k2 * zeta);
+      const Complex J2 = pole_integral(k2, zeta, exponentials[1]);
+      auto fractions = [&](int n) { return (power(k1, n) * J1 - power(k2, n) * J2) / (k1 - k2); };
       const Real scale = -1 / (s * s);
       p[0] = scale * fractions(1);
       p[1] = scale * (moment(0) + fractions(2));
@@ -441,22 +471,25 @@ Terms k_closed_form(Real c, Real s_dir, Real X, Real Y, Real V, Real omega, Real
   }
   Terms sum;
   sum << p[0], Complex(0, c) * p[1], Complex(0, s_dir) * p[1], p[1], -c * c * p[2];
-  for (Real k : roots) sum += radiation_term(k, zeta, c, s_dir, omega, s, g);
+  // (The second root's e^{k2 zeta} is left 0 where k2 |V| > 1e3: it underflows there.)
+  for (size_t j = 0; j < roots.size(); ++j) sum += radiation_term(roots[j], exponentials[j], c, s_dir, omega, s, g);
   return sum;
 }
 
 // H by one of the wavenumber integrals (quadrature or closed form) over every direction.
 template <class KIntegral>
 TranslatingPulsatingTerm wave_part(const char* name, const KIntegral& k_of_direction, Real X, Real Y, Real V, Real omega, Real U,
-                                   Real gravity) {
+                                   Real gravity, Real tolerance) {
   check_domain(V, omega, U, gravity, name);
+  if (!(tolerance >= 1e-13 && tolerance <= 1e-3))
+    throw InputError(std::string(name) + ": the tolerance must lie in [1e-13, 1e-3], found " + std::to_string(tolerance));
   // Sharp directions: where X cos th + Y sin th = 0, where cos th = 0, and the second root's
   // waves' cuts about the latter.
   const Real along = std::atan2(Y, X);
   std::vector<Real> sharp = {along + 0.5 * pi, along - 0.5 * pi, 0.5 * pi, -0.5 * pi};
-  const std::vector<Real> waves = short_wave_cuts(X, Y, V, omega, U, gravity);
+  const std::vector<Real> waves = short_wave_cuts(X, Y, V, omega, U, gravity, tolerance);
   sharp.insert(sharp.end(), waves.begin(), waves.end());
-  const Terms h = adaptive_direction_integral(direction_maps(U * omega / gravity, U), sharp, [&](Real th) {
+  const Terms h = adaptive_direction_integral(direction_maps(U * omega / gravity, U), sharp, tolerance, [&](Real th) {
     return Terms(k_of_direction(std::cos(th), std::sin(th), X, Y, V, omega, U, gravity));
   });
   TranslatingPulsatingTerm out;
@@ -468,14 +501,14 @@ TranslatingPulsatingTerm wave_part(const char* name, const KIntegral& k_of_direc
 
 }  // namespace
 
-Complex exponential_integral_e1(Complex z) { return std::exp(-z) * scaled_e1(z); }
+Complex exponential_integral_e1(Complex z) { return std::exp(-z) * scaled_e1(z, std::exp(z)); }
 
 TranslatingPulsatingTerm translating_pulsating_reference(Real X, Real Y, Real V, Real omega, Real U, Real gravity) {
-  return wave_part("translating_pulsating_reference", k_integral, X, Y, V, omega, U, gravity);
+  return wave_part("translating_pulsating_reference", k_integral, X, Y, V, omega, U, gravity, 1e-9);
 }
 
-TranslatingPulsatingTerm translating_pulsating(Real X, Real Y, Real V, Real omega, Real U, Real gravity) {
-  return wave_part("translating_pulsating", k_closed_form, X, Y, V, omega, U, gravity);
+TranslatingPulsatingTerm translating_pulsating(Real X, Real Y, Real V, Real omega, Real U, Real gravity, Real tolerance) {
+  return wave_part("translating_pulsating", k_closed_form, X, Y, V, omega, U, gravity, tolerance);
 }
 
 }  // namespace seaload

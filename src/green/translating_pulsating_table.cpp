@@ -1,6 +1,7 @@
 // The translating-pulsating wave part tabulated over a box of panel pairs (see the header).
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "green/lagrange_table.hpp"
@@ -9,7 +10,8 @@
 
 namespace seaload {
 
-TranslatingPulsatingTable::TranslatingPulsatingTable(const TranslatingPulsatingBox& box, Real omega, Real U, Real gravity) : box_(box) {
+TranslatingPulsatingTable::TranslatingPulsatingTable(const TranslatingPulsatingBox& box, Real omega, Real U, Real gravity, const Points& points)
+    : box_(box) {
   if (!(box.v_max < 0) || !(box.v_min <= box.v_max) || !(box.x_min <= box.x_max) || !(box.y_max >= 0))
     throw InputError("translating-pulsating table: the box needs x_min <= x_max, y_max >= 0 and v_min <= v_max < 0, found x " +
                      std::to_string(box.x_min) + " to " + std::to_string(box.x_max) + ", y to " + std::to_string(box.y_max) +
@@ -41,24 +43,59 @@ TranslatingPulsatingTable::TranslatingPulsatingTable(const TranslatingPulsatingB
   y_.insert(y_.end(), y.begin(), y.end());
   v_ = detail::graded_nodes(box.v_max, box.v_min, fine, coarse, ratio);
   const int nx = static_cast<int>(x_.size()), ny = static_cast<int>(y_.size()), nv = static_cast<int>(v_.size());
-  values_.assign(static_cast<size_t>(nx) * ny * nv, {});
-  // The nodes at Y >= 0 evaluated (in parallel, after one outside the parallel loop has checked
-  // the domain: an exception must not leave it), the two rows below 0 their mirror images.
-  translating_pulsating(x_[0], 0, v_.back(), omega, U, gravity);
-#pragma omp parallel for collapse(2) schedule(dynamic)
+  const auto index = [&](int ix, int iy, int iv) { return (static_cast<size_t>(ix) * ny + iy) * nv + iv; };
+  const Real nan = std::numeric_limits<Real>::quiet_NaN();
+  values_.assign(static_cast<size_t>(nx) * ny * nv, {Complex(nan, nan), Complex(nan, nan), Complex(nan, nan), Complex(nan, nan), Complex(nan, nan)});
+  // The nodes to evaluate: all, or those of the stencils the points fall in; a node of the two
+  // rows below Y = 0 stands for its mirror image.
+  std::vector<char> needed(values_.size(), points ? 0 : 1);
+  if (points) {
+    covered_.assign(values_.size(), 0);
+    std::array<std::array<Real, 4>, 3> w;
+    points([&](Real X, Real Y, Real V) {
+      const std::array<int, 3> first = stencil(X, std::abs(Y), V, w);
+      covered_[index(first[0], first[1], first[2])] = 1;
+    });
+    for (int ix = 0; ix < nx; ++ix)
+      for (int iy = 0; iy < ny; ++iy)
+        for (int iv = 0; iv < nv; ++iv) {
+          if (!covered_[index(ix, iy, iv)]) continue;
+          for (int p = 0; p < 4; ++p)
+            for (int q = 0; q < 4; ++q)
+              for (int r = 0; r < 4; ++r) {
+                const int y = iy + q < 2 ? 4 - (iy + q) : iy + q;
+                needed[index(ix + p, y, iv + r)] = 1;
+              }
+        }
+  }
+  std::vector<size_t> evaluate;
   for (int ix = 0; ix < nx; ++ix)
     for (int iy = 2; iy < ny; ++iy)
-      for (int iv = 0; iv < nv; ++iv) {
-        const TranslatingPulsatingTerm t = translating_pulsating(x_[ix], y_[iy], v_[iv], omega, U, gravity);
-        values_[(static_cast<size_t>(ix) * ny + iy) * nv + iv] = {t.value, t.gradient(0), t.gradient(1), t.gradient(2), t.d2_dx2};
-      }
+      for (int iv = 0; iv < nv; ++iv)
+        if (needed[index(ix, iy, iv)]) evaluate.push_back(index(ix, iy, iv));
+  evaluated_ = static_cast<int>(evaluate.size());
+  // Evaluated in parallel, after one outside the parallel loop has checked the domain (an
+  // exception must not leave it); the two rows below 0 their mirror images.
+  constexpr Real tolerance = 1e-6;
+  translating_pulsating(x_[0], 0, v_.back(), omega, U, gravity, tolerance);
+#pragma omp parallel for schedule(dynamic, 8)
+  for (size_t n = 0; n < evaluate.size(); ++n) {
+    const size_t k = evaluate[n];
+    const int iv = static_cast<int>(k % nv), iy = static_cast<int>((k / nv) % ny), ix = static_cast<int>(k / (static_cast<size_t>(nv) * ny));
+    const TranslatingPulsatingTerm t = translating_pulsating(x_[ix], y_[iy], v_[iv], omega, U, gravity, tolerance);
+    values_[k] = {t.value, t.gradient(0), t.gradient(1), t.gradient(2), t.d2_dx2};
+  }
   for (int ix = 0; ix < nx; ++ix)
     for (int iy = 0; iy < 2; ++iy)
       for (int iv = 0; iv < nv; ++iv) {
-        std::array<Complex, 5> v = values_[(static_cast<size_t>(ix) * ny + (4 - iy)) * nv + iv];
+        std::array<Complex, 5> v = values_[index(ix, 4 - iy, iv)];
         v[2] = -v[2];
-        values_[(static_cast<size_t>(ix) * ny + iy) * nv + iv] = v;
+        values_[index(ix, iy, iv)] = v;
       }
+}
+
+std::array<int, 3> TranslatingPulsatingTable::stencil(Real X, Real ay, Real V, std::array<std::array<Real, 4>, 3>& w) const {
+  return {detail::graded_stencil(x_, X, w[0]), detail::graded_stencil(y_, ay, w[1]), detail::graded_stencil(v_, V, w[2])};
 }
 
 TranslatingPulsatingTerm TranslatingPulsatingTable::operator()(Real X, Real Y, Real V) const {
@@ -66,9 +103,13 @@ TranslatingPulsatingTerm TranslatingPulsatingTable::operator()(Real X, Real Y, R
   if (X < box_.x_min - slack || X > box_.x_max + slack || ay > box_.y_max + slack || V < box_.v_min - slack || V > box_.v_max + slack)
     throw InputError("translating-pulsating table: the point (" + std::to_string(X) + ", " + std::to_string(Y) + ", " +
                      std::to_string(V) + ") lies outside the box it was built for");
-  std::array<Real, 4> wx, wy, wv;
-  const int ix = detail::graded_stencil(x_, X, wx), iy = detail::graded_stencil(y_, ay, wy), iv = detail::graded_stencil(v_, V, wv);
+  std::array<std::array<Real, 4>, 3> w;
+  const auto [ix, iy, iv] = stencil(X, ay, V, w);
+  const auto &wx = w[0], &wy = w[1], &wv = w[2];
   const int ny = static_cast<int>(y_.size()), nv = static_cast<int>(v_.size());
+  if (!covered_.empty() && !covered_[(static_cast<size_t>(ix) * ny + iy) * nv + iv])
+    throw InputError("translating-pulsating table: the point (" + std::to_string(X) + ", " + std::to_string(Y) + ", " + std::to_string(V) +
+                     ") is not among the points it was built for");
   std::array<Complex, 5> sum{};
   for (int p = 0; p < 4; ++p)
     for (int q = 0; q < 4; ++q) {

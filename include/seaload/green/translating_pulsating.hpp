@@ -14,6 +14,7 @@
 #include <Eigen/Dense>
 #include <array>
 #include <complex>
+#include <functional>
 #include <vector>
 
 #include "seaload/core/types.hpp"
@@ -41,13 +42,13 @@ TranslatingPulsatingTerm translating_pulsating_reference(Real X, Real Y, Real V,
 // e^{w} E1(w), w = k_j zeta, plus the part of the residue e^{w} the rotation of the path onto the
 // ray of fastest decay sweeps (half of it, i pi sign(Im w) e^{w}, for a root on the real axis:
 // the principal value); one integral over th remains (Noblesse 1982's single-integral idea),
-// taken adaptively (Gauss-Kronrod, 1e-9 of each component's integral of |f|) with cuts where it
+// taken adaptively (Gauss-Kronrod, to `tolerance` of each component's integral of |f|, at most 1e-3) with cuts where it
 // is sharp: where X cos th + Y sin th = 0 (a peak |V| / R wide) and about cos th = 0, where the
 // second root's short waves turn ~R / |V| times near the surface (Chen & Wu 2001). Against the
 // same at 1e-13: within 5e-6 up to R / |V| = 630 (V down to -0.004, tau -0.5 to 1.6), 3.2e-6 over
 // 300 random points (tau -0.8 to 1.6, V -3e-3 to -3); 0.2-2.5 ms at R / |V| < 4, 3-20 ms at
-// 100-250, 30-100 ms at 630.
-TranslatingPulsatingTerm translating_pulsating(Real X, Real Y, Real V, Real omega, Real U, Real gravity);
+// 100-250, 30-100 ms at 630 (at the default tolerance 1e-9).
+TranslatingPulsatingTerm translating_pulsating(Real X, Real Y, Real V, Real omega, Real U, Real gravity, Real tolerance = 1e-9);
 
 // The exponential integral E1(z) = Int_z^inf e^{-t} / t dt of a complex argument, principal
 // branch (cut along the negative real axis; Im z = +0 takes its upper side): the power series
@@ -76,16 +77,28 @@ struct TranslatingPulsatingBox {
 // -0.05, X and Y to 0.3, Fr 0.4 on r = 0.25) within 6.3e-3 (the wake near the surface). H is
 // even in Y (the gradient's y part odd), so only |Y| is tabulated. InputError when v_max >= 0 or
 // a point falls outside the box; NumericalError outside the evaluator's domain.
+//
+// `points`, when given, enumerates (calls its argument with) every (X, Y, V) the table will be
+// asked for: only the nodes their stencils use are evaluated (a panel solve's pairs fill a
+// SWATH's box sparsely: pairs near the surface only between the struts), and a point whose
+// stencil is not among them is an InputError. The nodes are evaluated to 1e-6 of each
+// component's direction integral of |f| (translating_pulsating's tolerance): far below the
+// interpolation's error.
 class TranslatingPulsatingTable {
  public:
-  TranslatingPulsatingTable(const TranslatingPulsatingBox& box, Real omega, Real U, Real gravity);
+  using Points = std::function<void(const std::function<void(Real X, Real Y, Real V)>&)>;
+  TranslatingPulsatingTable(const TranslatingPulsatingBox& box, Real omega, Real U, Real gravity, const Points& points = {});
   TranslatingPulsatingTerm operator()(Real X, Real Y, Real V) const;
-  int nodes() const { return static_cast<int>(values_.size()); }
+  int nodes() const { return evaluated_; }  // the nodes evaluated
 
  private:
+  // The first node of each axis's stencil about (X, |Y|, V), and the weights.
+  std::array<int, 3> stencil(Real X, Real ay, Real V, std::array<std::array<Real, 4>, 3>& weights) const;
   TranslatingPulsatingBox box_;
   std::vector<Real> x_, y_, v_;  // the nodes; y's first two are the mirror images of its 2nd and 3rd
   std::vector<std::array<Complex, 5>> values_;  // value, d/dX, d/dY, d/dV, d2/dX2; index (ix * ny + iy) * nv + iv
+  std::vector<char> covered_;  // with `points`: the stencils (by their first node's index) that may be asked for
+  int evaluated_ = 0;
 };
 
 }  // namespace seaload
