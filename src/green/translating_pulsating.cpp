@@ -311,8 +311,8 @@ std::vector<DirectionMap> direction_maps(Real tau, Real U) {
 // has died (Chen & Wu 2001: shorter and shorter waves along the track near the free surface).
 // Seen only in a few nodes of an interval, those turns cancel in both rules alike and the
 // estimate misses them (1e-4 of H at R / |V| ~ 250): cuts two turns apart, from where e^{k2 V}
-// is the square of the tolerance (k2 |V| = 41 at 1e-9) out to where the turns are slow on the
-// scale of the distance from cos th = 0.
+// is the tolerance (k2 |V| = 21 at 1e-9; there 40 was tried and changed H by 2.5e-8 of itself)
+// out to where the turns are slow on the scale of the distance from cos th = 0.
 std::vector<Real> short_wave_cuts(Real X, Real Y, Real V, Real omega, Real U, Real g, Real tolerance) {
   std::vector<Real> cuts;
   if (U == 0) return cuts;
@@ -320,7 +320,7 @@ std::vector<Real> short_wave_cuts(Real X, Real Y, Real V, Real omega, Real U, Re
     const Roots k = real_roots(omega, U * std::cos(th), g);
     return k.size() < 2 ? 0.0 : k[1] * (X * std::cos(th) + Y * std::sin(th));
   };
-  const Real decayed = 2 * std::log(1 / tolerance);  // k2 |V| there
+  const Real decayed = std::log(1 / tolerance);  // k2 |V| there
   const Real start = std::asin(std::min(1.0, std::sqrt(g * -V / decayed) / std::abs(U)));
   constexpr int most = 4000;  // per side: R / |V| up to ~1000
   for (Real centre : {0.5 * pi, -0.5 * pi})

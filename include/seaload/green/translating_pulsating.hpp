@@ -66,24 +66,19 @@ struct TranslatingPulsatingBox {
 };
 
 // H and its derivatives at one (omega, U) tabulated over a box by the closed-form evaluator and
-// interpolated by tricubic Lagrange polynomials, for the many panel pairs of one solve. Fine nodes
-// |v_max| / 6 apart (H varies on the scale of the pairs' depth |V|), closer, to 0.5 / K
-// (K = omega^2 / g) but not below |v_max| / 10, while the radiated waves reach the pairs
-// (K |v_max| < 7; their share of H is all of the damping); from X = 0, Y = 0 and V = v_max the
-// steps grow by 1.25 up to the waves' scale (0.5 / K, 0.5 U^2 / g while the Kelvin waves reach the
-// pairs) or a sixth of the box's mean depth, so a surface-piercing body's box (v_max near 0)
-// stays affordable. On Wu & Eatock Taylor's sphere (V from -6 r to -2 r, uniform nodes) value and
-// gradient within 1.3e-3 of their largest, falling like h^3.3; on a shallow box (V from -0.5 to
-// -0.05, X and Y to 0.3, Fr 0.4 on r = 0.25) within 6.3e-3 (the wake near the surface). H is
-// even in Y (the gradient's y part odd), so only |Y| is tabulated. InputError when v_max >= 0 or
-// a point falls outside the box; NumericalError outside the evaluator's domain.
-//
-// `points`, when given, enumerates (calls its argument with) every (X, Y, V) the table will be
-// asked for: only the nodes their stencils use are evaluated (a panel solve's pairs fill a
-// SWATH's box sparsely: pairs near the surface only between the struts), and a point whose
-// stencil is not among them is an InputError. The nodes are evaluated to 1e-6 of each
-// component's direction integral of |f| (translating_pulsating's tolerance): far below the
-// interpolation's error.
+// interpolated by tricubic Lagrange polynomials, for the many panel pairs of one solve. The V
+// nodes are layers, each with X and Y nodes of its own depth d = |V|: fine ones d / 6 apart (H
+// varies on the scale of the pairs' depth), closer, to 0.5 / K (K = omega^2 / g) but not below
+// d / 10, while the radiated waves reach the layer (K d < 7; their share of H is all of the
+// damping); from X = 0 and Y = 0 the steps grow by 1.25 up to the waves' scale (0.5 / K, and
+// 0.5 U^2 / g while the Kelvin waves reach the layer, g d / U^2 < 7) or a sixth of the box's
+// mean depth, so a surface-piercing body's box (v_max near 0) stays affordable and the deep
+// layers, which the Kelvin waves do not reach, are coarse; the layers' steps grow the same way
+// from V = v_max. On Wu & Eatock Taylor's sphere (V from -6 r to -2 r) value and gradient within
+// 1.3e-3 of their largest, falling like h^3.3; on a shallow box (V from -0.5 to -0.05, X and Y
+// to 0.3, Fr 0.4 on r = 0.25) within 6.3e-3 (the wake near the surface). H is even in Y (the
+// gradient's y part odd), so only |Y| is tabulated. InputError when v_max >= 0 or a point falls
+// outside the box; NumericalError outside the evaluator's domain.
 class TranslatingPulsatingTable {
  public:
   using Points = std::function<void(const std::function<void(Real X, Real Y, Real V)>&)>;
@@ -92,12 +87,20 @@ class TranslatingPulsatingTable {
   int nodes() const { return evaluated_; }  // the nodes evaluated
 
  private:
-  // The first node of each axis's stencil about (X, |Y|, V), and the weights.
-  std::array<int, 3> stencil(Real X, Real ay, Real V, std::array<std::array<Real, 4>, 3>& weights) const;
+  // One V node's X and Y nodes (y's first two the mirror images of its 2nd and 3rd) and where its
+  // values start.
+  struct Layer {
+    std::vector<Real> x, y;
+    size_t offset = 0;
+    int nx() const { return static_cast<int>(x.size()); }
+    int ny() const { return static_cast<int>(y.size()); }
+    size_t index(int ix, int iy) const { return offset + static_cast<size_t>(ix) * y.size() + static_cast<size_t>(iy); }
+  };
   TranslatingPulsatingBox box_;
-  std::vector<Real> x_, y_, v_;  // the nodes; y's first two are the mirror images of its 2nd and 3rd
-  std::vector<std::array<Complex, 5>> values_;  // value, d/dX, d/dY, d/dV, d2/dX2; index (ix * ny + iy) * nv + iv
-  std::vector<char> covered_;  // with `points`: the stencils (by their first node's index) that may be asked for
+  std::vector<Real> v_;  // the layers' V, increasing
+  std::vector<Layer> layers_;
+  std::vector<std::array<Complex, 5>> values_;  // value, d/dX, d/dY, d/dV, d2/dX2; at Layer::index
+  std::vector<char> covered_;  // with `points`: each layer's X-Y stencils (by their first node's index) that may be asked for
   int evaluated_ = 0;
 };
 
