@@ -351,14 +351,20 @@ void check_domain(Real V, Real omega, Real U, Real gravity, const char* name) {
 // exponential = e^z (the series needs it; callers have it).
 Complex scaled_e1(Complex z, Complex exponential) {
   if (z == Complex(0)) throw NumericalError("exponential_integral_e1: E1(0) is infinite");
+  // 1 / n, so that the loops multiply (a division costs several multiplications).
+  static const std::array<Real, 200> reciprocal = [] {
+    std::array<Real, 200> r{};
+    for (size_t n = 1; n < r.size(); ++n) r[n] = 1.0 / static_cast<Real>(n);
+    return r;
+  }();
   const Real r2 = std::norm(z);
   if (r2 <= 16 || (z.real() < -std::abs(z.imag()) && r2 <= 900)) {
     // E1(z) = -gamma - ln z - sum_{n>=1} (-z)^n / (n n!).
     constexpr Real euler_gamma = 0.57721566490153286;
     Complex term = 1, sum = 0;
-    for (int n = 1; n < 200; ++n) {
-      term *= -z / static_cast<Real>(n);
-      const Complex add = term / static_cast<Real>(n);
+    for (size_t n = 1; n < reciprocal.size(); ++n) {
+      term *= -z * reciprocal[n];
+      const Complex add = term * reciprocal[n];
       sum += add;
       if (std::norm(add) < 1e-34 * std::norm(sum)) break;
     }
@@ -366,29 +372,42 @@ Complex scaled_e1(Complex z, Complex exponential) {
   }
   if (r2 > 900) {
     // 1/z sum (-1)^n n! / z^n, to the smallest term.
+    const Complex minus_inverse = -1.0 / z;
     Complex term = 1, sum = 1;
     for (int n = 1; n < 40; ++n) {
-      const Complex next = term * (-static_cast<Real>(n) / z);
+      const Complex next = term * (static_cast<Real>(n) * minus_inverse);
       if (std::norm(next) > std::norm(term)) break;
       term = next;
       sum += term;
       if (std::norm(term) < 1e-34) break;
     }
-    return sum / z;
+    return -sum * minus_inverse;
   }
-  // The even continued fraction 1 / (z + 1 - 1^2 / (z + 3 - 2^2 / (z + 5 - ...))), modified Lentz.
-  const Real tiny = 1e-300;
-  Complex b = z + 1.0, c = 1.0 / tiny, d = 1.0 / b, h = d;
+  // The even continued fraction 1 / (z + 1 - 1^2 / (z + 3 - 2^2 / (z + 5 - ...))) by its
+  // convergents A_n / B_n: A_n = b_n A_{n-1} + a_n A_{n-2} (and B), a_1 = 1, b_1 = z + 1,
+  // a_{n+1} = -n^2, b_{n+1} = z + 2n + 1; rescaled and tested every fourth step (one division
+  // there instead of two in every step of Lentz's method).
+  Complex a_prev = 1, a_now = 0, b_prev = 0, b_now = 1, last = 0;
   for (int n = 1; n < 500; ++n) {
-    const Real a = -static_cast<Real>(n) * n;
-    b += 2.0;
-    d = 1.0 / (a * d + b);
-    c = b + a / c;
-    const Complex delta = c * d;
-    h *= delta;
-    if (std::norm(delta - 1.0) < 1e-32) break;
+    const Real a = n == 1 ? 1.0 : -static_cast<Real>(n - 1) * (n - 1);
+    const Complex b = z + static_cast<Real>(2 * n - 1);
+    const Complex a_next = b * a_now + a * a_prev, b_next = b * b_now + a * b_prev;
+    a_prev = a_now;
+    a_now = a_next;
+    b_prev = b_now;
+    b_now = b_next;
+    if (n % 4 == 0) {
+      const Real scale = 1 / (std::abs(b_now.real()) + std::abs(b_now.imag()));
+      a_prev *= scale;
+      a_now *= scale;
+      b_prev *= scale;
+      b_now *= scale;
+      const Complex h = a_now / b_now;
+      if (std::norm(h - last) < 1e-28 * std::norm(h)) return h;  // 1e-14: rounding keeps them from agreeing closer
+      last = h;
+    }
   }
-  return h;
+  return a_now / b_now;
 }
 
 // Int_0^inf e^{k zeta} / (k - kj) dk (Re zeta < 0): e^w E1(w), w = kj zeta, and the residue e^w

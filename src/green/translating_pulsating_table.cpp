@@ -109,7 +109,7 @@ TranslatingPulsatingTable::TranslatingPulsatingTable(const TranslatingPulsatingB
   evaluated_ = static_cast<int>(evaluate.size());
   // Evaluated in parallel, after one outside the parallel loop has checked the domain (an
   // exception must not leave it); the two rows below 0 their mirror images.
-  constexpr Real tolerance = 1e-6;
+  constexpr Real tolerance = 1e-5;
   translating_pulsating(box.x_min, 0, v_.front(), omega, U, gravity, tolerance);
 #pragma omp parallel for schedule(dynamic, 8)
   for (size_t n = 0; n < evaluate.size(); ++n) {

@@ -220,8 +220,9 @@ TEST(TranslatingPulsating, TheTableOfABoxInterpolatesTheClosedForm) {
   // The box of a submerged sphere's panel pairs (radius 1, centre 2 deep: V from -6 to -2) at the
   // Froude number U / sqrt(g r) = 0.4 of Wu & Eatock Taylor's sphere, k_e r 0.6 and 3 (tau 0.31,
   // 0.69): value and gradient at points between the nodes within 2e-3 of the largest over them
-  // (measured 2.1e-4 / 7.2e-4 at k_e r 0.6, 5.2e-4 / 1.3e-3 at 3: the tricubic error of nodes
-  // |v_max| / 6 apart; the solver's coefficients move by < 1e-4 with nodes |v_max| / 10 apart).
+  // (measured 4.8e-4 / 1.5e-3 at k_e r 0.6, 3.4e-4 / 1.0e-3 at 3: the tricubic error of nodes
+  // |V| / 6 apart in each layer; the solver's coefficients move by < 1e-4 with nodes |v_max| / 10
+  // apart, and by < 1e-4 from those of one |v_max| / 6 spacing throughout).
   const TranslatingPulsatingBox box{-2.0, 2.0, 2.0, -6.0, -2.0};
   const Real U = 0.4 * std::sqrt(g);
   for (Real ker : {0.6, 3.0}) {
@@ -247,10 +248,11 @@ TEST(TranslatingPulsating, TheTableOfABoxInterpolatesTheClosedForm) {
 TEST(TranslatingPulsating, TheTableOfAShallowBoxGradesItsNodesTowardsTheSurface) {
   // A surface-piercing body's pairs reach up to the top panels' depth (here |V| from 0.05 to 0.5,
   // X and Y to 0.3; Fr = U / sqrt(g r) 0.4 and k r 1 for r = 0.25): fine nodes |v_max| / 6 apart
-  // at X = 0, Y = 0 and V = v_max, growing by 1.25 to the waves' scale (0.5 U^2 / g here), 18200
-  // nodes where uniform ones would need 1.6e5. Value and gradient at points between them within
-  // 1e-2 of the largest (measured 5.5e-5 / 6.3e-3: the gradient's worst in the wake close to the
-  // surface, where the Kelvin waves are shortest).
+  // at X = 0, Y = 0 and V = v_max, growing by 1.25 to the waves' scale (0.5 U^2 / g here), each
+  // layer's from its own depth's: 5200 nodes (18200 with the shallowest layer's spacing in all)
+  // where uniform ones would need 1.6e5. Value and gradient at points between them within 1e-2 of
+  // the largest (measured 5.5e-5 / 7.3e-3: the gradient's worst in the wake close to the surface,
+  // where the Kelvin waves are shortest).
   const TranslatingPulsatingBox box{-0.3, 0.3, 0.3, -0.5, -0.05};
   const Real r = 0.25, U = 0.4 * std::sqrt(g * r), omega = std::sqrt(g / r);
   const TranslatingPulsatingTable table(box, omega, U, g);
@@ -268,5 +270,26 @@ TEST(TranslatingPulsating, TheTableOfAShallowBoxGradesItsNodesTowardsTheSurface)
   }
   EXPECT_LT(worst_value, 1e-2);
   EXPECT_LT(worst_gradient, 1e-2);
-  EXPECT_LT(table.nodes(), 30000);
+  EXPECT_LT(table.nodes(), 8000);
+}
+
+TEST(TranslatingPulsating, ATableOfThePointsAskedForEvaluatesOnlyTheNodesTheyUse) {
+  // The shallow box above with the points of a few panel pairs near X = 0 given: the same values
+  // as the whole table's there (the same nodes and weights), far fewer nodes evaluated, and a
+  // point elsewhere in the box refused.
+  const TranslatingPulsatingBox box{-0.3, 0.3, 0.3, -0.5, -0.05};
+  const Real r = 0.25, U = 0.4 * std::sqrt(g * r), omega = std::sqrt(g / r);
+  std::vector<Vec3> points;
+  for (int i = 0; i < 20; ++i) points.emplace_back(-0.05 + 0.005 * i, (i % 2 ? -1.0 : 1.0) * 0.003 * i, -0.06 - 0.01 * i);
+  const TranslatingPulsatingTable whole(box, omega, U, g);
+  const TranslatingPulsatingTable sparse(box, omega, U, g, [&](const auto& visit) {
+    for (const Vec3& p : points) visit(p.x(), p.y(), p.z());
+  });
+  for (const Vec3& p : points) {
+    const TranslatingPulsatingTerm a = whole(p.x(), p.y(), p.z()), b = sparse(p.x(), p.y(), p.z());
+    EXPECT_LT(std::abs(a.value - b.value), 1e-12 * std::abs(a.value));
+    EXPECT_LT((a.gradient - b.gradient).norm(), 1e-12 * a.gradient.norm());
+  }
+  EXPECT_LT(sparse.nodes(), whole.nodes() / 10);
+  EXPECT_THROW(sparse(0.25, 0.2, -0.4), InputError);
 }
