@@ -65,13 +65,18 @@ int main(int argc, char** argv) {
   std::printf("beyond |");
   for (int k = 0; k < 8; ++k) std::printf(" %7.2f%%", 100 * beyond_rounding[k]);
   std::printf("   (the same, beyond the reference's rounding to 4 decimals)\n");
-  // Head seas (heading 180 deg): omega_e = omega0 + k0 U; |f_j| / (rho g pi r^3 k_e).
-  std::printf("\n%5s | %8s %8s | %8s %8s | %6s %6s\n", "kr", "|f1|", "ref", "|f3|", "ref", "err1 %", "err3 %");
+  // Head seas (heading 180 deg): omega_e = omega0 + k0 U; |f_j| / (rho g pi r^3 k_e), with the
+  // double-body flow's m-terms and, for the errors of the last two columns, the uniform stream's.
+  std::printf("\n%5s | %8s %8s | %8s %8s | %6s %6s | %6s %6s (uniform stream)\n", "kr", "|f1|", "ref", "|f3|", "ref", "err1 %", "err3 %",
+              "err1 %", "err3 %");
   for (const auto& [kr, row] : test::reference_table("wu_eatock_taylor1988_sphere_Fr04_excitation.csv")) {
     const Real omega0 = std::sqrt(kr * g), omega_e = omega0 + kr * U, ke = omega_e * omega_e / g;
     const FrequencyResult r = solver.solve_translating_pulsating(omega_e, U, {IncidentWave{kr, pi, omega0}}, BemSolver::SteadyFlow::double_body);
     const Real f1 = std::abs(r.excitation[0](0)) / (scale * g * ke), f3 = std::abs(r.excitation[0](2)) / (scale * g * ke);
     const Real ref1 = std::hypot(row[1], row[2]), ref3 = std::hypot(row[3], row[4]);
-    std::printf("%5.2f | %8.4f %8.4f | %8.4f %8.4f | %6.2f %6.2f\n", kr, f1, ref1, f3, ref3, 100 * (f1 / ref1 - 1), 100 * (f3 / ref3 - 1));
+    const FrequencyResult u = solver.solve_translating_pulsating(omega_e, U, {IncidentWave{kr, pi, omega0}}, BemSolver::SteadyFlow::uniform_stream);
+    const Real u1 = std::abs(u.excitation[0](0)) / (scale * g * ke), u3 = std::abs(u.excitation[0](2)) / (scale * g * ke);
+    std::printf("%5.2f | %8.4f %8.4f | %8.4f %8.4f | %6.2f %6.2f | %6.2f %6.2f\n", kr, f1, ref1, f3, ref3, 100 * (f1 / ref1 - 1), 100 * (f3 / ref3 - 1),
+                100 * (u1 / ref1 - 1), 100 * (u3 / ref3 - 1));
   }
 }

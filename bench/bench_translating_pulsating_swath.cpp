@@ -26,6 +26,7 @@ double seconds(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // each line as it is measured
   int panels = 800;
   for (int i = 1; i + 1 < argc; ++i)
     if (!std::strcmp(argv[i], "--panels")) panels = std::atoi(argv[i + 1]);

@@ -126,7 +126,7 @@ void write_speed_tables(const fs::path& folder, const std::vector<WaveMetAtSpeed
 void add_solve_command(CLI::App& app) {
   struct Options {
     std::string mesh, modes, omega, periods, wavenumbers, headings = "180", ref = "0,0,0", depth = "inf", out, formulation = "potential";
-    std::string forward_speed = "encounter", steady_flow = "uniform-stream";
+    std::string forward_speed = "encounter", steady_flow;  // steady_flow empty: by the formulation
     double rho = default_water_density, g = default_gravity, max_memory_gib = 0, speed_kn = 0;
     bool no_lid = false, no_symmetry = false, flat_panels = false, limits = false;
   };
@@ -156,9 +156,11 @@ void add_solve_command(CLI::App& app) {
                   "encounter (the zero-speed Green function at the encounter frequency) or translating-pulsating (the Neumann-Kelvin problem; a surface-piercing body with --formulation source)")
       ->check(CLI::IsMember({"encounter", "translating-pulsating"}))
       ->capture_default_str();
-  cmd->add_option("--steady-flow", o->steady_flow, "translating-pulsating: the m-terms of the uniform-stream or of the double-body flow")
-      ->check(CLI::IsMember({"uniform-stream", "double-body"}))
-      ->capture_default_str();
+  cmd->add_option("--steady-flow", o->steady_flow,
+                  "translating-pulsating: the m-terms of the uniform-stream or of the double-body flow; by default double-body in the potential "
+                  "formulation (on Wu & Eatock Taylor's submerged sphere its exciting forces within 1.6 %, the uniform stream's 7-20 % high) "
+                  "and uniform-stream in the source formulation (the double-body flow needs the potential one)")
+      ->check(CLI::IsMember({"uniform-stream", "double-body"}));
   cmd->add_option("-o,--output", o->out, "Output folder")->required();
   cmd->callback([o] {
     BemOptions b;
@@ -188,8 +190,8 @@ void add_solve_command(CLI::App& app) {
     if (ec) throw InputError("cannot create the output folder '" + o->out + "': " + ec.message());
     const BemSolver solver(mesh, b, o->modes.empty() ? std::vector<GeneralizedMode>{} : read_mode_shapes_csv(o->modes));
     if (o->speed_kn != 0 || translating_pulsating) {
-      const BemSolver::SteadyFlow steady =
-          o->steady_flow == "double-body" ? BemSolver::SteadyFlow::double_body : BemSolver::SteadyFlow::uniform_stream;
+      const std::string flow = !o->steady_flow.empty() ? o->steady_flow : b.formulation == BemFormulation::potential ? "double-body" : "uniform-stream";
+      const BemSolver::SteadyFlow steady = flow == "double-body" ? BemSolver::SteadyFlow::double_body : BemSolver::SteadyFlow::uniform_stream;
       const std::vector<WaveMetAtSpeed> waves =
           solve_at_speed(solver, omegas, b.headings_rad, o->speed_kn * metres_per_second_per_knot, translating_pulsating, steady);
       write_speed_tables(o->out, waves, solver.dof_names(), o->speed_kn);
