@@ -173,14 +173,20 @@ struct DirectionMap {
 };
 
 // Int_{-pi}^{pi} per_direction(th) dth, adaptively: Gauss-Kronrod 7-15 on intervals bisected,
-// the worst first, until every component's error estimate is below `tolerance` of its integral of
-// |f| (|Re f| + |Im f|: no square root per evaluation).
+// the worst first, until the error estimate of every component's real and imaginary part is below
+// `tolerance` of that part's integral of its modulus (the parts apart: the imaginary part, all of
+// the damping, is far the smaller at low frequency).
 // The parts (maps) are split, one first interval between each two, where the integrand changes
 // on a scale far below the interval's (four first intervals each instead: the same to 1e-8, 2.5
 // times the cost):
 // `sharp` directions, each th taken mod 2 pi (where the phase X cos th + Y sin th vanishes the
 // integrand peaks over |V| / R; where cos th = 0 the second root's waves turn fastest).
-Eigen::Matrix<Real, 5, 1> l1(const Terms& f) { return f.real().cwiseAbs() + f.imag().cwiseAbs(); }
+using Parts = Eigen::Matrix<Real, 10, 1>;  // |Re| and |Im| of the five components
+Parts parts(const Terms& f) {
+  Parts p;
+  p << f.real().cwiseAbs(), f.imag().cwiseAbs();
+  return p;
+}
 
 template <class F>
 Terms adaptive_direction_integral(const std::vector<DirectionMap>& maps, const std::vector<Real>& sharp, Real tolerance, const F& per_direction) {
@@ -188,10 +194,10 @@ Terms adaptive_direction_integral(const std::vector<DirectionMap>& maps, const s
     int map;
     Real a, b;
     Terms kronrod, error;
-    Eigen::Matrix<Real, 5, 1> magnitude;
+    Parts magnitude;
   };
   auto rule = [&](int map, Real a, Real b) {
-    Interval out{map, a, b, Terms::Zero(), Terms::Zero(), Eigen::Matrix<Real, 5, 1>::Zero()};
+    Interval out{map, a, b, Terms::Zero(), Terms::Zero(), Parts::Zero()};
     const Real mid = 0.5 * (a + b), half = 0.5 * (b - a);
     Terms gauss_sum = Terms::Zero();
     auto at = [&](Real u) {
@@ -203,7 +209,7 @@ Terms adaptive_direction_integral(const std::vector<DirectionMap>& maps, const s
                                             : std::array<Terms, 2>{at(mid - half * gk15_x[i]), at(mid + half * gk15_x[i])};
       out.kronrod += gk15_w[i] * half * (f[0] + f[1]);
       if (i % 2 == 1) gauss_sum += g7_w[i / 2] * half * (f[0] + f[1]);
-      out.magnitude += gk15_w[i] * half * (l1(f[0]) + l1(f[1]));
+      out.magnitude += gk15_w[i] * half * (parts(f[0]) + parts(f[1]));
     }
     out.error = out.kronrod - gauss_sum;
     return out;
@@ -232,20 +238,20 @@ Terms adaptive_direction_integral(const std::vector<DirectionMap>& maps, const s
   // Bisect the interval of largest error relative to the integrand's size until all are small
   // (20000 intervals at most: ~1 s; a few hundred at R / |V| up to 100).
   constexpr int most_intervals = 20000;
-  Eigen::Matrix<Real, 5, 1> scale = Eigen::Matrix<Real, 5, 1>::Zero();
+  Parts scale = Parts::Zero();
   for (const Interval& i : intervals) scale += i.magnitude;
-  for (int c = 0; c < 5; ++c) scale(c) = std::max(scale(c), 1e-300);
-  auto badness = [&](const Interval& i) { return (i.error.cwiseAbs().array() / scale.array()).maxCoeff(); };
+  for (int c = 0; c < scale.size(); ++c) scale(c) = std::max(scale(c), 1e-300);
+  auto badness = [&](const Interval& i) { return (parts(i.error).array() / scale.array()).maxCoeff(); };
   auto worse = [&](const Interval& x, const Interval& y) { return badness(x) < badness(y); };
   std::make_heap(intervals.begin(), intervals.end(), worse);
-  Eigen::Matrix<Real, 5, 1> error = Eigen::Matrix<Real, 5, 1>::Zero();
-  for (const Interval& i : intervals) error += i.error.cwiseAbs();
+  Parts error = Parts::Zero();
+  for (const Interval& i : intervals) error += parts(i.error);
   std::vector<Interval> done;
   while (static_cast<int>(intervals.size()) < most_intervals && (error.array() > tolerance * scale.array()).any()) {
     std::pop_heap(intervals.begin(), intervals.end(), worse);
     const Interval top = intervals.back();
     intervals.pop_back();
-    error -= top.error.cwiseAbs();
+    error -= parts(top.error);
     // Near where the roots meet th holds few digits of th - th* (the roots' difference, which the
     // radiation terms divide by): no interval there narrower than 1e-2 of its part, none
     // anywhere narrower than 1e-9; such ones are taken as they are.
@@ -257,7 +263,7 @@ Terms adaptive_direction_integral(const std::vector<DirectionMap>& maps, const s
     }
     const Real mid = 0.5 * (top.a + top.b);
     for (const Interval& half : {rule(top.map, top.a, mid), rule(top.map, mid, top.b)}) {
-      error += half.error.cwiseAbs();
+      error += parts(half.error);
       intervals.push_back(half);
       std::push_heap(intervals.begin(), intervals.end(), worse);
     }

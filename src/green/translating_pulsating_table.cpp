@@ -12,24 +12,30 @@ namespace seaload {
 
 namespace {
 
-// The node spacing H needs at depth d = |V| (see the header): fine about X = 0 and Y = 0, coarse
-// where the steps have grown by 1.25 to the waves' scale.
+// The node spacing H needs at depth d = |V| (see the header), the box's shallowest pairs at d_top:
+// fine about X = 0 and Y = 0, coarse where the steps have grown by 1.25 to the waves' scale.
 struct Spacing {
   Real fine, coarse;
 };
-Spacing spacing_at(Real d, Real omega, Real U, Real gravity, Real mean_depth) {
-  // Fine nodes d / 6 apart, where H varies on the pairs' depth; the radiated waves, K = omega^2 /
-  // g, need K h <= 0.5 for their part (all the damping) to 1e-3, while e^{-K d} > 1e-3.
-  Real fine = d / 6;
-  const Real K = omega * omega / gravity;
-  if (K * d < 7) fine = std::min(fine, std::max(0.5 / K, d / 10));
-  // Away from X = 0 and Y = 0 (its sharp part near the free surface: the transverse waves,
-  // ~sqrt(U^2 (|V| + |Y|) / g) wide, and the short waves along the track) H varies on the waves'
-  // scale, 0.5 / K and 0.5 U^2 / g for the Kelvin waves while e^{-g d / U^2} > 1e-3, or a sixth
-  // of the box's mean depth.
-  Real wave = 0.5 / K;
-  if (U != 0 && gravity / (U * U) * d < 7) wave = std::min(wave, 0.5 * U * U / gravity);
-  return {fine, std::max(fine, std::min(wave, mean_depth / 6))};
+Spacing spacing_at(Real d, Real d_top, Real omega, Real U, Real gravity, Real mean_depth) {
+  // Fine nodes d / 6 apart, where H varies on the pairs' depth. Away from X = 0 and Y = 0 (its
+  // sharp part near the free surface: the transverse waves, ~sqrt(U^2 (|V| + |Y|) / g) wide, and
+  // the short waves along the track) H varies on the waves' scale, 0.5 / K for the radiated waves
+  // (K = omega^2 / g), 0.5 U^2 / g for the Kelvin waves, or a sixth of the box's mean depth.
+  Real fine = d / 6, wave = std::min(mean_depth / 6, 0.5 / omega / omega * gravity);
+  // A wave system of wavenumber k needs k h <= 0.5 for its part (the radiated waves' is all of
+  // the damping) to 1e-3 in the layers it reaches: where e^{-k d_top} > 1e-3 (it reaches the
+  // pairs at all) and e^{-k (d - d_top)} > 1e-3 (this layer sees it at 1e-3 of the shallowest's),
+  // the fine nodes too, but not below d_top / 10.
+  auto resolve = [&](Real k) {
+    if (k * d_top < 7 && k * (d - d_top) < 7) {
+      fine = std::min(fine, std::max(0.5 / k, d_top / 10));
+      wave = std::min(wave, 0.5 / k);
+    }
+  };
+  resolve(omega * omega / gravity);
+  if (U != 0) resolve(gravity / (U * U));
+  return {fine, std::max(fine, wave)};
 }
 
 }  // namespace
@@ -42,7 +48,7 @@ TranslatingPulsatingTable::TranslatingPulsatingTable(const TranslatingPulsatingB
                      ", v " + std::to_string(box.v_min) + " to " + std::to_string(box.v_max));
   constexpr Real ratio = 1.25;
   const Real mean_depth = -(box.v_min + box.v_max) / 2;
-  auto at = [&](Real v) { return spacing_at(-v, omega, U, gravity, mean_depth); };
+  auto at = [&](Real v) { return spacing_at(-v, -box.v_max, omega, U, gravity, mean_depth); };
   // The V nodes from v_max down, each step 1.25 times the last up to the coarse spacing of its
   // depth, the last at or below v_min (at least four).
   std::vector<Real> down = {box.v_max};

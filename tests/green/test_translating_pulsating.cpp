@@ -220,9 +220,10 @@ TEST(TranslatingPulsating, TheTableOfABoxInterpolatesTheClosedForm) {
   // The box of a submerged sphere's panel pairs (radius 1, centre 2 deep: V from -6 to -2) at the
   // Froude number U / sqrt(g r) = 0.4 of Wu & Eatock Taylor's sphere, k_e r 0.6 and 3 (tau 0.31,
   // 0.69): value and gradient at points between the nodes within 2e-3 of the largest over them
-  // (measured 4.8e-4 / 1.5e-3 at k_e r 0.6, 3.4e-4 / 1.0e-3 at 3: the tricubic error of nodes
-  // |V| / 6 apart in each layer; the solver's coefficients move by < 1e-4 with nodes |v_max| / 10
-  // apart, and by < 1e-4 from those of one |v_max| / 6 spacing throughout).
+  // (measured 4.8e-4 / 1.5e-3 at k_e r 0.6, 1.2e-4 / 2.5e-4 at 3: the tricubic error of nodes
+  // |V| / 6 apart in each layer, 0.5 / K where the radiated waves reach; the solver's coefficients
+  // move by < 1e-4 with nodes |v_max| / 10 apart, and by < 1e-4 from those of one spacing
+  // throughout).
   const TranslatingPulsatingBox box{-2.0, 2.0, 2.0, -6.0, -2.0};
   const Real U = 0.4 * std::sqrt(g);
   for (Real ker : {0.6, 3.0}) {
@@ -249,7 +250,7 @@ TEST(TranslatingPulsating, TheTableOfAShallowBoxGradesItsNodesTowardsTheSurface)
   // A surface-piercing body's pairs reach up to the top panels' depth (here |V| from 0.05 to 0.5,
   // X and Y to 0.3; Fr = U / sqrt(g r) 0.4 and k r 1 for r = 0.25): fine nodes |v_max| / 6 apart
   // at X = 0, Y = 0 and V = v_max, growing by 1.25 to the waves' scale (0.5 U^2 / g here), each
-  // layer's from its own depth's: 5200 nodes (18200 with the shallowest layer's spacing in all)
+  // layer's from its own depth's: 8800 nodes (18200 with the shallowest layer's spacing in all)
   // where uniform ones would need 1.6e5. Value and gradient at points between them within 1e-2 of
   // the largest (measured 5.5e-5 / 7.3e-3: the gradient's worst in the wake close to the surface,
   // where the Kelvin waves are shortest).
@@ -270,7 +271,7 @@ TEST(TranslatingPulsating, TheTableOfAShallowBoxGradesItsNodesTowardsTheSurface)
   }
   EXPECT_LT(worst_value, 1e-2);
   EXPECT_LT(worst_gradient, 1e-2);
-  EXPECT_LT(table.nodes(), 8000);
+  EXPECT_LT(table.nodes(), 12000);
 }
 
 TEST(TranslatingPulsating, ATableOfThePointsAskedForEvaluatesOnlyTheNodesTheyUse) {

@@ -68,13 +68,13 @@ struct TranslatingPulsatingBox {
 // H and its derivatives at one (omega, U) tabulated over a box by the closed-form evaluator and
 // interpolated by tricubic Lagrange polynomials, for the many panel pairs of one solve. The V
 // nodes are layers, each with X and Y nodes of its own depth d = |V|: fine ones d / 6 apart (H
-// varies on the scale of the pairs' depth), closer, to 0.5 / K (K = omega^2 / g) but not below
-// d / 10, while the radiated waves reach the layer (K d < 7; their share of H is all of the
-// damping); from X = 0 and Y = 0 the steps grow by 1.25 up to the waves' scale (0.5 / K, and
-// 0.5 U^2 / g while the Kelvin waves reach the layer, g d / U^2 < 7) or a sixth of the box's
-// mean depth, so a surface-piercing body's box (v_max near 0) stays affordable and the deep
-// layers, which the Kelvin waves do not reach, are coarse; the layers' steps grow the same way
-// from V = v_max. On Wu & Eatock Taylor's sphere (V from -6 r to -2 r) value and gradient within
+// varies on the scale of the pairs' depth); from X = 0 and Y = 0 the steps grow by 1.25 up to the
+// waves' scale (0.5 / K, K = omega^2 / g, for the radiated waves, 0.5 U^2 / g for the Kelvin
+// waves) or a sixth of the box's mean depth, so a surface-piercing body's box (v_max near 0)
+// stays affordable. A wave system of wavenumber k sets the fine nodes too (to 0.5 / k, not below
+// |v_max| / 10) in the layers it reaches: where e^{k v_max} > 1e-3 and e^{-k (d - |v_max|)} >
+// 1e-3 (the radiated waves' share of H is all of the damping); deeper layers are coarse. The
+// layers' steps grow the same way from V = v_max. On Wu & Eatock Taylor's sphere (V from -6 r to -2 r) value and gradient within
 // 1.3e-3 of their largest, falling like h^3.3; on a shallow box (V from -0.5 to -0.05, X and Y
 // to 0.3, Fr 0.4 on r = 0.25) within 6.3e-3 (the wake near the surface). H is even in Y (the
 // gradient's y part odd), so only |Y| is tabulated. InputError when v_max >= 0 or a point falls
