@@ -34,6 +34,28 @@ Encounter encounter(Real omega0, Real heading, Real speed, Real gravity, Real de
   return e;
 }
 
+std::vector<ResonanceSpike> resonance_spikes(const std::vector<Real>& omega0, const std::vector<Real>& headings_rad, Real speed, Real gravity,
+                                             Real water_depth, const std::vector<Eigen::VectorXcd>& value, const std::vector<Complex>& poles) {
+  std::vector<ResonanceSpike> out;
+  Real largest = 0;
+  for (const Eigen::VectorXcd& v : value) largest = std::max(largest, v.cwiseAbs().maxCoeff());
+  for (size_t h = 0; h < headings_rad.size(); ++h) {
+    auto met = [&](size_t f) { return encounter(omega0[f], headings_rad[h], speed, gravity, water_depth).solve_omega; };
+    for (size_t f = 1; f + 1 < omega0.size(); ++f) {
+      const Real peak = std::abs(value[f](h)), neighbour = std::max(std::abs(value[f - 1](h)), std::abs(value[f + 1](h)));
+      if (!(peak > 1.5 * neighbour && peak >= 0.05 * largest)) continue;
+      const Real omega_e = met(f), half_step = 0.5 * std::max(std::abs(met(f + 1) - omega_e), std::abs(omega_e - met(f - 1)));
+      const Complex* nearest = nullptr;
+      for (const Complex& p : poles)
+        if (std::abs(p.imag()) < 0.1 * p.real() && std::abs(omega_e - p.real()) <= 3 * std::abs(p.imag()) + half_step &&
+            (!nearest || std::abs(omega_e - p.real()) < std::abs(omega_e - nearest->real())))
+          nearest = &p;
+      if (nearest) out.push_back({f, h, omega_e, Complex(nearest->real(), std::abs(nearest->imag())), peak / neighbour});
+    }
+  }
+  return out;
+}
+
 namespace detail {
 
 Eigen::MatrixXcd radiation_force_at_speed(const Eigen::MatrixXcd& z, Real w, Real U) {

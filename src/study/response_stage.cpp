@@ -500,6 +500,63 @@ void write_forward_speed_comparison(StudyContext& ctx, std::vector<MotionRaos>& 
   ctx.page.table(table);
 }
 
+// Where a study by the encounter-frequency method meets the zero-speed problem's narrow
+// resonances: every response's one-point spikes at speed met at one (resonance_spikes); and the
+// grid's measured interpolation error where it exceeds its tolerance. Into summary.json
+// (results.responses.encounter_method_warnings) and, when there are any, a table on the page.
+void encounter_method_warnings(StudyContext& ctx, const std::vector<ResponseOverSpeeds>& responses, const std::vector<Real>& heading_deg,
+                               nlohmann::json& r) {
+  if (!r.contains("encounter_grid") || ctx.study.hydrodynamics->forward_speed != ForwardSpeedMethod::encounter) return;
+  const nlohmann::json& grid = r["encounter_grid"];
+  const HydroDatabase& db = *ctx.database;
+  std::vector<Complex> poles;
+  for (const nlohmann::json& p : grid["poles_rad_s"]) poles.emplace_back(p[0].get<Real>(), p[1].get<Real>());
+  nlohmann::json warnings = nlohmann::json::array();
+  Table table{{{"response", ""}, {"speed", "kn"}, {"heading", "deg"}, {"ω₀", "rad/s"}, {"ω_e met", "rad/s"}, {"resonance at rest", "rad/s"},
+               {"its half-width", "rad/s"}, {"spike / larger neighbour", ""}},
+              {}};
+  for (const ResponseOverSpeeds& over : responses)
+    for (size_t s = 0; s < over.speeds_kn.size(); ++s) {
+      if (over.speeds_kn[s] == 0) continue;
+      for (const ResonanceSpike& spike : resonance_spikes(db.omega, db.wave_direction, over.speeds_kn[s] * metres_per_second_per_knot,
+                                                          db.water.gravity, db.water.depth, over.value[s], poles)) {
+        const Real heading = heading_deg[spike.heading], omega = db.omega[spike.frequency];
+        warnings.push_back({{"response", over.first.name}, {"speed_kn", over.speeds_kn[s]}, {"heading_deg", heading}, {"omega_rad_s", omega},
+                            {"encounter_omega_rad_s", spike.encounter_omega}, {"resonance_rad_s", spike.pole.real()},
+                            {"half_width_rad_s", spike.pole.imag()}, {"spike_over_larger_neighbour", spike.over_neighbours}});
+        table.rows.push_back({over.first.name, format_number(over.speeds_kn[s], 4), format_number(heading, 4), format_number(omega, 4),
+                              format_number(spike.encounter_omega, 4), format_number(spike.pole.real(), 4), format_number(spike.pole.imag(), 2),
+                              format_number(spike.over_neighbours, 3)});
+      }
+    }
+  const Real tolerance = ctx.study.encounter_grid.tolerance;
+  std::vector<std::string> over_tolerance;
+  for (const char* key : {"check_radiation_error", "check_diffraction_error"})
+    if (grid[key].get<Real>() > tolerance) {
+      warnings.push_back({{"grid", key}, {"error", grid[key]}, {"tolerance", tolerance}});
+      over_tolerance.push_back(std::string(key) + " " + format_number(grid[key].get<Real>(), 3));
+    }
+  r["encounter_method_warnings"] = warnings;
+  if (warnings.empty()) return;
+  ctx.page.heading("Where the encounter-frequency method is not to be trusted", 3);
+  HtmlText text("The encounter-frequency method evaluates the zero-speed problem at the encounter frequency, so it meets the zero-speed "
+                "problem's resonances, which forward speed sweeps away (a SWATH's waves trapped between the hulls at rest: the poles of "
+                "the encounter-frequency grid, with their half-widths). ");
+  if (!table.rows.empty())
+    text << HtmlText(format_number(table.rows.size()) + " one-point spikes at speed (above 5 % of the response's largest and 1.5 times the "
+                     "larger neighbour) are met at one of them (within three half-widths, plus half the step to the neighbouring "
+                     "frequencies met) and are to be read as the method's, not the ship's; the translating-pulsating source (") << Html{"<code>forward_speed = \"translating-pulsating\"</code>"} << HtmlText(") has no such resonance. ");
+  if (!over_tolerance.empty())
+    text << HtmlText("The grid's interpolation error measured between its nodes exceeds its tolerance " + format_number(tolerance, 3) + ": " +
+                     [&] {
+                       std::string joined;
+                       for (const std::string& t : over_tolerance) joined += (joined.empty() ? "" : ", ") + t;
+                       return joined;
+                     }() + ".");
+  ctx.page.paragraph(text);
+  if (!table.rows.empty()) ctx.page.table(table);
+}
+
 void write_responses(StudyContext& ctx, std::vector<MotionRaos>& compared, nlohmann::json& r) {
   const HydroDatabase& db = *ctx.database;
   std::vector<Real> heading_deg, lambda_over_l;
@@ -543,6 +600,7 @@ void write_responses(StudyContext& ctx, std::vector<MotionRaos>& compared, nlohm
   }
   write_rao_netcdf(ctx.report.file("raos/raos.nc"), db.omega, heading_deg, ctx.study.speeds_kn, series);
   ctx.page.table(table);
+  encounter_method_warnings(ctx, responses, heading_deg, r);
   von_mises_part(ctx, r);
   von_mises_polar(ctx, r);
   for (const char* dof : {"heave", "pitch", "roll"}) ctx.page.figure(std::string("raos/") + dof + ".png", std::string(dof) + " RAO");

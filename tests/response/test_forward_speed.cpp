@@ -7,6 +7,7 @@
 #include "response/response_fixtures.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "seaload/core/numerics.hpp"
 #include "seaload/hydrostatics/mass.hpp"
@@ -153,4 +154,30 @@ TEST(ForwardSpeed, TheElevationAtSpeedOfTheIncidentWaveIsItsUnitAmplitudeInEvery
     const Complex expected = std::exp(Complex(0, -k * (x.x() * std::cos(heading) + x.y() * std::sin(heading))));
     EXPECT_NEAR(std::abs((e.conjugated ? std::conj(eta) : eta) - expected), 0.0, (k * spacing) * (k * spacing)) << heading;
   }
+}
+
+TEST(ForwardSpeed, ResonanceSpikesAreTheOnePointPeaksMetAtANarrowZeroSpeedResonance) {
+  // Bow-quartering seas at 6 m/s, a smooth transfer function with a spike at omega0 1.0 (met at
+  // omega_e 1.43), another at 0.65 met far from any pole, and a gentle peak at 1.25 met close to
+  // one: only the first is the encounter-frequency method's, with the nearest of the narrow poles
+  // (a broad one, half-width above a tenth of its frequency, nearer still, is not a trapped wave).
+  const Real g = 9.81, U = 6.0, heading = 0.75 * pi;
+  std::vector<Real> omega0;
+  for (int k = 0; k <= 20; ++k) omega0.push_back(0.5 + 0.05 * k);
+  auto met = [&](Real w) { return encounter(w, heading, U, g, std::numeric_limits<Real>::infinity()).solve_omega; };
+  std::vector<Eigen::VectorXcd> value(omega0.size(), Eigen::VectorXcd::Constant(1, Complex(1.0, 0.5)));
+  value[10](0) *= 3.0;  // omega0 1.0
+  value[3](0) *= 2.5;   // omega0 0.65
+  value[15](0) *= 1.3;  // omega0 1.25
+  const std::vector<Complex> poles = {{met(1.0) + 0.02, 0.01}, {met(1.0) + 0.005, 0.4}, {met(1.0) + 0.05, 0.01}, {met(1.25), 0.01}};
+  const std::vector<ResonanceSpike> spikes = resonance_spikes(omega0, {heading}, U, g, std::numeric_limits<Real>::infinity(), value, poles);
+  ASSERT_EQ(spikes.size(), 1u);
+  EXPECT_EQ(spikes[0].frequency, 10u);
+  EXPECT_EQ(spikes[0].heading, 0u);
+  EXPECT_NEAR(spikes[0].encounter_omega, met(1.0), 1e-12);
+  EXPECT_NEAR(spikes[0].pole.real(), met(1.0) + 0.02, 1e-12);
+  EXPECT_NEAR(spikes[0].pole.imag(), 0.01, 1e-12);
+  EXPECT_NEAR(spikes[0].over_neighbours, 3.0, 1e-12);
+  // At rest (U = 0) omega_e = omega0: the same spike is far from the poles, none reported.
+  EXPECT_TRUE(resonance_spikes(omega0, {heading}, 0.0, g, std::numeric_limits<Real>::infinity(), value, poles).empty());
 }

@@ -34,6 +34,24 @@ struct Encounter {
 
 Encounter encounter(Real omega0, Real heading_rad, Real speed, Real gravity, Real water_depth);
 
+// A one-point spike of a transfer function at speed met near a resonance of the zero-speed problem.
+struct ResonanceSpike {
+  size_t frequency = 0, heading = 0;  // indices into omega0 and the headings
+  Real encounter_omega = 0;           // rad/s, the solve frequency |omega_e| met there
+  Complex pole;                       // rad/s: the resonance's frequency and (|imaginary part|) half-width
+  Real over_neighbours = 0;           // the spike's amplitude over the larger of its two neighbours'
+};
+
+// The encounter-frequency method evaluates the zero-speed problem at the encounter frequency, so it
+// meets that problem's resonances (a twin hull's waves trapped between the hulls at rest, the
+// poles of its encounter-frequency grid), which forward speed sweeps away. The one-point spikes
+// of a transfer function at speed U (value[frequency](heading), omega0 increasing): amplitudes
+// above 5 % of its largest and 1.5 times the larger of their neighbours' whose encounter frequency
+// lies within three half-widths, plus half the step to the neighbouring frequencies met, of a
+// narrow pole (half-width below a tenth of its frequency); each with the nearest such pole.
+std::vector<ResonanceSpike> resonance_spikes(const std::vector<Real>& omega0, const std::vector<Real>& headings_rad, Real speed, Real gravity,
+                                             Real water_depth, const std::vector<Eigen::VectorXcd>& value, const std::vector<Complex>& poles);
+
 // Added mass and damping at speed U (m/s) from the zero-speed ones at the encounter frequency w.
 void forward_speed_radiation(const Eigen::MatrixXd& a0, const Eigen::MatrixXd& b0, Real w, Real speed, Eigen::MatrixXd& a,
                              Eigen::MatrixXd& b);
