@@ -8,6 +8,7 @@
 #include <iomanip>
 #include <map>
 #include <sstream>
+#include <tuple>
 
 #include "seaload/core/errors.hpp"
 #include "seaload/core/files.hpp"
@@ -512,9 +513,14 @@ void encounter_method_warnings(StudyContext& ctx, const std::vector<ResponseOver
   std::vector<Complex> poles;
   for (const nlohmann::json& p : grid["poles_rad_s"]) poles.emplace_back(p[0].get<Real>(), p[1].get<Real>());
   nlohmann::json warnings = nlohmann::json::array();
-  Table table{{{"response", ""}, {"speed", "kn"}, {"heading", "deg"}, {"ω₀", "rad/s"}, {"ω_e met", "rad/s"}, {"resonance at rest", "rad/s"},
-               {"its half-width", "rad/s"}, {"spike / larger neighbour", ""}},
-              {}};
+  // The page's rows: one per (speed, heading, frequency) with the responses that spike there.
+  struct Place {
+    Real omega_e;
+    Complex pole;
+    std::vector<std::string> responses;
+    Real largest_ratio = 0;
+  };
+  std::map<std::tuple<Real, Real, Real>, Place> places;
   for (const ResponseOverSpeeds& over : responses)
     for (size_t s = 0; s < over.speeds_kn.size(); ++s) {
       if (over.speeds_kn[s] == 0) continue;
@@ -524,17 +530,18 @@ void encounter_method_warnings(StudyContext& ctx, const std::vector<ResponseOver
         warnings.push_back({{"response", over.first.name}, {"speed_kn", over.speeds_kn[s]}, {"heading_deg", heading}, {"omega_rad_s", omega},
                             {"encounter_omega_rad_s", spike.encounter_omega}, {"resonance_rad_s", spike.pole.real()},
                             {"half_width_rad_s", spike.pole.imag()}, {"spike_over_larger_neighbour", spike.over_neighbours}});
-        table.rows.push_back({over.first.name, format_number(over.speeds_kn[s], 4), format_number(heading, 4), format_number(omega, 4),
-                              format_number(spike.encounter_omega, 4), format_number(spike.pole.real(), 4), format_number(spike.pole.imag(), 2),
-                              format_number(spike.over_neighbours, 3)});
+        Place& place = places.try_emplace({over.speeds_kn[s], heading, omega}, Place{spike.encounter_omega, spike.pole, {}}).first->second;
+        place.responses.push_back(over.first.name);
+        place.largest_ratio = std::max(place.largest_ratio, spike.over_neighbours);
       }
     }
   const Real tolerance = ctx.study.encounter_grid.tolerance;
-  std::vector<std::string> over_tolerance;
+  const size_t spikes = warnings.size();
+  std::string over_tolerance;  // the grid's measured errors above its tolerance
   for (const char* key : {"check_radiation_error", "check_diffraction_error"})
     if (grid[key].get<Real>() > tolerance) {
       warnings.push_back({{"grid", key}, {"error", grid[key]}, {"tolerance", tolerance}});
-      over_tolerance.push_back(std::string(key) + " " + format_number(grid[key].get<Real>(), 3));
+      over_tolerance += (over_tolerance.empty() ? "" : ", ") + std::string(key) + " " + format_number(grid[key].get<Real>(), 3);
     }
   r["encounter_method_warnings"] = warnings;
   if (warnings.empty()) return;
@@ -542,19 +549,28 @@ void encounter_method_warnings(StudyContext& ctx, const std::vector<ResponseOver
   HtmlText text("The encounter-frequency method evaluates the zero-speed problem at the encounter frequency, so it meets the zero-speed "
                 "problem's resonances, which forward speed sweeps away (a SWATH's waves trapped between the hulls at rest: the poles of "
                 "the encounter-frequency grid, with their half-widths). ");
-  if (!table.rows.empty())
-    text << HtmlText(format_number(table.rows.size()) + " one-point spikes at speed (above 5 % of the response's largest and 1.5 times the "
+  Table table{{{"speed", "kn"}, {"heading", "deg"}, {"ω₀", "rad/s"}, {"ω_e met", "rad/s"}, {"resonance at rest", "rad/s"}, {"its half-width", "rad/s"},
+               {"responses with a spike there", ""}, {"largest spike / larger neighbour", ""}},
+              {}};
+  for (const auto& [key, place] : places) {
+    std::string names;
+    for (size_t k = 0; k < place.responses.size() && k < 8; ++k) names += (k ? ", " : "") + place.responses[k];
+    if (place.responses.size() > 8) names += " and " + format_number(place.responses.size() - 8) + " more";
+    table.rows.push_back({format_number(std::get<0>(key), 4), format_number(std::get<1>(key), 4), format_number(std::get<2>(key), 4),
+                          format_number(place.omega_e, 4), format_number(place.pole.real(), 4), format_number(place.pole.imag(), 2), names,
+                          format_number(place.largest_ratio, 3)});
+  }
+  if (spikes > 0)
+    text << HtmlText(format_number(spikes) + " one-point spikes at speed (above 5 % of the response's largest and 1.5 times the "
                      "larger neighbour) are met at one of them (within three half-widths, plus half the step to the neighbouring "
-                     "frequencies met) and are to be read as the method's, not the ship's; the translating-pulsating source (") << Html{"<code>forward_speed = \"translating-pulsating\"</code>"} << HtmlText(") has no such resonance. ");
+                     "frequencies met) and are to be read as the method's, not the ship's; the translating-pulsating source (")
+         << Html{"<code>forward_speed = \"translating-pulsating\"</code>"} << HtmlText(") has no such resonance. ");
   if (!over_tolerance.empty())
     text << HtmlText("The grid's interpolation error measured between its nodes exceeds its tolerance " + format_number(tolerance, 3) + ": " +
-                     [&] {
-                       std::string joined;
-                       for (const std::string& t : over_tolerance) joined += (joined.empty() ? "" : ", ") + t;
-                       return joined;
-                     }() + ".");
+                     over_tolerance + ".");
   ctx.page.paragraph(text);
   if (!table.rows.empty()) ctx.page.table(table);
+  if (spikes > 0) ctx.page.paragraph(HtmlText("Each spike, response by response, in summary.json (results.responses.encounter_method_warnings)."));
 }
 
 void write_responses(StudyContext& ctx, std::vector<MotionRaos>& compared, nlohmann::json& r) {
