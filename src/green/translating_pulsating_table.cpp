@@ -22,12 +22,12 @@ Spacing spacing_at(Real d, Real d_top, Real omega, Real U, Real gravity, Real me
   // sharp part near the free surface: the transverse waves, ~sqrt(U^2 (|V| + |Y|) / g) wide, and
   // the short waves along the track) H varies on the waves' scale, 0.5 / K for the radiated waves
   // (K = omega^2 / g), 0.5 U^2 / g for the Kelvin waves, or a sixth of the box's mean depth.
-  Real fine = d / 6, wave = std::min(mean_depth / 6, 0.5 / omega / omega * gravity);
+  Real fine = d / 6, wave = std::min(mean_depth / 6, 0.5 * gravity / (omega * omega));
   // A wave system of wavenumber k needs k h <= 0.5 for its part to 1e-3 in the layers it reaches:
   // where e^{-k d_top} > 1e-3 (it reaches the pairs at all) and e^{-k (d - d_top)} is above 1e-3
   // of the shallowest's for the radiated waves (their part is all of the damping: a deep sphere's
   // at k r 2 was 0.8 % off without it) and 1e-2 for the Kelvin waves (1e-3 moved SWATH-B's
-  // coefficients at 5.8 kn by < 0.2 % for 1.3 times the nodes); the fine nodes too, but not
+  // coefficients at 5.8 kn by < 0.2 % for 1.46 times the nodes); the fine nodes too, but not
   // below d_top / 10.
   auto resolve = [&](Real k, Real reach) {
     if (k * d_top < 7 && k * (d - d_top) < reach) {

@@ -73,8 +73,8 @@ struct TranslatingPulsatingBox {
 // waves) or a sixth of the box's mean depth, so a surface-piercing body's box (v_max near 0)
 // stays affordable. A wave system of wavenumber k sets the fine nodes too (to 0.5 / k, not below
 // |v_max| / 10) in the layers it reaches: where e^{k v_max} > 1e-3 and e^{-k (d - |v_max|)} >
-// 1e-3 (the radiated waves' share of H is all of the damping); deeper layers are coarse. The
-// layers' steps grow the same way from V = v_max. On Wu & Eatock Taylor's sphere (V from -6 r to -2 r) value and gradient within
+// 1e-3 for the radiated waves (their share of H is all of the damping), 1e-2 for the Kelvin
+// waves; deeper layers are coarse. The layers' steps grow the same way from V = v_max. On Wu & Eatock Taylor's sphere (V from -6 r to -2 r) value and gradient within
 // 1.3e-3 of their largest, falling like h^3.3; on a shallow box (V from -0.5 to -0.05, X and Y
 // to 0.3, Fr 0.4 on r = 0.25) within 6.3e-3 (the wake near the surface). H is even in Y (the
 // gradient's y part odd), so only |Y| is tabulated. InputError when v_max >= 0 or a point falls
