@@ -172,6 +172,13 @@ struct DirectionMap {
   bool roots_meet_at_u0 = false, roots_meet_at_u1 = false;
 };
 
+using Parts = Eigen::Matrix<Real, 10, 1>;  // |Re| and |Im| of the five components
+Parts parts(const Terms& f) {
+  Parts p;
+  p << f.real().cwiseAbs(), f.imag().cwiseAbs();
+  return p;
+}
+
 // Int_{-pi}^{pi} per_direction(th) dth, adaptively: Gauss-Kronrod 7-15 on intervals bisected,
 // the worst first, until the error estimate of every component's real and imaginary part is below
 // `tolerance` of that part's integral of its modulus (the parts apart: the imaginary part, all of
@@ -181,23 +188,16 @@ struct DirectionMap {
 // times the cost):
 // `sharp` directions, each th taken mod 2 pi (where the phase X cos th + Y sin th vanishes the
 // integrand peaks over |V| / R; where cos th = 0 the second root's waves turn fastest).
-using Parts = Eigen::Matrix<Real, 10, 1>;  // |Re| and |Im| of the five components
-Parts parts(const Terms& f) {
-  Parts p;
-  p << f.real().cwiseAbs(), f.imag().cwiseAbs();
-  return p;
-}
-
 template <class F>
 Terms adaptive_direction_integral(const std::vector<DirectionMap>& maps, const std::vector<Real>& sharp, Real tolerance, const F& per_direction) {
   struct Interval {
     int map;
     Real a, b;
-    Terms kronrod, error;
-    Parts magnitude;
+    Terms kronrod;
+    Parts error, magnitude;  // the estimate's |Re| and |Im|, the integral of |Re f| and |Im f|
   };
   auto rule = [&](int map, Real a, Real b) {
-    Interval out{map, a, b, Terms::Zero(), Terms::Zero(), Parts::Zero()};
+    Interval out{map, a, b, Terms::Zero(), Parts::Zero(), Parts::Zero()};
     const Real mid = 0.5 * (a + b), half = 0.5 * (b - a);
     Terms gauss_sum = Terms::Zero();
     auto at = [&](Real u) {
@@ -211,7 +211,7 @@ Terms adaptive_direction_integral(const std::vector<DirectionMap>& maps, const s
       if (i % 2 == 1) gauss_sum += g7_w[i / 2] * half * (f[0] + f[1]);
       out.magnitude += gk15_w[i] * half * (parts(f[0]) + parts(f[1]));
     }
-    out.error = out.kronrod - gauss_sum;
+    out.error = parts(out.kronrod - gauss_sum);
     return out;
   };
   std::vector<Interval> intervals;
@@ -241,17 +241,17 @@ Terms adaptive_direction_integral(const std::vector<DirectionMap>& maps, const s
   Parts scale = Parts::Zero();
   for (const Interval& i : intervals) scale += i.magnitude;
   for (int c = 0; c < scale.size(); ++c) scale(c) = std::max(scale(c), 1e-300);
-  auto badness = [&](const Interval& i) { return (parts(i.error).array() / scale.array()).maxCoeff(); };
+  auto badness = [&](const Interval& i) { return (i.error.array() / scale.array()).maxCoeff(); };
   auto worse = [&](const Interval& x, const Interval& y) { return badness(x) < badness(y); };
   std::make_heap(intervals.begin(), intervals.end(), worse);
   Parts error = Parts::Zero();
-  for (const Interval& i : intervals) error += parts(i.error);
+  for (const Interval& i : intervals) error += i.error;
   std::vector<Interval> done;
   while (static_cast<int>(intervals.size()) < most_intervals && (error.array() > tolerance * scale.array()).any()) {
     std::pop_heap(intervals.begin(), intervals.end(), worse);
     const Interval top = intervals.back();
     intervals.pop_back();
-    error -= parts(top.error);
+    error -= top.error;
     // Near where the roots meet th holds few digits of th - th* (the roots' difference, which the
     // radiation terms divide by): no interval there narrower than 1e-2 of its part, none
     // anywhere narrower than 1e-9; such ones are taken as they are.
@@ -263,7 +263,7 @@ Terms adaptive_direction_integral(const std::vector<DirectionMap>& maps, const s
     }
     const Real mid = 0.5 * (top.a + top.b);
     for (const Interval& half : {rule(top.map, top.a, mid), rule(top.map, mid, top.b)}) {
-      error += parts(half.error);
+      error += half.error;
       intervals.push_back(half);
       std::push_heap(intervals.begin(), intervals.end(), worse);
     }
