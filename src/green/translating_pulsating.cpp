@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <array>
-#include <functional>
 #include <cmath>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -254,10 +254,13 @@ Terms adaptive_direction_integral(const std::vector<DirectionMap>& maps, const s
     error -= top.error;
     // Near where the roots meet th holds few digits of th - th* (the roots' difference, which the
     // radiation terms divide by): no interval there narrower than 1e-2 of its part, none
-    // anywhere narrower than 1e-9; such ones are taken as they are.
+    // anywhere narrower than 1e-9, none bisected whose estimate is at the rounding of its
+    // integrand (1e-12 of its modulus' integral: d2/dx2's partial fractions cancel to about
+    // that); such ones are taken as they are.
     const DirectionMap& d = maps[top.map];
     const bool at_meeting = (top.a == d.u0 && d.roots_meet_at_u0) || (top.b == d.u1 && d.roots_meet_at_u1);
-    if (top.b - top.a < (at_meeting ? 1e-2 : 1e-9) * (d.u1 - d.u0)) {
+    const bool rounding = (top.error.array() <= 1e-12 * top.magnitude.array()).all();
+    if (rounding || top.b - top.a < (at_meeting ? 1e-2 : 1e-9) * (d.u1 - d.u0)) {
       done.push_back(top);
       continue;
     }
@@ -416,43 +419,44 @@ Complex scaled_e1(Complex z, Complex exponential) {
   return a_now / b_now;
 }
 
-// Int_0^inf e^{k zeta} / (k - kj) dk (Re zeta < 0): e^w E1(w), w = kj zeta, and the residue e^w
-// swept when the path turns from the real axis onto the ray arg k = arg(1 / -zeta): all of it for
-// a root inside that sector, half for one on the real axis (the principal value); exponential =
-// e^w. The ray's angle lies in (-pi/2, pi/2), and so must the root's to be inside: the two are
-// compared by their tangents (the ray's is Im zeta / -Re zeta).
-Complex pole_integral(Complex kj, Complex zeta, Complex exponential) {
-  const Complex w = kj * zeta;
-  const Complex value = scaled_e1(w, exponential);
-  const Real ray = zeta.imag() / -zeta.real();
-  if (kj.imag() == 0) return value + Complex(0, pi) * (ray >= 0 ? 1.0 : -1.0) * exponential;
-  if (!(kj.real() > 0)) return value;
-  const Real at = kj.imag() / kj.real();
-  if (ray > 0 && at > 0 && at < ray) return value + Complex(0, 2 * pi) * exponential;
-  if (ray < 0 && at < 0 && at > ray) return value - Complex(0, 2 * pi) * exponential;
-  return value;
+// The closed form of one direction's wavenumber integral (see the header) in two parts, the
+// smooth one and the waves. A root k_j's J(k_j) = e^{w} E1(w) + r_j e^{w}, w = k_j zeta, takes
+// the residue r_j = i pi (sign(Im w) + sign(Im k_j)) that the path's turn onto the ray
+// arg k = arg(1 / -zeta) sweeps (i pi sign(X cos th + Y sin th) of a real root: the principal
+// value's half; 2 pi i or nothing of a complex one with Re k_j > 0, inside the sector between the
+// real axis and the ray or not; nothing when Re k_j <= 0): its i pi sign(Im w) makes up for E1's
+// cut. The smooth part takes the exponential integrals and the moments (no oscillation in th,
+// ~1 / (k_j zeta)), the waves every term in e^{w}; these turn many times in th where R / |V| is
+// large, and cost no exponential integral. Either part jumps where a root's w crosses the negative
+// real axis and where Re k_j vanishes; their sum does not.
+
+// r_j / (i pi).
+Real residue(Complex k, Complex w) {
+  if (!(k.real() > 0)) return 0;
+  return (w.imag() >= 0 ? 1.0 : -1.0) + (k.imag() > 0 ? 1.0 : k.imag() < 0 ? -1.0 : 0.0);
 }
 
-// The closed-form wavenumber integral of one direction (see the header).
-Terms k_closed_form(Real c, Real s_dir, Real X, Real Y, Real V, Real omega, Real U, Real g) {
+// The smooth part: with D = -s^2 (k - k1)(k - k2), s = U cos th, the partial fractions of k^n / D
+// leave J(k_j) (its smooth part e^w E1(w)) and the moments Int_0^inf k^j e^{k zeta} dk =
+// j! / (-zeta)^{j+1}.
+Terms smooth_part(Real c, Real s_dir, Real X, Real Y, Real V, Real omega, Real U, Real g) {
   const Real w = X * c + Y * s_dir, s = U * c;
   const Complex zeta(V, w == 0 ? 0.0 : w);
-  // Int_0^inf k^j e^{k zeta} dk = j! / (-zeta)^{j+1}.
   auto moment = [&](int j) {
     Complex m = 1.0 / -zeta;
     for (int i = 1; i <= j; ++i) m *= static_cast<Real>(i) / -zeta;
     return m;
   };
-  // P_n = PV Int_0^inf k^n e^{k zeta} / D dk, n = 1, 2, 3; e^{k_j zeta} of the roots.
-  Complex p[3], exponentials[2] = {0, 0};
+  auto J = [&](Complex k) { return scaled_e1(k * zeta, std::exp(k * zeta)); };
+  // P_n = Int_0^inf k^n e^{k zeta} / D dk, n = 1, 2, 3 (the smooth part of).
+  Complex p[3];
   const Roots roots = real_roots(omega, s, g);
   if (s == 0) {
     // D = g (k - K): k^n / (k - K) = k^{n-1} + K k^{n-2} + ... + K^{n-1} + K^n / (k - K).
     const Real K = roots[0];
-    exponentials[0] = std::exp(K * zeta);
-    const Complex J = pole_integral(K, zeta, exponentials[0]);
+    const Complex JK = J(K);
     for (int n = 1; n <= 3; ++n) {
-      Complex sum = power(K, n) * J;
+      Complex sum = power(K, n) * JK;
       for (int j = 0; j < n; ++j) sum += power(K, n - 1 - j) * moment(j);
       p[n - 1] = sum / g;
     }
@@ -467,8 +471,7 @@ Terms k_closed_form(Real c, Real s_dir, Real X, Real Y, Real V, Real omega, Real
       k1 = Complex(kr, -ki);
       k2 = Complex(kr, ki);
     }
-    exponentials[0] = std::exp(k1 * zeta);
-    const Complex J1 = pole_integral(k1, zeta, exponentials[0]);
+    const Complex J1 = J(k1);
     // Int_0^inf k^N e^{k zeta} / (k - k1) dk = sum_{j<N} k1^{N-1-j} moment(j) + k1^N J1.
     auto over_k1 = [&](int N) {
       Complex out = power(k1, N) * J1;
@@ -476,8 +479,8 @@ Terms k_closed_form(Real c, Real s_dir, Real X, Real Y, Real V, Real omega, Real
       return out;
     };
     if (!roots.empty() && k2.real() * -V > 1e3) {
-      // The second root far beyond the decay (e^{k2 V} nil): 1 / (k - k2) = -(1/k2) sum (k/k2)^m,
-      // so 1/D = (1 / (s^2 k2)) sum_m (k/k2)^m / (k - k1), four terms to 1e-12.
+      // The second root far beyond the decay: 1 / (k - k2) = -(1/k2) sum (k/k2)^m, so
+      // 1/D = (1 / (s^2 k2)) sum_m (k/k2)^m / (k - k1), four terms to 1e-12.
       for (int n = 1; n <= 3; ++n) {
         Complex sum_m = 0, factor = 1;
         for (int m = 0; m < 4; ++m, factor /= k2) sum_m += factor * over_k1(n + m);
@@ -485,8 +488,7 @@ Terms k_closed_form(Real c, Real s_dir, Real X, Real Y, Real V, Real omega, Real
       }
     } else {
       // k^n / ((k - k1)(k - k2)) = Q_n + (k1^n / (k - k1) - k2^n / (k - k2)) / (k1 - k2).
-      exponentials[1] = std::exp(k2 * zeta);
-      const Complex J2 = pole_integral(k2, zeta, exponentials[1]);
+      const Complex J2 = J(k2);
       auto fractions = [&](int n) { return (power(k1, n) * J1 - power(k2, n) * J2) / (k1 - k2); };
       const Real scale = -1 / (s * s);
       p[0] = scale * fractions(1);
@@ -496,27 +498,50 @@ Terms k_closed_form(Real c, Real s_dir, Real X, Real Y, Real V, Real omega, Real
   }
   Terms sum;
   sum << p[0], Complex(0, c) * p[1], Complex(0, s_dir) * p[1], p[1], -c * c * p[2];
-  // (The second root's e^{k2 zeta} is left 0 where k2 |V| > 1e3: it underflows there.)
-  for (size_t j = 0; j < roots.size(); ++j) sum += radiation_term(roots[j], exponentials[j], c, s_dir, omega, s, g);
   return sum;
 }
 
-// H by one of the wavenumber integrals (quadrature or closed form) over every direction.
-template <class KIntegral>
-TranslatingPulsatingTerm wave_part(const char* name, const KIntegral& k_of_direction, Real X, Real Y, Real V, Real omega, Real U,
-                                   Real gravity, Real tolerance) {
-  check_domain(V, omega, U, gravity, name);
+// The waves: of each root k_j, a_j f(k_j), f the numerator (k e^{k zeta} times 1, ik c, ik sin th,
+// k, (ik c)^2) and a_j = r_j / D'(k_j) plus, for a real root, the radiation condition's
+// -i pi sign(sigma_j) / |D'(k_j)|; D' = g + 2 s sigma_j = -s^2 (k_j - k_other). A real root's a_j
+// vanishes on one side of X cos th + Y sin th = 0 (a wave only downstream of it), a complex one's
+// outside the sector, and their exponentials are not made there.
+Terms wave_part(Real c, Real s_dir, Real X, Real Y, Real V, Real omega, Real U, Real g) {
+  const Real w = X * c + Y * s_dir, s = U * c;
+  const Complex zeta(V, w);
+  Terms sum = Terms::Zero();
+  const Real disc = g * g + 4 * g * omega * s;
+  if (disc >= 0) {
+    for (Real k : real_roots(omega, s, g)) {
+      if (k * -V > 745) continue;  // e^{k V} underflows
+      const Real sigma = omega - k * s, d_prime = g + 2 * s * sigma;
+      const Real weight = residue(k, k * zeta) * (d_prime > 0 ? 1.0 : -1.0) - (sigma > 0 ? 1.0 : -1.0);
+      if (weight == 0) continue;
+      sum += Complex(0, pi * weight / std::abs(d_prime)) * numerator(k, std::exp(k * zeta), c, s_dir);
+    }
+    return sum;
+  }
+  const Real kr = (g + 2 * omega * s) / (2 * s * s), ki = std::sqrt(-disc) / (2 * s * s);
+  for (const Complex k : {Complex(kr, -ki), Complex(kr, ki)}) {
+    const Complex kz = k * zeta;
+    const Real weight = residue(k, kz);
+    if (weight == 0) continue;
+    const Complex d_prime = -s * s * (k - std::conj(k));
+    const Complex e = k * std::exp(kz), ikc = Complex(0, 1) * k * c, iks = Complex(0, 1) * k * s_dir;
+    Terms f;
+    f << e, e * ikc, e * iks, e * k, e * ikc * ikc;
+    sum += Complex(0, pi * weight) / d_prime * f;
+  }
+  return sum;
+}
+
+void check_tolerance(Real tolerance, const char* name) {
   if (!(tolerance >= 1e-13 && tolerance <= 1e-3))
     throw InputError(std::string(name) + ": the tolerance must lie in [1e-13, 1e-3], found " + std::to_string(tolerance));
-  // Sharp directions: where X cos th + Y sin th = 0, where cos th = 0, and the second root's
-  // waves' cuts about the latter.
-  const Real along = std::atan2(Y, X);
-  std::vector<Real> sharp = {along + 0.5 * pi, along - 0.5 * pi, 0.5 * pi, -0.5 * pi};
-  const std::vector<Real> waves = short_wave_cuts(X, Y, V, omega, U, gravity, tolerance);
-  sharp.insert(sharp.end(), waves.begin(), waves.end());
-  const Terms h = adaptive_direction_integral(direction_maps(U * omega / gravity, U), sharp, tolerance, [&](Real th) {
-    return Terms(k_of_direction(std::cos(th), std::sin(th), X, Y, V, omega, U, gravity));
-  });
+}
+
+// H from the direction integral of (value, gradient, d2/dx2).
+TranslatingPulsatingTerm from_direction_integral(const Terms& h, Real gravity) {
   TranslatingPulsatingTerm out;
   out.value = gravity / pi * h[0];
   out.gradient << gravity / pi * h[1], gravity / pi * h[2], gravity / pi * h[3];
@@ -524,16 +549,99 @@ TranslatingPulsatingTerm wave_part(const char* name, const KIntegral& k_of_direc
   return out;
 }
 
+// Where X cos th + Y sin th = 0 (the integrand peaks over |V| / R there) and where cos th = 0.
+std::vector<Real> phase_directions(Real X, Real Y) {
+  const Real along = std::atan2(Y, X);
+  return {along + 0.5 * pi, along - 0.5 * pi, 0.5 * pi, -0.5 * pi};
+}
+
+// The directions without real roots (1 + 4 tau cos th < 0) where a complex root's w = k_j zeta
+// crosses the negative real axis, Im w = kr w_x -+ ki V = 0 (w_x = X cos th + Y sin th): there
+// either part jumps. Found by sign changes over 128 points of each map's own variable (close to
+// where the roots meet, where a small R puts them, th does not resolve them), then bisection.
+std::vector<Real> complex_root_crossings(const std::vector<DirectionMap>& maps, Real X, Real Y, Real V, Real omega, Real U, Real g) {
+  std::vector<Real> out;
+  if (U == 0 || std::abs(U * omega / g) < 0.25) return out;
+  // Im w of the root kr - i ki (j = 0) or kr + i ki (j = 1); 0 where the roots are real or kr <= 0.
+  auto im_w = [&](Real th, int j) {
+    const Real s = U * std::cos(th), disc = g * g + 4 * g * omega * s;
+    if (disc >= 0 || s == 0) return 0.0;
+    const Real kr = (g + 2 * omega * s) / (2 * s * s), ki = std::sqrt(-disc) / (2 * s * s);
+    return kr > 0 ? kr * (X * std::cos(th) + Y * std::sin(th)) + (j == 0 ? -ki : ki) * V : 0.0;
+  };
+  constexpr int samples = 128;
+  for (const DirectionMap& map : maps)
+    for (int j = 0; j < 2; ++j) {
+      auto f = [&](Real u) { return im_w(map.theta(u).first, j); };
+      for (int n = 0; n < samples; ++n) {
+        Real a = map.u0 + (map.u1 - map.u0) * n / samples, b = map.u0 + (map.u1 - map.u0) * (n + 1) / samples, fa = f(a);
+        if (!(fa * f(b) < 0)) continue;
+        for (int it = 0; it < 50; ++it) {
+          const Real m = 0.5 * (a + b), fm = f(m);
+          if (fm * fa > 0) {
+            a = m;
+            fa = fm;
+          } else {
+            b = m;
+          }
+        }
+        out.push_back(map.theta(0.5 * (a + b)).first);
+      }
+    }
+  return out;
+}
+
+// Where the complex roots' real part vanishes, cos th = -1 / (2 tau) (tau > 1/2): there the
+// residue stops (none for Re k_j <= 0) and either part jumps, their sum does not.
+std::vector<Real> vanishing_real_part(Real omega, Real U, Real g) {
+  const Real tau = U * omega / g;
+  if (std::abs(tau) <= 0.5) return {};
+  const Real th = std::acos(-1 / (2 * tau));
+  return {th, -th};
+}
+
+// Both parts' sharp directions: where X cos th + Y sin th = 0 (the smooth part peaks over |V| / R
+// there), where cos th = 0, where a complex root's w crosses E1's cut and where the complex roots'
+// real part vanishes; the waves turn fastest about cos th = 0 (the short-wave cuts).
+std::vector<Real> part_cuts(const std::vector<DirectionMap>& maps, Real X, Real Y, Real V, Real omega, Real U, Real gravity) {
+  std::vector<Real> sharp = phase_directions(X, Y);
+  for (const std::vector<Real>& more : {complex_root_crossings(maps, X, Y, V, omega, U, gravity), vanishing_real_part(omega, U, gravity)})
+    sharp.insert(sharp.end(), more.begin(), more.end());
+  return sharp;
+}
+
 }  // namespace
 
 Complex exponential_integral_e1(Complex z) { return std::exp(-z) * scaled_e1(z, std::exp(z)); }
 
 TranslatingPulsatingTerm translating_pulsating_reference(Real X, Real Y, Real V, Real omega, Real U, Real gravity) {
-  return wave_part("translating_pulsating_reference", k_integral, X, Y, V, omega, U, gravity, 1e-9);
+  constexpr const char* name = "translating_pulsating_reference";
+  check_domain(V, omega, U, gravity, name);
+  constexpr Real tolerance = 1e-9;
+  std::vector<Real> sharp = phase_directions(X, Y);
+  const std::vector<Real> waves = short_wave_cuts(X, Y, V, omega, U, gravity, tolerance);
+  sharp.insert(sharp.end(), waves.begin(), waves.end());
+  return from_direction_integral(adaptive_direction_integral(direction_maps(U * omega / gravity, U), sharp, tolerance, [&](Real th) {
+    return k_integral(std::cos(th), std::sin(th), X, Y, V, omega, U, gravity);
+  }), gravity);
 }
 
+// The two parts integrated apart (the smooth one's directions cost an exponential integral
+// each, the waves' many only exponentials: SWATH-B's table 1.5 to 1.9 times faster than with
+// the sum's own), with the same cuts, and the short waves' for the waves.
 TranslatingPulsatingTerm translating_pulsating(Real X, Real Y, Real V, Real omega, Real U, Real gravity, Real tolerance) {
-  return wave_part("translating_pulsating", k_closed_form, X, Y, V, omega, U, gravity, tolerance);
+  constexpr const char* name = "translating_pulsating";
+  check_domain(V, omega, U, gravity, name);
+  check_tolerance(tolerance, name);
+  const std::vector<DirectionMap> maps = direction_maps(U * omega / gravity, U);
+  auto integral = [&](const auto& part, const std::vector<Real>& cuts) {
+    return adaptive_direction_integral(maps, cuts, tolerance, [&](Real th) { return part(std::cos(th), std::sin(th), X, Y, V, omega, U, gravity); });
+  };
+  std::vector<Real> cuts = part_cuts(maps, X, Y, V, omega, U, gravity);
+  const Terms smooth = integral(smooth_part, cuts);
+  const std::vector<Real> waves = short_wave_cuts(X, Y, V, omega, U, gravity, tolerance);
+  cuts.insert(cuts.end(), waves.begin(), waves.end());
+  return from_direction_integral(smooth + integral(wave_part, cuts), gravity);
 }
 
 }  // namespace seaload

@@ -42,9 +42,12 @@ TranslatingPulsatingTerm translating_pulsating_reference(Real X, Real Y, Real V,
 // e^{w} E1(w), w = k_j zeta, plus the part of the residue e^{w} the rotation of the path onto the
 // ray of fastest decay sweeps (half of it, i pi sign(Im w) e^{w}, for a root on the real axis:
 // the principal value); one integral over th remains (Noblesse 1982's single-integral idea),
-// taken adaptively (Gauss-Kronrod, to `tolerance` of each component's integral of |f|, at most 1e-3) with cuts where it
-// is sharp: where X cos th + Y sin th = 0 (a peak |V| / R wide) and about cos th = 0, where the
-// second root's short waves turn ~R / |V| times near the surface (Chen & Wu 2001). Against the
+// taken adaptively (Gauss-Kronrod, to `tolerance` of each component's integral of |f|, at most
+// 1e-3) in two parts, the exponential integrals (smooth in th) and the waves (the terms in
+// e^{w}: no exponential integral, but they turn many times), with cuts where either is sharp:
+// where X cos th + Y sin th = 0 (a peak |V| / R wide), where a complex root's w crosses E1's cut
+// or its real part vanishes, and, for the waves, about cos th = 0, where the second root's short
+// waves turn ~R / |V| times near the surface (Chen & Wu 2001). Against the
 // same at 1e-13: within 5e-6 up to R / |V| = 630 (V down to -0.004, tau -0.5 to 1.6), 3.2e-6 over
 // 300 random points (tau -0.8 to 1.6, V -3e-3 to -3); 0.2-2.5 ms at R / |V| < 4, 3-20 ms at
 // 100-250, 30-100 ms at 630 (at the default tolerance 1e-9).
