@@ -357,8 +357,8 @@ void check_domain(Real V, Real omega, Real U, Real gravity, const char* name) {
 // e^{z} E1(z), principal branch, without overflow for large |z|: the power series for |z| <= 4
 // and, near the cut (Re z < -|Im z|, where the continued fraction converges slowly), to |z| = 30; the
 // continued fraction in between; the asymptotic series beyond 30 (A&S 5.1.11, 5.1.22, 5.1.51).
-// exponential = e^z (the series needs it; callers have it).
-Complex scaled_e1(Complex z, Complex exponential) {
+// (The series multiplies by e^z; the other forms need none.)
+Complex scaled_e1(Complex z) {
   if (z == Complex(0)) throw NumericalError("exponential_integral_e1: E1(0) is infinite");
   // 1 / n, so that the loops multiply (a division costs several multiplications).
   static const std::array<Real, 200> reciprocal = [] {
@@ -377,7 +377,7 @@ Complex scaled_e1(Complex z, Complex exponential) {
       sum += add;
       if (std::norm(add) < 1e-34 * std::norm(sum)) break;
     }
-    return exponential * (-euler_gamma - std::log(z) - sum);
+    return std::exp(z) * (-euler_gamma - std::log(z) - sum);
   }
   if (r2 > 900) {
     // 1/z sum (-1)^n n! / z^n, to the smallest term.
@@ -447,7 +447,7 @@ Terms smooth_part(Real c, Real s_dir, Real X, Real Y, Real V, Real omega, Real U
     for (int i = 1; i <= j; ++i) m *= static_cast<Real>(i) / -zeta;
     return m;
   };
-  auto J = [&](Complex k) { return scaled_e1(k * zeta, std::exp(k * zeta)); };
+  auto J = [&](Complex k) { return scaled_e1(k * zeta); };
   // P_n = Int_0^inf k^n e^{k zeta} / D dk, n = 1, 2, 3 (the smooth part of).
   Complex p[3];
   const Roots roots = real_roots(omega, s, g);
@@ -624,7 +624,7 @@ std::vector<Real> part_cuts(const std::vector<DirectionMap>& maps, Real X, Real 
 
 }  // namespace
 
-Complex exponential_integral_e1(Complex z) { return std::exp(-z) * scaled_e1(z, std::exp(z)); }
+Complex exponential_integral_e1(Complex z) { return std::exp(-z) * scaled_e1(z); }
 
 TranslatingPulsatingTerm translating_pulsating_reference(Real X, Real Y, Real V, Real omega, Real U, Real gravity) {
   constexpr const char* name = "translating_pulsating_reference";
@@ -638,9 +638,12 @@ TranslatingPulsatingTerm translating_pulsating_reference(Real X, Real Y, Real V,
   }), gravity);
 }
 
-// The two parts integrated apart (the smooth one's directions cost an exponential integral
-// each, the waves' many only exponentials: SWATH-B's table 1.5 to 1.9 times faster than with
-// the sum's own), with the same cuts, and the short waves' for the waves.
+// The two parts integrated apart (the smooth one's directions cost an exponential integral each,
+// the waves' many only exponentials: SWATH-B's table nodes 1.5 and 1.8 times faster at 11.6 and
+// 5.8 kn than by the sum's own integral), with the same cuts; the smooth part's also graded about
+// its peaks, the waves' about the short waves' turns. (The waves of the two real roots apart
+// were 6 % faster, but near tau = 1/4, where the roots meet, each alone is singular where their
+// sum is not: H lost its mirror symmetry in U to 1.6e-5.)
 TranslatingPulsatingTerm translating_pulsating(Real X, Real Y, Real V, Real omega, Real U, Real gravity, Real tolerance) {
   constexpr const char* name = "translating_pulsating";
   check_domain(V, omega, U, gravity, name);
