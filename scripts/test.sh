@@ -8,6 +8,7 @@
 # and without the benchmark programs: at -O2 -g its translation units took 2-4 times as long to
 # compile and the whole run 65 minutes on 2 cores. It leaves out the suite's slowest end-to-end
 # tests (each over 8 s in the Release build), whose code the shorter ones run through as well.
+# No test may take over 10 minutes (a hang must not eat CI's limit).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 dir=build
@@ -43,4 +44,4 @@ exclude=()
 if ((${#skip[@]})); then
   exclude=(-E "^($(IFS='|'; echo "${skip[*]}"))\$")
 fi
-ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions="$PWD/../tests/lsan.supp":print_suppressions=0 ctest --output-on-failure -j"$(nproc)" "${exclude[@]}"
+ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions="$PWD/../tests/lsan.supp":print_suppressions=0 ctest --output-on-failure --timeout 600 -j"$(nproc)" "${exclude[@]}"

@@ -1,6 +1,7 @@
 #include "study/schema.hpp"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace seaload::detail {
@@ -52,7 +53,8 @@ const toml::node* Section::get(const std::string& key) {
 }
 
 void Section::check_range(const std::string& key, Real v, const Range& r) const {
-  if (!std::isfinite(v)) fail(key, "must be a finite number");
+  if (r.infinity && v == std::numeric_limits<Real>::infinity()) return;
+  if (!std::isfinite(v)) fail(key, r.infinity ? "must be a number or inf, found " + number_str(v) : "must be a finite number");
   if (r.min && (r.min_exclusive ? v <= *r.min : v < *r.min))
     fail(key, "must be " + std::string(r.min_exclusive ? "> " : ">= ") + number_str(*r.min) +
                   (r.max ? " and <= " + number_str(*r.max) : "") + ", found " + number_str(v));

@@ -17,7 +17,9 @@ namespace seaload::detail {
 struct Range {
   std::optional<Real> min, max;
   bool min_exclusive = false;
+  bool infinity = false;  // +inf allowed (TOML's inf), e.g. a water depth
   static Range positive() { return {0.0, std::nullopt, true}; }
+  static Range positive_or_infinite() { return {0.0, std::nullopt, true, true}; }
   static Range non_negative() { return {0.0, std::nullopt, false}; }
   static Range between(Real lo, Real hi) { return {lo, hi, false}; }
   static Range any() { return {}; }

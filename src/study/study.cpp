@@ -206,7 +206,7 @@ HydrodynamicsSettings read_hydrodynamics(Section& s, const fs::path& base, Real&
     h.wamit_length = s.number_or("wamit_length", 1.0, Range::positive());
     h.rotation_center = s.optional_vec3("rotation_center");
     if (s.has("frequency_column")) h.frequency_column = s.enum_or("frequency_column", FrequencyColumn::period);
-    depth = s.number_or("depth", depth, Range::positive());
+    depth = s.number_or("depth", depth, Range::positive_or_infinite());
     s.finish();
     return h;
   }
@@ -229,9 +229,14 @@ HydrodynamicsSettings read_hydrodynamics(Section& s, const fs::path& base, Real&
   if (h.omega.empty()) throw InputError("[hydrodynamics]: no frequencies given", s.where());
   std::sort(h.omega.begin(), h.omega.end());
   h.omega.erase(std::unique(h.omega.begin(), h.omega.end()), h.omega.end());
-  if (s.has("headings_deg")) h.headings_deg = s.number_array("headings_deg");
+  if (s.has("headings_deg")) h.headings_deg = s.number_array("headings_deg", Range::between(-360, 360));
   if (h.headings_deg.empty()) s.fail("headings_deg", "must list at least one wave heading (deg, 180 = head seas)");
-  depth = s.number_or("depth", depth, Range::positive());  // m, or inf (the default)
+  // One direction twice (540 and 180 alike) would give a RAO table with duplicate rows.
+  for (size_t i = 0; i < h.headings_deg.size(); ++i)
+    for (size_t j = 0; j < i; ++j)
+      if (std::abs(std::remainder(h.headings_deg[i] - h.headings_deg[j], 360.0)) < 1e-9)
+        s.fail("headings_deg", "lists one wave direction twice: " + format_number(h.headings_deg[j]) + " and " + format_number(h.headings_deg[i]) + " deg");
+  depth = s.number_or("depth", depth, Range::positive_or_infinite());  // m, or inf (the default)
   h.lid = s.boolean_or("lid", h.lid);
   h.symmetry = s.boolean_or("symmetry", h.symmetry);
   h.solver_surface = s.boolean_or("solver_surface", h.solver_surface);

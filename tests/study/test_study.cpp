@@ -1,6 +1,8 @@
 // Study files: valid ones load with their defaults resolved; bad ones fail with FILE:LINE:COL.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "seaload/study/study.hpp"
 #include "test_util.hpp"
 
@@ -115,4 +117,31 @@ mass = 1000.0
 position = [1.0, 0.0, 0.0]
 )");
   test::expect_input_error([&] { load_study(dir / "t.toml"); }, {"t.toml:6:8:", "'mass'", "cannot be given together"});
+}
+
+TEST(Study, WaterDepthTakesInfinityAsTheReadmeWritesIt) {
+  // The README's [hydrodynamics] block says `depth = inf` (TOML's infinity), the default.
+  test::TempDir dir;
+  const std::string hydrodynamics = "\n[hydrodynamics]\nomega = [0.5, 1.0]\nheadings_deg = [180]\n";
+  test::write_text(dir / "deep.toml", std::string(valid_study) + hydrodynamics + "depth = inf\n");
+  EXPECT_EQ(load_study(dir / "deep.toml").hydrostatics.water.depth, std::numeric_limits<Real>::infinity());
+  test::write_text(dir / "finite.toml", std::string(valid_study) + hydrodynamics + "depth = 30.0\n");
+  EXPECT_EQ(load_study(dir / "finite.toml").hydrostatics.water.depth, 30.0);
+  test::write_text(dir / "nan.toml", std::string(valid_study) + hydrodynamics + "depth = nan\n");
+  test::expect_input_error([&] { load_study(dir / "nan.toml"); }, {"nan.toml:24:9:", "'depth' in [hydrodynamics] must be a number or inf, found nan"});
+  test::write_text(dir / "minus.toml", std::string(valid_study) + hydrodynamics + "depth = -inf\n");
+  test::expect_input_error([&] { load_study(dir / "minus.toml"); }, {"'depth' in [hydrodynamics] must be a number or inf"});
+}
+
+TEST(Study, WaveHeadingsAreDistinctDirectionsWithinAFullTurn) {
+  test::TempDir dir;
+  const std::string hydrodynamics = "\n[hydrodynamics]\nomega = [0.5, 1.0]\n";
+  test::write_text(dir / "twice.toml", std::string(valid_study) + hydrodynamics + "headings_deg = [180, 180]\n");
+  test::expect_input_error([&] { load_study(dir / "twice.toml"); }, {"twice.toml:23:16:", "'headings_deg' in [hydrodynamics] lists one wave direction twice: 180 and 180 deg"});
+  test::write_text(dir / "turned.toml", std::string(valid_study) + hydrodynamics + "headings_deg = [-90, 90, 270]\n");
+  test::expect_input_error([&] { load_study(dir / "turned.toml"); }, {"lists one wave direction twice: -90 and 270 deg"});
+  test::write_text(dir / "far.toml", std::string(valid_study) + hydrodynamics + "headings_deg = [0, 540]\n");
+  test::expect_input_error([&] { load_study(dir / "far.toml"); }, {"far.toml:23:16:", "'headings_deg' in [hydrodynamics] must be >= -360 and <= 360, found 540"});
+  test::write_text(dir / "fine.toml", std::string(valid_study) + hydrodynamics + "headings_deg = [180, 135, 90, -45]\n");
+  EXPECT_EQ(load_study(dir / "fine.toml").hydrodynamics->headings_deg.size(), 4u);
 }

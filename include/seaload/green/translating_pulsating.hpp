@@ -49,8 +49,9 @@ TranslatingPulsatingTerm translating_pulsating_reference(Real X, Real Y, Real V,
 // or its real part vanishes, and, for the waves, about cos th = 0, where the second root's short
 // waves turn ~R / |V| times near the surface (Chen & Wu 2001). Against the
 // same at 1e-13: within 5e-6 up to R / |V| = 630 (V down to -0.004, tau -0.5 to 1.6), 3.2e-6 over
-// 300 random points (tau -0.8 to 1.6, V -3e-3 to -3); 0.2-2.5 ms at R / |V| < 4, 3-20 ms at
-// 100-250, 30-100 ms at 630 (at the default tolerance 1e-9).
+// 300 random points (tau -0.8 to 1.6, V -3e-3 to -3); 0.22-0.28 ms a point on average at R / |V|
+// 1.5 to 6 (bench/bench_translating_pulsating, default tolerance 1e-9; 0.33-0.43 by the two
+// parts' sum in one integral), tens of ms where R / |V| is in the hundreds.
 TranslatingPulsatingTerm translating_pulsating(Real X, Real Y, Real V, Real omega, Real U, Real gravity, Real tolerance = 1e-9);
 
 // The exponential integral E1(z) = Int_z^inf e^{-t} / t dt of a complex argument, principal
