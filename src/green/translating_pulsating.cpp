@@ -562,22 +562,27 @@ std::vector<Real> phase_directions(Real X, Real Y) {
 std::vector<Real> complex_root_crossings(const std::vector<DirectionMap>& maps, Real X, Real Y, Real V, Real omega, Real U, Real g) {
   std::vector<Real> out;
   if (U == 0 || std::abs(U * omega / g) < 0.25) return out;
-  // Im w of the root kr - i ki (j = 0) or kr + i ki (j = 1); 0 where the roots are real or kr <= 0.
-  auto im_w = [&](Real th, int j) {
-    const Real s = U * std::cos(th), disc = g * g + 4 * g * omega * s;
-    if (disc >= 0 || s == 0) return 0.0;
+  // Im w of the roots kr - i ki and kr + i ki at th; 0 where the roots are real or kr <= 0.
+  auto im_w = [&](Real th) -> std::array<Real, 2> {
+    const Real c = std::cos(th), s = U * c, disc = g * g + 4 * g * omega * s;
+    if (disc >= 0 || s == 0) return {0, 0};
     const Real kr = (g + 2 * omega * s) / (2 * s * s), ki = std::sqrt(-disc) / (2 * s * s);
-    return kr > 0 ? kr * (X * std::cos(th) + Y * std::sin(th)) + (j == 0 ? -ki : ki) * V : 0.0;
+    if (!(kr > 0)) return {0, 0};
+    const Real along = kr * (X * c + Y * std::sin(th));
+    return {along - ki * V, along + ki * V};
   };
   constexpr int samples = 128;
-  for (const DirectionMap& map : maps)
-    for (int j = 0; j < 2; ++j) {
-      auto f = [&](Real u) { return im_w(map.theta(u).first, j); };
-      for (int n = 0; n < samples; ++n) {
-        Real a = map.u0 + (map.u1 - map.u0) * n / samples, b = map.u0 + (map.u1 - map.u0) * (n + 1) / samples, fa = f(a);
-        if (!(fa * f(b) < 0)) continue;
+  for (const DirectionMap& map : maps) {
+    auto f = [&](Real u) { return im_w(map.theta(u).first); };
+    auto at = [&](int n) { return map.u0 + (map.u1 - map.u0) * n / samples; };
+    std::array<Real, 2> before = f(at(0));
+    for (int n = 0; n < samples; ++n) {
+      const std::array<Real, 2> after = f(at(n + 1));
+      for (int j = 0; j < 2; ++j) {
+        if (!(before[j] * after[j] < 0)) continue;
+        Real a = at(n), b = at(n + 1), fa = before[j];
         for (int it = 0; it < 50; ++it) {
-          const Real m = 0.5 * (a + b), fm = f(m);
+          const Real m = 0.5 * (a + b), fm = f(m)[j];
           if (fm * fa > 0) {
             a = m;
             fa = fm;
@@ -587,7 +592,9 @@ std::vector<Real> complex_root_crossings(const std::vector<DirectionMap>& maps, 
         }
         out.push_back(map.theta(0.5 * (a + b)).first);
       }
+      before = after;
     }
+  }
   return out;
 }
 

@@ -231,7 +231,7 @@ HydrodynamicsSettings read_hydrodynamics(Section& s, const fs::path& base, Real&
   h.omega.erase(std::unique(h.omega.begin(), h.omega.end()), h.omega.end());
   if (s.has("headings_deg")) h.headings_deg = s.number_array("headings_deg", Range::between(-360, 360));
   if (h.headings_deg.empty()) s.fail("headings_deg", "must list at least one wave heading (deg, 180 = head seas)");
-  // One direction twice (540 and 180 alike) would give a RAO table with duplicate rows.
+  // One direction twice (-90 and 270 alike) would give a RAO table with duplicate rows.
   for (size_t i = 0; i < h.headings_deg.size(); ++i)
     for (size_t j = 0; j < i; ++j)
       if (std::abs(std::remainder(h.headings_deg[i] - h.headings_deg[j], 360.0)) < 1e-9)
